@@ -8,3 +8,7 @@ brittle_add_test(lattice_sweep_tests
   LIBS brittle::lattice nlohmann_json::nlohmann_json
   LABELS lattice)
 add_dependencies(lattice_sweep_tests brittle-lattice)
+# Areas add their own test/bench targets in <area>.cmake beside this file.
+foreach(area md experiments checkpoint lammps)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
+endforeach()
