@@ -371,6 +371,7 @@ void Engine::compute_forces() {
         stencil_ ? compute_forces_stencil(laws) : compute_forces_impl(laws);
     }
     apply_breaks();
+    for (auto& t : terms_) t->add_forces(*this, fx_, fy_);  // md (issue 5): extra force terms
 }
 
 namespace {
@@ -752,7 +753,7 @@ void Engine::for_pairs(F&& visit) const {
             const std::int32_t a = link_i_[l], b = link_j_[l];
             const double dx = x_[b] - x_[a], dy = y_[b] - y_[a];
             const double r = std::sqrt(dx * dx + dy * dy), r0 = link_r0_[l], k = link_k_[l];
-            PairView pv{a, b, static_cast<std::int64_t>(l), st, r, r0, k, 0, 0, 0};
+            PairView pv{a, b, static_cast<std::int64_t>(l), st, r, r0, k, 0, 0, 0, dx, dy};
             if (st == LinkState::intact) {
                 pv.force = laws.intact.force(r, r0, k);
                 pv.tangent = laws.intact.tangent(r, r0, k);
@@ -774,7 +775,7 @@ void Engine::for_pairs(F&& visit) const {
                 const double k = p_.k_mean;
                 PairView pv{static_cast<std::int32_t>(i), j, -1, LinkState::contact_only, r, kContactDistance, k,
                             laws.contact.force(r, kContactDistance, k), laws.contact.tangent(r, kContactDistance, k),
-                            laws.contact.energy(r, kContactDistance, k)};
+                            laws.contact.energy(r, kContactDistance, k), dx, dy};
                 visit(pv);
             }
     };
@@ -784,7 +785,10 @@ void Engine::for_pairs(F&& visit) const {
         run(Laws<HookeCompression>{{HookeCompression{}}, {HookeCompression{}}});
 }
 
-void Engine::visit_pairs(const std::function<void(const PairView&)>& visit) const { for_pairs(visit); }
+void Engine::visit_pairs(const std::function<void(const PairView&)>& visit) const {
+    for_pairs(visit);
+    for (const auto& t : terms_) t->visit_pairs(*this, visit);  // md (issue 5)
+}
 
 double Engine::kinetic_energy() const {
     return deterministic_sum(size(), threads_, [&](std::size_t i) {
@@ -795,6 +799,7 @@ double Engine::kinetic_energy() const {
 double Engine::potential_energy() const {
     double v = 0.0;
     for_pairs([&](const PairView& p) { v += p.energy; });
+    for (const auto& t : terms_) v += t->energy(*this);  // md (issue 5)
     return v;
 }
 
@@ -815,6 +820,7 @@ double Engine::max_frequency_bound() const {
         row[p.i] += s;
         row[p.j] += s;
     });
+    for (const auto& t : terms_) t->add_frequency_rows(*this, row);  // md (issue 5)
     double m = 0.0;
     for (std::size_t i = 0; i < size(); ++i)
         if (!removed_[i]) m = std::max(m, row[i]);
@@ -841,7 +847,7 @@ void Engine::check(const char* where) {
     const double omega = max_frequency_bound();
     const double bound = integrator_->stability_bound();
     if (!std::isfinite(omega)) fail(2, "non-finite force state (NaN/Inf)", 0.0);
-    if (omega * dt_ >= bound) {
+    if (omega * dt_ >= bound && !guards_.allow_unstable) {
         std::ostringstream c;
         c << "time step exceeds the stability limit: omega_max dt = " << omega * dt_ << " >= " << bound
           << " (omega_max <= " << omega << " from the stiffest particle)";
@@ -863,5 +869,130 @@ void Engine::check(const char* where) {
         fail(3, c.str(), std::min(0.5 * dt_, suggested_dt()));
     }
 }
+
+// ==== md (issue 5): extra force terms ======================================================
+void Engine::add_force_term(std::shared_ptr<ForceTerm> term) {
+    if (!term) throw Error("lattice: add_force_term: null term");
+    terms_.push_back(std::move(term));
+    compute_forces();
+}
+// ==== end md ================================================================================
+
+// ---- state export / import (checkpoints, issue 10; docs/scenes/lattice_checkpoint.md) ----
+Engine::State Engine::export_state() const {
+    State s;
+    s.dt = dt_;
+    s.t = t_;
+    s.steps = steps_;
+    s.x = x_;
+    s.y = y_;
+    s.vx = vx_;
+    s.vy = vy_;
+    s.fx = fx_;
+    s.fy = fy_;
+    s.inv_m = inv_m_;
+    s.removed = removed_;
+    s.link_i = link_i_;
+    s.link_j = link_j_;
+    s.link_r0 = link_r0_;
+    s.link_k = link_k_;
+    s.link_state = link_state_;
+    s.broken_log = broken_log_;
+    s.cont_start = cont_start_;
+    s.cont_j = cont_j_;
+    s.list_travel = list_travel_;
+    s.rebuilds = rebuilds_;
+    s.damp_i = damp_i_;
+    s.damp_gamma = damp_gamma_;
+    s.broken_energy = broken_energy_;
+    s.damped_energy = damped_energy_;
+    s.work_in = work_in_;
+    s.energy0 = energy0_;
+    s.energy0_set = energy0_set_;
+    s.last_vmax = last_vmax_;
+    s.stencil = stencil_;
+    return s;
+}
+
+void Engine::import_state(const State& s) {
+    const std::size_t n = size(), nl = links();
+    auto refuse = [](const std::string& what) { throw Error("lattice: engine state does not fit this lattice: " + what); };
+    for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.inv_m})
+        if (v->size() != n) refuse("particle arrays of size " + std::to_string(v->size()) + ", lattice has " + std::to_string(n));
+    if (s.removed.size() != n) refuse("removed flags of size " + std::to_string(s.removed.size()));
+    if (s.link_i != link_i_ || s.link_j != link_j_) refuse("link end points differ (another lattice or realization)");
+    if (s.link_r0.size() != nl || s.link_k.size() != nl || s.link_state.size() != nl) refuse("link arrays of another size");
+    if (s.cont_start.size() != n + 1 || (n > 0 && static_cast<std::size_t>(s.cont_start.back()) != s.cont_j.size()))
+        refuse("contact list of another size");
+    if (s.damp_i.size() != s.damp_gamma.size()) refuse("damping layer arrays of different sizes");
+    if (s.dt != dt_) refuse("time step " + std::to_string(s.dt) + ", engine has " + std::to_string(dt_));
+    for (std::int32_t l : s.broken_log)
+        if (l < 0 || static_cast<std::size_t>(l) >= nl) refuse("broken-link log names link " + std::to_string(l));
+    for (std::int32_t i : s.damp_i)
+        if (i < 0 || static_cast<std::size_t>(i) >= n) refuse("damping layer names particle " + std::to_string(i));
+    for (std::int32_t j : s.cont_j)
+        if (j < 0 || static_cast<std::size_t>(j) >= n) refuse("contact list names particle " + std::to_string(j));
+    t_ = s.t;
+    steps_ = s.steps;
+    x_ = s.x;
+    y_ = s.y;
+    vx_ = s.vx;
+    vy_ = s.vy;
+    fx_ = s.fx;
+    fy_ = s.fy;
+    inv_m_ = s.inv_m;
+    removed_ = s.removed;
+    link_r0_ = s.link_r0;
+    link_k_ = s.link_k;
+    link_state_ = s.link_state;
+    // derived arrays: the per-particle slots in the constructor's order, with the states
+    // of the links; compact_slots then drops the removed links' slots and builds the ELL
+    // block, build_stencil the stencil — the layouts the interrupted run had
+    slot_start_.assign(n + 1, 0);
+    for (std::size_t l = 0; l < nl; ++l) {
+        ++slot_start_[link_i_[l] + 1];
+        ++slot_start_[link_j_[l] + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) slot_start_[i + 1] += slot_start_[i];
+    const std::size_t ns = static_cast<std::size_t>(slot_start_[n]);
+    slot_j_.resize(ns);
+    slot_link_.resize(ns);
+    slot_r0_.resize(ns);
+    slot_k_.resize(ns);
+    slot_state_.resize(ns);
+    link_slot_a_.resize(nl);
+    link_slot_b_.resize(nl);
+    std::vector<std::int64_t> fill(slot_start_.begin(), slot_start_.end() - 1);
+    for (std::size_t l = 0; l < nl; ++l) {
+        const std::int32_t a = link_i_[l], b = link_j_[l];
+        const std::int64_t sa = fill[a]++, sb = fill[b]++;
+        slot_j_[sa] = b;
+        slot_j_[sb] = a;
+        slot_link_[sa] = slot_link_[sb] = static_cast<std::int32_t>(l);
+        slot_r0_[sa] = slot_r0_[sb] = link_r0_[l];
+        slot_k_[sa] = slot_k_[sb] = link_k_[l];
+        slot_state_[sa] = slot_state_[sb] = static_cast<std::uint8_t>(link_state_[l]);
+        link_slot_a_[l] = sa;
+        link_slot_b_[l] = sb;
+    }
+    compact_slots();
+    build_stencil();
+    stencil_ = s.stencil && stencil_ok_;
+    cont_start_ = s.cont_start;
+    cont_j_ = s.cont_j;
+    list_travel_ = s.list_travel;
+    rebuilds_ = static_cast<int>(s.rebuilds);
+    for (auto& v : new_breaks_) v.clear();
+    broken_log_ = s.broken_log;
+    damp_i_ = s.damp_i;
+    damp_gamma_ = s.damp_gamma;
+    broken_energy_ = s.broken_energy;
+    damped_energy_ = s.damped_energy;
+    work_in_ = s.work_in;
+    energy0_ = s.energy0;
+    energy0_set_ = s.energy0_set;
+    last_vmax_ = s.last_vmax;
+}
+// ---- end of state export / import ----------------------------------------------------------
 
 }  // namespace brittle::lattice

@@ -53,6 +53,7 @@ struct PairView {
     double force;          ///< f = −dV/dr, positive repulsive
     double tangent;        ///< d²V/dr²
     double energy;         ///< V
+    double dx = 0, dy = 0; ///< branch vector r_j − r_i (minimum image for a periodic ForceTerm; use it, not x[j] − x[i])
 };
 
 /// A built lattice (positions and links), before any dynamics.
@@ -86,6 +87,29 @@ struct Energies {
 };
 
 class Engine;
+
+// ==== md (issue 5): extra force terms ====================================================
+/// A force contribution that the engine evaluates after its links and contacts, e.g. a
+/// pair potential over a Verlet list (md/PairTerm.hpp).  The engine adds its forces in
+/// compute_forces(), its energy to potential_energy(), its pairs to visit_pairs() (so the
+/// stress (2.10) and stiffness (2.11) observers see them) and its Gershgorin rows to
+/// max_frequency_bound() (so the stability guard covers it).  An MD system is an Engine
+/// built from a Geometry with no links (contacts off) plus one such term.
+class ForceTerm {
+public:
+    virtual ~ForceTerm() = default;
+    virtual const char* name() const = 0;
+    /// Adds its forces at the engine's current positions to fx, fy (the engine's arrays).
+    virtual void add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) = 0;
+    /// Its potential energy at the current positions [reduced energy].
+    virtual double energy(const Engine& e) const = 0;
+    /// Calls `visit` for each interacting pair (link = −1, state contact_only, dx/dy set).
+    virtual void visit_pairs(const Engine& e, const std::function<void(const PairView&)>& visit) const = 0;
+    /// Adds Σ_j (|V''(r)| + |V'(r)|/r) of its pairs to row[i] and row[j] (the block-Gershgorin
+    /// bound of Engine::max_frequency_bound).
+    virtual void add_frequency_rows(const Engine& e, std::vector<double>& row) const = 0;
+};
+// ==== end md ===============================================================================
 
 /// Something that prescribes motion between the drift and the force evaluation
 /// (e.g. the cavity rim).  Called once per step with the time at the end of the step.
@@ -124,6 +148,7 @@ struct Guards {
     double energy_floor = 1e-9;        ///< E_scale = max(work_in, initial K+V, energy_floor)
     int check_every = 100;             ///< steps between frequency and energy checks
     double max_step_displacement = 0.1;///< |v| δt larger than this [l_c] is an instability
+    bool allow_unstable = false;       ///< md (issue 5): run on beyond the linear stability limit (scene key md.run_anyway)
 };
 
 class Engine {
@@ -214,6 +239,43 @@ public:
     bool set_stencil(bool on) { stencil_ = on && stencil_ok_; return stencil_; }
     int threads() const { return threads_; }
     void set_threads(int t) { threads_ = t < 1 ? 1 : t; }
+
+    // ---- state export / import (checkpoints, issue 10; docs/scenes/lattice_checkpoint.md) ----
+    /// Everything the next step depends on that is not given by the constructor's
+    /// arguments: particle and link state, forces, the contact candidate list with its
+    /// travel counter, the energy accumulators and the guard's reference.  Derived arrays
+    /// (per-particle slots, the ELL block, the stencil) are not part of it: import_state
+    /// rebuilds them from the link states exactly as the run made them (the slot order
+    /// is the constructor's, minus the slots of removed links), so the force loop sums in
+    /// the same order.  The integrator and the guards are the caller's (set_integrator,
+    /// set_guards); the damping layer is stored (set_damping is then not needed again).
+    struct State {
+        double dt = 0.0, t = 0.0;
+        std::int64_t steps = 0;
+        std::vector<double> x, y, vx, vy, fx, fy, inv_m;
+        std::vector<std::uint8_t> removed;
+        std::vector<std::int32_t> link_i, link_j;   ///< checked against the lattice on import
+        std::vector<double> link_r0, link_k;
+        std::vector<LinkState> link_state;
+        std::vector<std::int32_t> broken_log;
+        std::vector<std::int64_t> cont_start;       ///< contact candidates (CSR) as last rebuilt
+        std::vector<std::int32_t> cont_j;
+        double list_travel = 0.0;                   ///< Σ max|v| δt since that rebuild
+        std::int64_t rebuilds = 0;
+        std::vector<std::int32_t> damp_i;
+        std::vector<double> damp_gamma;
+        double broken_energy = 0.0, damped_energy = 0.0, work_in = 0.0;
+        double energy0 = 0.0;                       ///< the energy guard's reference
+        bool energy0_set = false;
+        double last_vmax = 0.0;
+        bool stencil = false;                       ///< which force loop was in use
+    };
+    /// A copy of the state (O(N + links)).
+    State export_state() const;
+    /// Replaces the state by `s` (from export_state of an engine built from the same
+    /// Geometry, LatticeParams and dt); throws Error naming the first mismatch.
+    void import_state(const State& s);
+    // ---- end of state export / import ----------------------------------------------------
 
 private:
     template <class Law> void compute_forces_impl(const Law& intact);
