@@ -240,6 +240,12 @@ public:
     int threads() const { return threads_; }
     void set_threads(int t) { threads_ = t < 1 ? 1 : t; }
 
+    // ==== md (issue 5): extra force terms (see ForceTerm) ===========================
+    /// Adds a term and recomputes the forces (so the state stays consistent).
+    void add_force_term(std::shared_ptr<ForceTerm> term);
+    const std::vector<std::shared_ptr<ForceTerm>>& force_terms() const { return terms_; }
+    // ==== end md =====================================================================
+
     // ---- state export / import (checkpoints, issue 10; docs/scenes/lattice_checkpoint.md) ----
     /// Everything the next step depends on that is not given by the constructor's
     /// arguments: particle and link state, forces, the contact candidate list with its
@@ -278,6 +284,7 @@ public:
     // ---- end of state export / import ----------------------------------------------------
 
 private:
+    std::vector<std::shared_ptr<ForceTerm>> terms_;  ///< md (issue 5): evaluated after links and contacts
     template <class Law> void compute_forces_impl(const Law& intact);
     void rebuild_contacts();
     void compact_slots();
