@@ -7,48 +7,34 @@
 /// and is never run again; a failed row gets `failed.json` with its error and does
 /// not stop the others.  `collect` gathers the rows into `DIR/summary.csv`.
 /// Table format and files: docs/scenes/lattice_sweep.md.
-#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
+
+#include "brittle/common/Sweep.hpp"
 
 namespace brittle::lattice {
 
-/// One row of a sweep table.
-struct SweepRow {
-    int index = 0;                 ///< 0-based data row (the `--row K` number, the folder row_KKKK)
-    int line = 0;                  ///< line in the table file (for messages)
-    std::string scene;             ///< scene file (absolute), from the `scene` column or --scene
-    std::string seed;              ///< text of the `seed` cell (may be empty: the scene's seed)
-    std::string realizations;      ///< text of the `realizations` cell (may be empty: 1)
-    std::string description;
-    std::vector<std::pair<std::string, std::string>> sets;  ///< scene key -> value (TOML text)
-};
-
-struct SweepTable {
-    std::filesystem::path file;
-    std::vector<std::string> columns;  ///< header, as written
-    std::vector<std::string> scene_keys;  ///< the columns that name scene keys, in order
-    std::vector<SweepRow> rows;
-};
+/// The generic table, rows and outcome (common/Sweep.hpp); this header adds the
+/// lattice's command line and summary.
+using SweepRow = sweep::Row;
+using SweepTable = sweep::Table;
+using SweepRowResult = sweep::RowResult;
+using SweepReport = sweep::Report;
 
 /// Column names with a meaning of their own; every other column names a scene key.
-inline constexpr const char* kSweepScene = "scene";
-inline constexpr const char* kSweepSeed = "seed";
-inline constexpr const char* kSweepRealizations = "realizations";
-inline constexpr const char* kSweepDescription = "description";
+inline constexpr const char* kSweepScene = sweep::kScene;
+inline constexpr const char* kSweepSeed = sweep::kSeed;
+inline constexpr const char* kSweepRealizations = sweep::kRealizations;
+inline constexpr const char* kSweepDescription = sweep::kDescription;
 
-/// Reads a sweep table (CSV, header row, `#` comment lines and blank lines skipped,
-/// RFC-4180 quoting).  `base_scene` (may be empty) is used for rows without a
-/// `scene` cell; relative `scene` cells are taken relative to the table's folder.
-/// Throws ConfigError (file, line, column, value, expected) for a malformed table:
-/// a ragged row, an empty or duplicate column name, a row with no scene.
+/// Reads a sweep table (sweep::read_table): `base_scene` (may be empty) is used for
+/// rows without a `scene` cell.  Throws ConfigError (file, line, column, value,
+/// expected) for a malformed table: a ragged row, an empty or duplicate column name,
+/// a row with no scene.
 SweepTable read_sweep_table(const std::filesystem::path& file, const std::filesystem::path& base_scene = {});
-
-
 
 struct SweepOptions {
     std::filesystem::path out;        ///< sweep folder
@@ -59,20 +45,6 @@ struct SweepOptions {
     bool quick = false;               ///< --quick passed to each row
     bool progress = true;             ///< progress line for the whole sweep on stderr
     std::function<bool()> stop_requested;  ///< polled: launch no new rows once true
-};
-
-/// Outcome of one row in this invocation.
-struct SweepRowResult {
-    int index = 0;
-    std::string status;   ///< "done" (ran now), "skipped" (finished before), "failed", "not_run" (stopped)
-    int exit_code = 0;
-    double wall_time_s = 0.0;
-    std::string message;  ///< the row's error (last line of its stderr) when failed
-};
-
-struct SweepReport {
-    std::vector<SweepRowResult> rows;
-    int ran = 0, skipped = 0, failed = 0, not_run = 0;
 };
 
 /// The command line (after the program name) that runs row `r`.
