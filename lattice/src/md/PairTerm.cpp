@@ -1,0 +1,305 @@
+// md pair term: Verlet list over a cell list, and the half-list force loop (issue 5).
+#include "brittle/lattice/md/PairTerm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "brittle/common/Error.hpp"
+
+namespace brittle::lattice::md {
+
+// ---- Verlet list -------------------------------------------------------------------------
+VerletList::VerletList(double cutoff, double skin) : rc_(cutoff), skin_(skin) {
+    if (!(cutoff > 0.0) || !(skin >= 0.0)) throw Error("md: Verlet list needs cutoff > 0 and skin >= 0");
+}
+
+void VerletList::shift(const Box& b, std::uint8_t code, double& sx, double& sy) {
+    const int na = code / 3 - 1, nb = code % 3 - 1;
+    sx = na * b.ax + nb * b.bx;
+    sy = na * b.ay + nb * b.by;
+}
+
+void VerletList::wrapped(const std::vector<double>& x, const std::vector<double>& y, const Box& b,
+                         std::vector<double>& xw, std::vector<double>& yw) const {
+    const std::size_t n = x.size();
+    xw.resize(n);
+    yw.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        xw[i] = x[i] - (ka_[i] * b.ax + kb_[i] * b.bx);
+        yw[i] = y[i] - (ka_[i] * b.ay + kb_[i] * b.by);
+    }
+}
+
+bool VerletList::needs_rebuild(const std::vector<double>& x, const std::vector<double>& y, const Box& b) const {
+    if (!built_ || x.size() != x0_.size()) return true;
+    double m2 = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const double dx = x[i] - x0_[i], dy = y[i] - y0_[i];
+        m2 = std::max(m2, dx * dx + dy * dy);
+    }
+    if (!(m2 < std::numeric_limits<double>::infinity())) return true;
+    const double da = std::hypot(b.ax - box0_.ax, b.ay - box0_.ay), db = std::hypot(b.bx - box0_.bx, b.by - box0_.by);
+    return 2.0 * std::sqrt(m2) + da + db > skin_;
+}
+
+void VerletList::build(const std::vector<double>& x, const std::vector<double>& y, const Box& b) {
+    const std::size_t n = x.size();
+    const double cut = rc_ + skin_, cut2 = cut * cut;
+    if (!(std::abs(b.area()) > 0.0)) throw Error("md: degenerate cell (zero area)");
+    if (b.periodic_a && !(b.width_a() > 2.0 * cut))
+        throw Error("md: periodic cell width along a " + std::to_string(b.width_a()) + " must exceed 2 (r_c + skin) = " + std::to_string(2 * cut));
+    if (b.periodic_b && !(b.width_b() > 2.0 * cut))
+        throw Error("md: periodic cell width along b " + std::to_string(b.width_b()) + " must exceed 2 (r_c + skin) = " + std::to_string(2 * cut));
+    ++rebuilds_;
+    built_ = true;
+    x0_ = x;
+    y0_ = y;
+    box0_ = b;
+    ka_.assign(n, 0);
+    kb_.assign(n, 0);
+    std::vector<double> sa(n), sb(n);
+    double amin = std::numeric_limits<double>::infinity(), amax = -amin, bmin = amin, bmax = -amin;
+    for (std::size_t i = 0; i < n; ++i) {
+        b.to_fractional(x[i], y[i], sa[i], sb[i]);
+        if (!std::isfinite(sa[i]) || !std::isfinite(sb[i])) throw Error("md: non-finite position of atom " + std::to_string(i));
+        if (b.periodic_a) {
+            const double f = std::floor(sa[i]);
+            ka_[i] = static_cast<std::int32_t>(f);
+            sa[i] -= f;
+        }
+        if (b.periodic_b) {
+            const double f = std::floor(sb[i]);
+            kb_[i] = static_cast<std::int32_t>(f);
+            sb[i] -= f;
+        }
+        amin = std::min(amin, sa[i]);
+        amax = std::max(amax, sa[i]);
+        bmin = std::min(bmin, sb[i]);
+        bmax = std::max(bmax, sb[i]);
+    }
+    // cells in fractional coordinates: each at least `cut` wide (perpendicular width)
+    auto cells = [&](bool periodic, double lo, double hi, double width, double& origin, double& span) {
+        if (periodic) {
+            origin = 0.0;
+            span = 1.0;
+        } else {
+            origin = lo;
+            span = std::max(hi - lo, 1e-12);
+        }
+        return std::max(1L, static_cast<long>(span * width / cut));
+    };
+    double oa = 0.0, spa = 1.0, ob = 0.0, spb = 1.0;
+    const long na = n ? cells(b.periodic_a, amin, amax, b.width_a(), oa, spa) : 1;
+    const long nb = n ? cells(b.periodic_b, bmin, bmax, b.width_b(), ob, spb) : 1;
+    std::vector<std::int32_t> cell(n);
+    std::vector<std::int64_t> cstart(static_cast<std::size_t>(na * nb) + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const long ca = std::clamp(static_cast<long>((sa[i] - oa) / spa * na), 0L, na - 1);
+        const long cb = std::clamp(static_cast<long>((sb[i] - ob) / spb * nb), 0L, nb - 1);
+        cell[i] = static_cast<std::int32_t>(cb * na + ca);
+        ++cstart[cell[i] + 1];
+    }
+    for (std::size_t c = 0; c + 1 < cstart.size(); ++c) cstart[c + 1] += cstart[c];
+    std::vector<std::int32_t> members(n);
+    {
+        std::vector<std::int64_t> fill(cstart.begin(), cstart.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) members[fill[cell[i]]++] = static_cast<std::int32_t>(i);
+    }
+    std::vector<double> xw, yw;
+    wrapped(x, y, b, xw, yw);
+    start_.assign(n + 1, 0);
+    mid_.assign(n, 0);
+    j_.clear();
+    img_.clear();
+    std::vector<std::int32_t> inner, outer;
+    std::vector<std::uint8_t> outer_img;
+    for (std::size_t i = 0; i < n; ++i) {
+        inner.clear();
+        outer.clear();
+        outer_img.clear();
+        const long ca = cell[i] % na, cb = cell[i] / na;
+        for (long db = -1; db <= 1; ++db) {
+            long cbb = cb + db, ib = 0;
+            if (cbb < 0 || cbb >= nb) {
+                if (!b.periodic_b) continue;
+                ib = cbb < 0 ? -1 : 1;
+                cbb -= ib * nb;
+            }
+            for (long da = -1; da <= 1; ++da) {
+                long caa = ca + da, ia = 0;
+                if (caa < 0 || caa >= na) {
+                    if (!b.periodic_a) continue;
+                    ia = caa < 0 ? -1 : 1;
+                    caa -= ia * na;
+                }
+                const std::uint8_t code = static_cast<std::uint8_t>((ia + 1) * 3 + (ib + 1));
+                double sx, sy;
+                shift(b, code, sx, sy);
+                const long c = cbb * na + caa;
+                for (std::int64_t m = cstart[c]; m < cstart[c + 1]; ++m) {
+                    const std::int32_t j = members[m];
+                    if (static_cast<std::size_t>(j) <= i) continue;
+                    const double dx = xw[j] + sx - xw[i], dy = yw[j] + sy - yw[i];
+                    if (dx * dx + dy * dy >= cut2) continue;
+                    if (code == kNoImage) {
+                        inner.push_back(j);
+                    } else {
+                        outer.push_back(j);
+                        outer_img.push_back(code);
+                    }
+                }
+            }
+        }
+        std::sort(inner.begin(), inner.end());
+        j_.insert(j_.end(), inner.begin(), inner.end());
+        img_.insert(img_.end(), inner.size(), kNoImage);
+        mid_[i] = static_cast<std::int64_t>(j_.size());
+        j_.insert(j_.end(), outer.begin(), outer.end());
+        img_.insert(img_.end(), outer_img.begin(), outer_img.end());
+        start_[i + 1] = static_cast<std::int64_t>(j_.size());
+    }
+}
+
+// ---- the force loop ------------------------------------------------------------------------
+namespace {
+
+/// Half-list forces of one potential.  Inner loop over the image-free pairs of atom i:
+/// its j are distinct and ≠ i, so the scatter to f_j has no conflicts inside the loop
+/// (omp simd: gathers/scatters with AVX-512).
+template <class P>
+void pair_forces(const P& pot, double rc2, const VerletList& L, const Box& box, const double* __restrict xw,
+                 const double* __restrict yw, double* __restrict fx, double* __restrict fy, std::size_t n) {
+    const std::int64_t* __restrict st = L.start().data();
+    const std::int64_t* __restrict md = L.mid().data();
+    const std::int32_t* __restrict nj = L.neighbours().data();
+    const std::uint8_t* __restrict im = L.images().data();
+    double shx[9], shy[9];
+    for (std::uint8_t c = 0; c < 9; ++c) VerletList::shift(box, c, shx[c], shy[c]);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double xi = xw[i], yi = yw[i];
+        double fxi = 0.0, fyi = 0.0;
+        const std::int64_t k0 = st[i], k1 = md[i], k2 = st[i + 1];
+#pragma omp simd reduction(+ : fxi, fyi)
+        for (std::int64_t k = k0; k < k1; ++k) {
+            const std::int32_t j = nj[k];
+            const double dx = xw[j] - xi, dy = yw[j] - yi;
+            const double r2 = dx * dx + dy * dy;
+            const double fr = r2 < rc2 ? pot.force_over_r(r2) : 0.0;
+            fxi -= fr * dx;
+            fyi -= fr * dy;
+            fx[j] += fr * dx;
+            fy[j] += fr * dy;
+        }
+        for (std::int64_t k = k1; k < k2; ++k) {
+            const std::int32_t j = nj[k];
+            const double dx = xw[j] + shx[im[k]] - xi, dy = yw[j] + shy[im[k]] - yi;
+            const double r2 = dx * dx + dy * dy;
+            const double fr = r2 < rc2 ? pot.force_over_r(r2) : 0.0;
+            fxi -= fr * dx;
+            fyi -= fr * dy;
+            fx[j] += fr * dx;
+            fy[j] += fr * dy;
+        }
+        fx[i] += fxi;
+        fy[i] += fyi;
+    }
+}
+
+/// Every pair within r_c with its separation d = r_j − r_i (not the hot loop).
+template <class F>
+void for_each_pair(const VerletList& L, const Box& box, const std::vector<double>& xw, const std::vector<double>& yw,
+                   double rc, F&& f) {
+    const double rc2 = rc * rc;
+    for (std::size_t i = 0; i + 1 < L.start().size(); ++i)
+        for (std::int64_t k = L.start()[i]; k < L.start()[i + 1]; ++k) {
+            const std::int32_t j = L.neighbours()[k];
+            double sx, sy;
+            VerletList::shift(box, L.images()[k], sx, sy);
+            const double dx = xw[j] + sx - xw[i], dy = yw[j] + sy - yw[i];
+            const double r2 = dx * dx + dy * dy;
+            if (r2 < rc2) f(static_cast<std::int32_t>(i), j, dx, dy, std::sqrt(r2));
+        }
+}
+
+}  // namespace
+
+PairTerm::PairTerm(PairPotential pot, double cutoff, const Box& box, double skin)
+    : pot_(pot), rc_(cutoff), box_(box), list_(cutoff, skin) {}
+
+void PairTerm::refresh(const Engine& e) const {
+    if (list_.needs_rebuild(e.x(), e.y(), box_)) list_.build(e.x(), e.y(), box_);
+}
+
+void PairTerm::add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) {
+    refresh(e);
+    list_.wrapped(e.x(), e.y(), box_, xw_, yw_);
+    const double rc2 = rc_ * rc_;
+    std::visit([&](const auto& p) { pair_forces(p, rc2, list_, box_, xw_.data(), yw_.data(), fx.data(), fy.data(), e.size()); },
+               pot_);
+}
+
+double PairTerm::energy(const Engine& e) const {
+    refresh(e);
+    std::vector<double> xw, yw;
+    list_.wrapped(e.x(), e.y(), box_, xw, yw);
+    double v = 0.0;
+    std::visit([&](const auto& p) {
+        const Shifted s(p, rc_);
+        for_each_pair(list_, box_, xw, yw, rc_, [&](std::int32_t, std::int32_t, double, double, double r) { v += s.energy(r); });
+    }, pot_);
+    return v;
+}
+
+void PairTerm::visit_pairs(const Engine& e, const std::function<void(const PairView&)>& visit) const {
+    refresh(e);
+    std::vector<double> xw, yw;
+    list_.wrapped(e.x(), e.y(), box_, xw, yw);
+    std::visit([&](const auto& p) {
+        const Shifted s(p, rc_);
+        for_each_pair(list_, box_, xw, yw, rc_, [&](std::int32_t i, std::int32_t j, double dx, double dy, double r) {
+            PairView pv{i, j, -1, LinkState::contact_only, r, rc_, 0.0, s.force(r), s.tangent(r), s.energy(r), dx, dy};
+            visit(pv);
+        });
+    }, pot_);
+}
+
+void PairTerm::add_frequency_rows(const Engine& e, std::vector<double>& row) const {
+    refresh(e);
+    std::vector<double> xw, yw;
+    list_.wrapped(e.x(), e.y(), box_, xw, yw);
+    std::visit([&](const auto& p) {
+        const Shifted s(p, rc_);
+        for_each_pair(list_, box_, xw, yw, rc_, [&](std::int32_t i, std::int32_t j, double, double, double r) {
+            const double v = std::abs(s.tangent(r)) + std::abs(s.force(r)) / r;
+            row[i] += v;
+            row[j] += v;
+        });
+    }, pot_);
+}
+
+std::array<double, 3> PairTerm::virial(const Engine& e) const {
+    refresh(e);
+    std::vector<double> xw, yw;
+    list_.wrapped(e.x(), e.y(), box_, xw, yw);
+    std::array<double, 3> w{0, 0, 0};
+    std::visit([&](const auto& p) {
+        const Shifted s(p, rc_);
+        for_each_pair(list_, box_, xw, yw, rc_, [&](std::int32_t, std::int32_t, double dx, double dy, double r) {
+            const double fr = s.force(r) / r;
+            w[0] += fr * dx * dx;
+            w[1] += fr * dy * dy;
+            w[2] += fr * dx * dy;
+        });
+    }, pot_);
+    return w;
+}
+
+std::shared_ptr<PairTerm> attach_pair_term(Engine& e, PairPotential pot, double cutoff, const Box& box, double skin) {
+    auto t = std::make_shared<PairTerm>(pot, cutoff, box, skin);
+    e.add_force_term(t);
+    return t;
+}
+
+}  // namespace brittle::lattice::md
