@@ -1,5 +1,7 @@
 // brittle-lattice: the particle-dynamics lattice and its cavity-expansion virtual experiment.
 //   brittle-lattice run SCENE.toml --out DIR [--set k=v]... [--realizations N] [--threads T] [--quick]
+//                       [--checkpoint-every-steps N] [--checkpoint-every-seconds T] [--max-walltime T]
+//   brittle-lattice run --resume DIR        (docs/scenes/lattice_checkpoint.md)
 //   brittle-lattice sweep TABLE.csv --out DIR [--scene BASE.toml] [--workers N] [--row K] [--threads T] [--quick]
 //   brittle-lattice collect DIR
 #include <CLI/CLI.hpp>
@@ -15,6 +17,7 @@
 #include "brittle/lattice/Output.hpp"
 #include "brittle/lattice/Sweep.hpp"
 #include "brittle/lattice/Tension.hpp"
+#include "checkpoint/CavityRun.hpp"
 
 namespace fs = std::filesystem;
 using namespace brittle;
@@ -29,12 +32,21 @@ int main(int argc, char** argv) {
         std::vector<std::string> sets;
         int realizations = 1, threads = 1;
         bool quick = false;
-        run->add_option("scene", scene_path, "scene file (TOML)")->required();
-        run->add_option("--out", out_dir, "output folder")->required();
+        run->add_option("scene", scene_path, "scene file (TOML); not with --resume");
+        run->add_option("--out", out_dir, "output folder (required unless --resume)");
         run->add_option("--set", sets, "override a scene key: table.key=value");
-        run->add_option("--realizations", realizations, "number of realizations (seeded by (seed, index))")->check(CLI::Range(1, 100000));
+        auto* realizations_opt = run->add_option("--realizations", realizations, "number of realizations (seeded by (seed, index))")->check(CLI::Range(1, 100000));
         run->add_option("--threads", threads, "OpenMP threads")->check(CLI::Range(1, 1024));
-        run->add_flag("--quick", quick, "shrink the scene to a few seconds' run");
+        auto* quick_flag = run->add_flag("--quick", quick, "shrink the scene to a few seconds' run");
+        // checkpoints and --resume (issue 10): docs/scenes/lattice_checkpoint.md
+        CheckpointOptions ckpt;
+        std::string resume_dir;
+        run->add_option("--resume", resume_dir, "continue the interrupted run in DIR (appends to its outputs)");
+        run->add_option("--checkpoint-every-steps", ckpt.every_steps, "checkpoint every N steps (0: off)")->check(CLI::NonNegativeNumber);
+        run->add_option("--checkpoint-every-seconds", ckpt.every_seconds, "checkpoint after T s of wall time (0: off; default 600)")->check(CLI::NonNegativeNumber);
+        run->add_option("--max-walltime", ckpt.max_walltime_s, "checkpoint and stop (exit 130) after T s of wall time")->check(CLI::NonNegativeNumber);
+        run->add_flag("--keep-checkpoints", ckpt.keep, "keep DIR/checkpoint after the run finished");
+        run->add_option("--test-sigterm-at-step", ckpt.test_sigterm_at_step, "")->group("");  // tests: SIGTERM after step K
         // sweeps (issue 10): docs/scenes/lattice_sweep.md
         auto* sweep = app.add_subcommand("sweep", "run one lattice run per row of a parameter table (CSV)");
         std::string table_path, sweep_out, base_scene;
@@ -79,95 +91,37 @@ int main(int argc, char** argv) {
             fmt::print("brittle-lattice collect: {}\n", p.string());
             return 0;
         }
+        if (resume_dir.empty() && (scene_path.empty() || out_dir.empty())) {
+            fmt::print(stderr, "brittle-lattice run: SCENE and --out DIR are required (or --resume DIR)\n");
+            return static_cast<int>(ExitCode::config);
+        }
+        if (!resume_dir.empty()) {
+            if (!out_dir.empty() && fs::path(out_dir) != fs::path(resume_dir)) {
+                fmt::print(stderr, "brittle-lattice run: --resume DIR writes into DIR; drop --out\n");
+                return static_cast<int>(ExitCode::config);
+            }
+            out_dir = resume_dir;
+            scene_path = resume_scene_path(resume_dir, scene_path, sets).string();
+            ckpt.resume = resume_dir;
+        }
         Scene scene = Scene::load(scene_path, sets);
         // top-level `experiment` picks the virtual test (default: the cavity, §3.4)
         const std::string experiment = scene.string("experiment", "cavity", {"cavity", "tension", "biaxial"});
         if (experiment != "cavity") {
+            if (!resume_dir.empty()) throw Error("lattice: --resume covers the cavity experiment only (this run is '" + experiment + "')");
             StopRequest stop_test;
             const SceneRunOptions opts{out_dir, realizations, threads, quick, [&stop_test] { return stop_test.requested(); }};
             return experiment == "tension" ? run_tension_scene(scene, opts) : run_biaxial_scene(scene, opts);
         }
-        CavityConfig cfg = read_cavity_config(scene);
-        scene.finish();
-        if (quick) cfg = quick_variant(cfg);
-        cfg.validate(&scene);
-        const fs::path out(out_dir);
-        fs::create_directories(out);
-        scene.write_resolved(out / "scene.resolved.toml");
-        StopRequest stop;
-        const bool single = realizations == 1;
-        if (single) cfg.threads = threads;
-        const CavityConfig built = cfg.resolved();
-        std::unique_ptr<SnapshotWriter> snaps;
-        if (cfg.snapshot_every > 0) snaps = std::make_unique<SnapshotWriter>(out / "snapshots");
-        auto hooks_for = [&](std::uint64_t r) {
-            RunHooks h;
-            h.stop_requested = [&stop] { return stop.requested(); };
-            if (r == 0) {
-                if (snaps) h.on_snapshot = [&](const Frame& f) { snaps->write(f); };
-                h.on_finish = [&, quick](const Frame& f) {
-                    write_damage_picture(out, f.engine, f.rim_radius,
-                                         fmt::format("rate {} C_L, realization 0{}", cfg.rate_over_CL, quick ? " (quick)" : ""));
-                };
-            }
-            return h;
-        };
-        EnsembleResult er;
-        if (single) {
-            er.runs.push_back(run_cavity(cfg, 0, hooks_for(0)));
-            er.traction = traction_stats(er.runs);
-            er.regions_mean = er.runs[0].regions;
-            er.wall_time_s = er.runs[0].wall_time_s;
-        } else {
-            er = run_cavity_ensemble(cfg, realizations, threads, hooks_for);
-        }
-        if (snaps) snaps->finish();
-        // outputs
-        std::vector<TractionPoint> mean;
-        for (std::size_t k = 0; k < er.traction.time.size(); ++k)
-            mean.push_back({er.traction.time[k], er.traction.delta_a_over_lc[k], er.traction.mean[k]});
-        write_traction_csv(out / "traction.csv", mean);
-        write_traction_mean_csv(out / "traction_mean.csv", er.traction, realizations);
-        write_regions_csv(out / "regions.csv", er.regions_mean);
-        if (!er.runs.empty()) write_fronts_csv(out / "fronts.csv", er.runs[0].fronts);
-        double psteps = 0.0;
-        nlohmann::json runs = nlohmann::json::array();
-        for (const auto& r : er.runs) {
-            if (!single) {
-                const fs::path d = out / fmt::format("realization_{:03d}", r.realization);
-                fs::create_directories(d);
-                write_traction_csv(d / "traction.csv", r.traction);
-                write_regions_csv(d / "regions.csv", r.regions);
-                write_fronts_csv(d / "fronts.csv", r.fronts);
-            }
-            psteps += static_cast<double>(r.steps) * static_cast<double>(r.particles);
-            runs.push_back({{"realization", r.realization}, {"seed", cfg.seed}, {"particles", r.particles},
-                            {"links", r.links}, {"steps", r.steps}, {"end_time", r.end_time},
-                            {"wall_time_s", r.wall_time_s}, {"particle_steps_per_s", r.particle_steps_per_s},
-                            {"contact_rebuilds", r.contact_rebuilds}, {"stop_reason", r.stop_reason},
-                            {"energy", {{"kinetic", r.final_energies.kinetic}, {"potential", r.final_energies.potential},
-                                        {"broken", r.final_energies.broken}, {"damped", r.final_energies.damped},
-                                        {"work_in", r.final_energies.work_in}}}});
-        }
-        RunInfo info;
-        info.program = "brittle-lattice";
-        info.scene_name = scene.name();
-        info.scene_toml = scene.resolved();
-        info.seed = cfg.seed;
-        info.realization = single ? 0 : -1;
-        info.wall_time_s = er.wall_time_s;
-        const auto k0 = cfg.constants();
-        info.extra = {{"realizations", realizations}, {"threads", threads}, {"quick", quick},
-                      {"lattice_nx", built.lattice.nx}, {"lattice_ny", built.lattice.ny},
-                      {"particle_steps_per_s", er.wall_time_s > 0 ? psteps / er.wall_time_s : 0.0},
-                      {"constants", {{"C_L", k0.C_L}, {"K0", k0.K0}, {"rho", k0.rho}, {"E0", k0.E0}, {"nu0", k0.nu0}}},
-                      {"front_traction_over_K0", k0.front_traction_over_K0(cfg.rate_over_CL)},
-                      {"runs", runs}};
-        write_sidecar(out / "run.json", info);
-        fmt::print("brittle-lattice: {} realization(s), {} particles, {} steps, {:.2f} s, {:.3g} particle-steps/s -> {}\n",
-                   realizations, er.runs.empty() ? 0 : er.runs[0].particles, er.runs.empty() ? 0 : er.runs[0].steps,
-                   er.wall_time_s, er.wall_time_s > 0 ? psteps / er.wall_time_s : 0.0, out.string());
-        if (stop.requested()) return static_cast<int>(ExitCode::interrupted);
-        return 0;
+        // the cavity experiment (§3.4), with checkpoints: checkpoint/CavityRun.cpp
+        CavityRunOptions co;
+        co.out = out_dir;
+        co.realizations = realizations;
+        co.realizations_given = realizations_opt->count() > 0;
+        co.threads = threads;
+        co.quick = quick;
+        co.quick_given = quick_flag->count() > 0;
+        co.checkpoint = ckpt;
+        return run_cavity_scene(scene, co);
     });
 }

@@ -10,6 +10,7 @@
 
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
 
 namespace brittle::lattice {
 namespace {
@@ -123,6 +124,45 @@ public:
         return v;
     }
     std::size_t rim_size() const { return rim_.size(); }
+
+    /// The loading programme's position for a checkpoint: rim members and their radial
+    /// directions, the capture scan, the work-rate and traction accumulators.  The rest
+    /// (initial radii, capture order, r0) follows from the lattice and is rebuilt.
+    std::string save() const {
+        ByteWriter w;
+        w.f64(r0_);
+        w.u64(next_);
+        w.vec(active_);
+        w.vec(rim_);
+        w.vec(ex_);
+        w.vec(ey_);
+        w.f64(last_power_);
+        w.f64(traction_sum_);
+        w.u8(have_power_);
+        w.i64(traction_count_);
+        return std::move(w.bytes());
+    }
+    void load(std::string_view bytes, const std::string& what) {
+        ByteReader r(bytes, what + " [rim]");
+        const double r0 = r.f64();
+        if (r0 != r0_) throw CheckpointError(what + ": rim radius r0 " + std::to_string(r0) + " is not this lattice's " + std::to_string(r0_));
+        next_ = r.u64();
+        active_ = r.vec<std::int32_t>();
+        rim_ = r.vec<std::int32_t>();
+        ex_ = r.vec<double>();
+        ey_ = r.vec<double>();
+        last_power_ = r.f64();
+        traction_sum_ = r.f64();
+        have_power_ = r.u8() != 0;
+        traction_count_ = static_cast<int>(r.i64());
+        r.expect_done();
+        const auto n = static_cast<std::int32_t>(r_init_.size());
+        auto bad = [n](const std::vector<std::int32_t>& v) {
+            return std::any_of(v.begin(), v.end(), [n](std::int32_t i) { return i < 0 || i >= n; });
+        };
+        if (next_ > order_.size() || bad(active_) || bad(rim_) || ex_.size() != rim_.size() || ey_.size() != rim_.size())
+            throw CheckpointError(what + " [rim]: rim members do not fit this lattice");
+    }
 
 private:
     void capture(Engine& e, std::size_t i) {
@@ -351,6 +391,103 @@ CavityConfig quick_variant(CavityConfig c) {
     return c;
 }
 
+// ---- checkpoints (issue 10; docs/scenes/lattice_checkpoint.md) --------------------------------
+std::uint64_t cavity_config_hash(const CavityConfig& c) {
+    // every value that changes the outputs (not threads, not snapshot_every), in a fixed order
+    ByteWriter w;
+    const LatticeParams& l = c.lattice;
+    w.str("cavity");
+    w.i64(l.nx);
+    w.i64(l.ny);
+    for (double v : {l.k_mean, l.alpha_l, l.beta_l, l.eps_cr, l.wall_B, l.contact_skin}) w.f64(v);
+    w.u8(l.breaking);
+    w.u8(static_cast<std::uint8_t>(l.compression));
+    w.u8(l.contacts);
+    w.f64(c.dt);
+    for (double v : {c.guards.max_energy_error, c.guards.energy_floor, c.guards.max_step_displacement}) w.f64(v);
+    w.i64(c.guards.check_every);
+    w.f64(c.rate_over_CL);
+    w.f64(c.a0_over_lc);
+    w.u8(c.delta_a_over_lc.has_value());
+    w.f64(c.delta_a_over_lc.value_or(0.0));
+    w.u8(static_cast<std::uint8_t>(c.boundary));
+    w.f64(c.absorbing_width);
+    w.f64(c.absorbing_gamma);
+    w.i64(c.output_every);
+    w.i64(c.region_count);
+    w.u8(c.region_outer_radius.has_value());
+    w.f64(c.region_outer_radius.value_or(0.0));
+    w.f64(c.min_region_width);
+    w.u64(c.seed);
+    return fnv1a64(w.bytes());
+}
+
+namespace {
+/// The observers' series so far (traction, regions, fronts), field by field.
+std::string save_series(const CavityResult& r) {
+    ByteWriter w;
+    w.u64(r.traction.size());
+    for (const auto& p : r.traction) {
+        w.f64(p.time);
+        w.f64(p.delta_a_over_lc);
+        w.f64(p.sigma_r_over_K0);
+    }
+    w.u64(r.regions.size());
+    for (const auto& g : r.regions) {
+        w.i64(g.region);
+        w.i64(g.links);
+        for (double v : {g.time, g.delta_a_over_lc, g.r_inner, g.r_outer, g.broken_fraction, g.kinetic, g.potential, g.rupture,
+                         g.sigma_r_over_K0, g.sigma_theta_over_K0, g.p_over_K0, g.tau_over_K0, g.vol_strain, g.C_rrrr_over_K0,
+                         g.C_tttt_over_K0, g.C_rrtt_over_K0, g.E_over_E0, g.nu})
+            w.f64(v);
+    }
+    w.u64(r.fronts.size());
+    for (const auto& f : r.fronts) {
+        w.f64(f.time);
+        w.f64(f.rim_radius);
+        w.f64(f.comminuted_front);
+        w.f64(f.damage_front);
+    }
+    return std::move(w.bytes());
+}
+
+void load_series(std::string_view bytes, const std::string& what, CavityResult& r) {
+    ByteReader rd(bytes, what + " [series]");
+    const std::uint64_t nt = rd.u64();
+    r.traction.clear();
+    for (std::uint64_t k = 0; k < nt; ++k) {
+        TractionPoint p{};
+        p.time = rd.f64();
+        p.delta_a_over_lc = rd.f64();
+        p.sigma_r_over_K0 = rd.f64();
+        r.traction.push_back(p);
+    }
+    const std::uint64_t ng = rd.u64();
+    r.regions.clear();
+    for (std::uint64_t k = 0; k < ng; ++k) {
+        RegionSample g{};
+        g.region = static_cast<int>(rd.i64());
+        g.links = rd.i64();
+        for (double* v : {&g.time, &g.delta_a_over_lc, &g.r_inner, &g.r_outer, &g.broken_fraction, &g.kinetic, &g.potential,
+                          &g.rupture, &g.sigma_r_over_K0, &g.sigma_theta_over_K0, &g.p_over_K0, &g.tau_over_K0, &g.vol_strain,
+                          &g.C_rrrr_over_K0, &g.C_tttt_over_K0, &g.C_rrtt_over_K0, &g.E_over_E0, &g.nu})
+            *v = rd.f64();
+        r.regions.push_back(g);
+    }
+    const std::uint64_t nf = rd.u64();
+    r.fronts.clear();
+    for (std::uint64_t k = 0; k < nf; ++k) {
+        FrontSample f{};
+        f.time = rd.f64();
+        f.rim_radius = rd.f64();
+        f.comminuted_front = rd.f64();
+        f.damage_front = rd.f64();
+        r.fronts.push_back(f);
+    }
+    rd.expect_done();
+}
+}  // namespace
+
 // ---- one realization ------------------------------------------------------------------------
 CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, const RunHooks& hooks) {
     const auto wall0 = std::chrono::steady_clock::now();
@@ -385,34 +522,97 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
     res.particles = e.size();
     res.links = e.links();
     rim.start(e);
+    res.stop_reason = cfg.delta_a_over_lc ? "requested expansion reached" : "longitudinal wave reached the lattice edge";
+
+    // checkpoints: resume from the newest good one, then write every N steps / T seconds,
+    // on a stop request, at the deadline and at the end (the realization is then done)
+    CheckpointPolicy ckpt = hooks.checkpoint;
+    const bool checkpointing = !ckpt.dir.empty();
+    if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = cavity_config_hash(cfg);
+    std::uint64_t generation = 0;
+    double wall_before = 0.0;   // wall time of the sessions before this one [s]
+    bool resumed = false, finished_before = false;
+    if (checkpointing && ckpt.resume) {
+        if (const auto d = load_checkpoint(ckpt)) {
+            const std::string what = ckpt.dir.string();
+            if (d->meta.value("experiment", std::string()) != "cavity" || d->meta.value("realization", std::uint64_t{0}) != realization)
+                throw CheckpointError(what + ": checkpoint of experiment '" + d->meta.value("experiment", std::string()) +
+                                      "', realization " + std::to_string(d->meta.value("realization", std::uint64_t{0})) +
+                                      "; expected cavity realization " + std::to_string(realization));
+            e.import_state(decode_engine_state(d->section("engine"), what));
+            rim.load(d->section("rim"), what);
+            load_series(d->section("series"), what, res);
+            generation = d->meta.value("generation", std::uint64_t{0}) + 1;
+            wall_before = d->meta.value("wall_time_s", 0.0);
+            finished_before = d->meta.value("finished", false);
+            if (finished_before) res.stop_reason = d->meta.value("stop_reason", res.stop_reason);
+            resumed = true;
+        }
+    }
+    res.resumed_from_step = resumed ? e.step_count() : -1;
+    auto save = [&](bool finished) {
+        CheckpointData d;
+        d.meta = {{"experiment", "cavity"}, {"realization", realization}, {"step", e.step_count()}, {"time", e.time()},
+                  {"steps_total", nsteps}, {"particles", e.size()}, {"links", e.links()}, {"finished", finished},
+                  {"stop_reason", res.stop_reason}, {"seed", cfg.seed}, {"lattice_nx", cfg.lattice.nx}, {"lattice_ny", cfg.lattice.ny},
+                  {"wall_time_s", wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()},
+                  {"sections", {"engine", "rim", "series"}}};
+        d.sections["engine"] = encode_engine_state(e.export_state());
+        d.sections["rim"] = rim.save();
+        d.sections["series"] = save_series(res);
+        if (write_checkpoint(ckpt, std::move(d), generation)) {
+            ++generation;
+            ++res.checkpoints_written;
+        } else {
+            ++res.checkpoint_failures;
+        }
+    };
+
     auto snapshot = [&]() {
         if (hooks.on_snapshot) hooks.on_snapshot(Frame{e.step_count(), e.time(), e, rim.radius(e.time())});
     };
-    if (cfg.snapshot_every > 0) snapshot();
+    if (cfg.snapshot_every > 0 && !resumed) snapshot();
     const auto loop0 = std::chrono::steady_clock::now();
-    res.stop_reason = cfg.delta_a_over_lc ? "requested expansion reached" : "longitudinal wave reached the lattice edge";
-    for (std::int64_t s = 1; s <= nsteps; ++s) {
+    auto last_ckpt = loop0;
+    const bool use_clock = checkpointing && (ckpt.every_seconds > 0.0 || ckpt.deadline);
+    bool stopped = hooks.stop_requested && hooks.stop_requested() && !finished_before;
+    if (stopped) res.stop_reason = "interrupted";
+    for (std::int64_t s = e.step_count() + 1; s <= nsteps && !stopped; ++s) {
         e.step(&rim);
         if (s % cfg.output_every == 0 || s == nsteps) {
             const double t = e.time();
             res.traction.push_back({t, rate * t, rim.take_traction() / k0.K0});
             sample_regions(e, cfg, cx, cy, rim.radius(t), r_out, t, rate * t, res.regions);
             res.fronts.push_back(sample_fronts(e, cx, cy, rim.radius(t), t));
-            if (hooks.stop_requested && hooks.stop_requested()) {
-                res.stop_reason = "interrupted";
-                break;
-            }
         }
         if (cfg.snapshot_every > 0 && (s % cfg.snapshot_every == 0 || s == nsteps)) snapshot();
+        if (hooks.after_step) hooks.after_step(s);
+        // a stop request is polled every step, so the checkpoint is at the step the signal came
+        const bool stop = hooks.stop_requested && hooks.stop_requested();
+        const auto now = use_clock ? std::chrono::steady_clock::now() : loop0;
+        const bool late = ckpt.deadline && now >= *ckpt.deadline;
+        if (stop) res.stop_reason = "interrupted";
+        else if (late) res.stop_reason = "max walltime reached";
+        if (checkpointing && s < nsteps) {
+            const bool due = (ckpt.every_steps > 0 && s % ckpt.every_steps == 0) ||
+                             (ckpt.every_seconds > 0.0 && std::chrono::duration<double>(now - last_ckpt).count() >= ckpt.every_seconds);
+            if (stop || late || due) {
+                save(false);
+                last_ckpt = now;
+            }
+        }
+        stopped = stop || late;
     }
+    if (checkpointing && !finished_before && e.step_count() >= nsteps) save(true);
     res.loop_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop0).count();
     if (hooks.on_finish) hooks.on_finish(Frame{e.step_count(), e.time(), e, rim.radius(e.time())});
     res.steps = e.step_count();
     res.end_time = e.time();
     res.contact_rebuilds = e.contact_rebuilds();
     res.final_energies = e.energies();
-    res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    res.particle_steps_per_s = res.loop_wall_time_s > 0 ? static_cast<double>(res.steps) * e.size() / res.loop_wall_time_s : 0.0;
+    res.wall_time_s = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const double loop_steps = static_cast<double>(res.steps - std::max<std::int64_t>(0, res.resumed_from_step));
+    res.particle_steps_per_s = res.loop_wall_time_s > 0 ? loop_steps * e.size() / res.loop_wall_time_s : 0.0;
     return res;
 }
 

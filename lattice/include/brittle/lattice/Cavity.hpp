@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/Engine.hpp"
 
@@ -113,7 +114,10 @@ struct CavityResult {
     double particle_steps_per_s = 0;      ///< steps × particles / loop_wall_time_s
     int contact_rebuilds = 0;
     Energies final_energies;
-    std::string stop_reason;
+    std::string stop_reason;              ///< "interrupted" / "max walltime reached" when stopped early
+    std::int64_t resumed_from_step = -1;  ///< the checkpoint's step, −1 when not resumed
+    int checkpoints_written = 0;          ///< in this session
+    int checkpoint_failures = 0;          ///< writes that failed (the previous checkpoint kept)
 };
 
 /// What a snapshot callback sees (positions, per-particle damage, link states).
@@ -127,9 +131,18 @@ struct Frame {
 /// Hooks for the caller (all optional).
 struct RunHooks {
     std::function<void(const Frame&)> on_snapshot;   ///< every snapshot_every steps and at the end
-    std::function<bool()> stop_requested;            ///< polled at output steps (SIGINT)
+    std::function<bool()> stop_requested;            ///< polled every step (SIGINT/SIGTERM): checkpoint, then stop
     std::function<void(const Frame&)> on_finish;     ///< once, with the final state
+    std::function<void(std::int64_t)> after_step;    ///< after each step, before the stop poll (tests)
+    /// Checkpoints of this realization (docs/scenes/lattice_checkpoint.md); empty dir: none.
+    /// With resume set, the run continues from the newest good checkpoint in the folder
+    /// (a finished one: nothing is run again) and gives the uninterrupted run's results.
+    CheckpointPolicy checkpoint;
 };
+
+/// Hash of every configuration value that changes the results (not threads, not
+/// snapshot_every): a checkpoint is only resumed by the configuration that wrote it.
+std::uint64_t cavity_config_hash(const CavityConfig& c);
 
 /// Runs one realization.
 CavityResult run_cavity(const CavityConfig& config, std::uint64_t realization, const RunHooks& hooks = {});

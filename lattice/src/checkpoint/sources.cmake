@@ -1,0 +1,2 @@
+# Checkpoints of lattice runs (issue 10): docs/scenes/lattice_checkpoint.md.
+target_sources(brittle_lattice PRIVATE ${CMAKE_CURRENT_LIST_DIR}/Checkpoint.cpp)
