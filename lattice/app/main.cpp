@@ -17,6 +17,7 @@
 #include "brittle/lattice/Output.hpp"
 #include "brittle/lattice/Sweep.hpp"
 #include "brittle/lattice/Tension.hpp"
+#include "brittle/lattice/experiments/Experiments.hpp"
 #include "checkpoint/CavityRun.hpp"
 
 namespace fs = std::filesystem;
@@ -106,11 +107,14 @@ int main(int argc, char** argv) {
         }
         Scene scene = Scene::load(scene_path, sets);
         // top-level `experiment` picks the virtual test (default: the cavity, §3.4)
-        const std::string experiment = scene.string("experiment", "cavity", {"cavity", "tension", "biaxial"});
+        std::vector<std::string> experiments{"cavity", "tension", "biaxial"};
+        for (const auto& n : experiment_names()) experiments.push_back(n);  // issue 5 book tests
+        const std::string experiment = scene.string("experiment", "cavity", experiments);
         if (experiment != "cavity") {
             if (!resume_dir.empty()) throw Error("lattice: --resume covers the cavity experiment only (this run is '" + experiment + "')");
             StopRequest stop_test;
             const SceneRunOptions opts{out_dir, realizations, threads, quick, [&stop_test] { return stop_test.requested(); }};
+            if (is_experiment(experiment)) return run_experiment_scene(experiment, scene, opts);
             return experiment == "tension" ? run_tension_scene(scene, opts) : run_biaxial_scene(scene, opts);
         }
         // the cavity experiment (§3.4), with checkpoints: checkpoint/CavityRun.cpp

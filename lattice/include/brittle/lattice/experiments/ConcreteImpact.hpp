@@ -1,0 +1,92 @@
+#pragma once
+/// \file ConcreteImpact.hpp
+/// §3.2 (Figs. 3.16–3.17): the particle-dynamics "concrete" plate impact.  A flyer plate
+/// (nx × ny_flyer particles) and a target plate (nx × ny_target) of one disordered
+/// Hookean lattice (k̄ = 50, α_l = 0.2, β_l = 0.6, ε_cr = 0.1 %) with stiff aggregates
+/// (area fraction ≈ 0.5, links inside an aggregate k_a = aggregate_ratio · k) move
+/// towards each other with relative speed v_P so that the centre of mass is at rest.
+///
+/// The book's lateral periodic boundaries are replaced by rollers (mirror planes) at
+/// both lateral edges: the outermost particle of every row keeps its initial x (Driver).
+/// A mirror plane is the symmetry plane of the periodic, mirrored specimen, so the
+/// uniaxial-strain state of the impact is kept (docs/equations/md_experiments.md, P3).
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "brittle/lattice/Engine.hpp"
+
+namespace brittle {
+class Scene;
+}
+
+namespace brittle::lattice {
+
+struct ConcreteImpactConfig {
+    LatticeParams lattice;              ///< nx = 81 (lateral), Hookean, α 0.2, β 0.6, ε_cr 0.1 %
+    int ny_flyer = 79;                  ///< flyer rows (book: 79, mass m_P)
+    int ny_target = 157;                ///< target rows (book: 157, mass ≈ 2 m_P)
+    double v_over_CL = 0.04;            ///< relative impact speed v_P / C_L [-] (book: 0.04, 0.24)
+    double gap = 0.02;                  ///< clearance of the closest flyer–target pair beyond λ̄ [l_c]
+    double aggregate_fraction = 0.5;    ///< target area fraction of aggregates [-]
+    double aggregate_ratio = 4.0;       ///< k_a / k of links inside an aggregate [-] (text garbled; see docs)
+    double aggregate_r_min = 3.0;       ///< aggregate disc radii, uniform in [r_min, r_max] [l_c]
+    double aggregate_r_max = 8.0;
+    bool rollers = true;                ///< lateral mirror planes (substitute of the book's PBC)
+    double t_end_over_transit = 3.0;    ///< run length in target transits h_target / C_L [-]
+    double courant = 0.2;               ///< δt = courant / ω_bound (Gershgorin bound of the highest frequency)
+    int samples = 200;                  ///< history rows
+    int profile_bins = 40;              ///< bins of the damage profile across the target thickness
+    std::uint64_t seed = 1;
+    int threads = 1;
+};
+
+struct ConcreteImpactSample {
+    double time = 0;
+    double kinetic = 0, potential = 0, broken_energy = 0;
+    std::int64_t broken_links = 0, broken_target = 0, broken_flyer = 0;
+    double momentum_y = 0;              ///< Σ m v_y [reduced]
+    double v_flyer = 0, v_target = 0;   ///< mean v_y of each plate
+};
+
+struct ConcreteImpactResult {
+    std::vector<ConcreteImpactSample> history;
+    std::vector<double> profile_y, profile_damage;  ///< broken fraction per bin of the target (y from the free surface)
+    std::int64_t broken_links = 0;
+    double damage = 0;                  ///< broken / material links
+    double momentum_y = 0;              ///< final Σ m v_y
+    double kinetic0 = 0;                ///< initial kinetic energy
+    double aggregate_area_fraction = 0; ///< measured particle fraction inside aggregates
+    double broken_in_matrix_fraction = 0; ///< broken links that are matrix or interface links
+    double peak_bin_depth = 0;          ///< depth (from the target's free surface) of the most damaged bin [l_c]
+    double flyer_thickness = 0, target_thickness = 0;  ///< [l_c]
+    double damaged_band_fraction = 0;   ///< fraction of the target thickness holding 80 % of its broken links
+    double dt = 0;
+    std::int64_t steps = 0;
+    std::size_t particles = 0;
+    double wall_time_s = 0;
+};
+
+ConcreteImpactConfig read_concrete_impact_config(Scene& scene);
+/// A few-seconds variant: 21 × (19 + 39) particles.
+ConcreteImpactConfig quick_concrete(ConcreteImpactConfig c);
+
+/// The two plates as one geometry: the target (rows 0 … ny_target−1, bottom), the flyer
+/// above it, no links across the interface; aggregates marked in `aggregate` (1/0) and
+/// their links stiffened.  Deterministic in (seed, realization).
+struct ConcreteGeometry {
+    Geometry geometry;
+    std::vector<std::uint8_t> aggregate;   ///< per particle
+    std::vector<std::uint8_t> in_flyer;    ///< per particle
+    std::vector<std::uint8_t> link_aggregate; ///< per link: both ends in an aggregate
+};
+ConcreteGeometry make_concrete_geometry(const ConcreteImpactConfig& c, std::uint64_t realization = 0);
+
+/// Runs the impact; writes history.csv, profile.csv, particles.csv and broken_links.csv into `out`
+/// when `out` is not empty.
+ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const std::filesystem::path& out = {});
+nlohmann::json concrete_summary_json(const ConcreteImpactConfig& c, const ConcreteImpactResult& r);
+
+}  // namespace brittle::lattice

@@ -1,0 +1,58 @@
+#pragma once
+/// \file ElasticTransition.hpp
+/// Appendix D: the short-time → long-time elastic transition of the natural tension
+/// set-up.  Only the end rows are driven (3.4, Fig. 3.20a); the specimen-average
+/// virial stress σ_y (2.10) divided by the strain rate grows with slope E_st^(ε) at
+/// first and E_lt^(ε) after t ≈ 2π l_c/C_L (D2); the apparent Poisson ratio
+/// ν^(ε) = −ε_x/ε_y follows the same transition (Fig. D1).  Elastic (no breaking) by
+/// default: the curve of Fig. D1 is the one shared by all rates that stay elastic.
+#include <cstdint>
+#include <vector>
+
+#include "brittle/lattice/Engine.hpp"
+
+namespace brittle {
+class Scene;
+}
+
+namespace brittle::lattice {
+
+struct ElasticTransitionConfig {
+    LatticeParams lattice;        ///< default 41 × 121, α_l = 1 (ideal), β_l = 1, no breaking
+    double rate = 1e-4;           ///< ε̇* [1/reduced time] (driven rows at ±ε̇* L/2)
+    double nu_grip = 1.0 / 3.0;   ///< lateral velocity of the driven rows −ν ε̇ x (3.3a) [-]
+    int grip_rows = 1;            ///< rows driven at each end
+    double dt = 0.005;            ///< time step [reduced time]
+    double t_end_over_t0 = 12.0;  ///< run length in units of t0 = 2π l_c/C_L (D2)
+    int sample_every = 4;         ///< steps between samples
+    double short_fit_over_t0 = 0.5;  ///< E_st: slope of σ_y/ε̇ over t ∈ (0, this · t0]
+    double long_fit_from_over_t0 = 4.0; ///< E_lt and ν_lt: fit over t ≥ this · t0
+    std::uint64_t seed = 1;
+    std::uint64_t realization = 0;
+    int threads = 1;
+};
+
+struct ElasticTransitionSample {
+    double time = 0, eps_y = 0, eps_x = 0;
+    double sigma_y = 0, sigma_x = 0;   ///< virial, tension positive [force/length]
+    double nu = 0;                     ///< −ε_x/ε_y [-]
+};
+
+struct ElasticTransitionResult {
+    std::vector<ElasticTransitionSample> history;
+    double t0 = 0;            ///< 2π l_c/C_L (D2) [reduced time]
+    double E_st = 0, E_lt = 0;///< slopes of σ_y/ε̇ against t: short- and long-time [force/length]
+    double nu_lt = 0;         ///< mean ν over the long-time window [-]
+    double t_transition = 0;  ///< first time the running tangent falls below (E_st + E_lt)/2
+    double C11 = 0, E_born = 0, nu_born = 0;   ///< ideal-lattice values (A3a, A9)
+    double wall_time_s = 0;
+    std::int64_t steps = 0;
+    std::size_t particles = 0;
+};
+
+ElasticTransitionConfig read_elastic_transition_config(Scene& scene);
+ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c);
+/// Least-squares slope of y against x over the samples with x in [a, b].
+double fit_slope(const std::vector<double>& x, const std::vector<double>& y, double a, double b);
+
+}  // namespace brittle::lattice

@@ -1,0 +1,26 @@
+#pragma once
+/// \file Experiments.hpp
+/// The tests of the monograph of issue 5 (§3.1 Taylor test, §3.2 planar impact,
+/// §3.2 "concrete" plate impact, Appendix D elastic transition), each one scene
+/// experiment of `brittle-lattice run`.  Scene keys: docs/scenes/md_experiments.md;
+/// equations: docs/equations/md_experiments.md.
+#include <string>
+#include <vector>
+
+#include "brittle/lattice/Tension.hpp"
+
+namespace brittle {
+class Scene;
+}
+
+namespace brittle::lattice {
+
+/// Values of the top-level `experiment` key handled here.
+std::vector<std::string> experiment_names();
+/// Whether `name` is one of experiment_names().
+bool is_experiment(const std::string& name);
+/// Reads the scene of experiment `name`, runs it and writes its outputs into o.out.
+/// Returns the exit code.
+int run_experiment_scene(const std::string& name, Scene& scene, const SceneRunOptions& o);
+
+}  // namespace brittle::lattice

@@ -1,0 +1,184 @@
+// Appendix D: short-time → long-time elastic transition in the natural tension set-up
+// (docs/equations/md_experiments.md, D1–D3).
+#include "brittle/lattice/experiments/ElasticTransition.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "brittle/common/Error.hpp"
+#include "brittle/common/Scene.hpp"
+#include "brittle/lattice/Constants.hpp"
+#include "brittle/lattice/QuasiStatic.hpp"
+#include "brittle/lattice/Tension.hpp"
+
+namespace brittle::lattice {
+namespace {
+
+/// Default specimen of the Appendix D study here: 41 × 121 particles (the book does not
+/// print its size; (D2) says the transition time does not depend on it).
+constexpr int kDefaultNx = 41, kDefaultNy = 121;
+/// Columns at each lateral edge whose mean x measures the width [-].
+constexpr int kEdgeColumns = 2;
+/// 2π, the period factor of (D2).
+constexpr double kTwoPi = 6.283185307179586;
+
+/// Driven rows on straight lines x0 + v t (3.4).
+class RowDriver final : public Driver {
+public:
+    RowDriver(std::vector<std::int32_t> idx, std::vector<double> x0, std::vector<double> y0, std::vector<double> vx,
+              std::vector<double> vy)
+        : idx_(std::move(idx)), x0_(std::move(x0)), y0_(std::move(y0)), vx_(std::move(vx)), vy_(std::move(vy)) {}
+    void apply(Engine& e, double t) override {
+        for (std::size_t m = 0; m < idx_.size(); ++m) {
+            e.x()[idx_[m]] = x0_[m] + vx_[m] * t;
+            e.y()[idx_[m]] = y0_[m] + vy_[m] * t;
+        }
+    }
+    void after_forces(Engine& e, double /*t*/) override {
+        double power = 0.0;
+        for (std::size_t m = 0; m < idx_.size(); ++m) power -= e.fx()[idx_[m]] * vx_[m] + e.fy()[idx_[m]] * vy_[m];
+        if (have_) e.add_work(0.5 * (power + last_) * e.dt());
+        last_ = power;
+        have_ = true;
+    }
+
+private:
+    std::vector<std::int32_t> idx_;
+    std::vector<double> x0_, y0_, vx_, vy_;
+    double last_ = 0.0;
+    bool have_ = false;
+};
+
+double mean_of(const std::vector<double>& v, const std::vector<std::int32_t>& idx) {
+    double s = 0.0;
+    for (auto i : idx) s += v[i];
+    return idx.empty() ? 0.0 : s / static_cast<double>(idx.size());
+}
+
+}  // namespace
+
+double fit_slope(const std::vector<double>& x, const std::vector<double>& y, double a, double b) {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+        if (x[k] < a || x[k] > b) continue;
+        n += 1;
+        sx += x[k];
+        sy += y[k];
+        sxx += x[k] * x[k];
+        sxy += x[k] * y[k];
+    }
+    const double d = n * sxx - sx * sx;
+    if (n < 2 || !(d > 0)) return std::numeric_limits<double>::quiet_NaN();
+    return (n * sxy - sx * sy) / d;
+}
+
+ElasticTransitionConfig read_elastic_transition_config(Scene& s) {
+    ElasticTransitionConfig c;
+    c.lattice = read_lattice_table(s, kDefaultNx, kDefaultNy);
+    // the defaults of this experiment: ideal, elastic lattice (override alpha_l, beta_l)
+    if (!s.has("lattice.alpha_l")) c.lattice.alpha_l = 1.0;
+    if (!s.has("lattice.beta_l")) c.lattice.beta_l = 1.0;
+    if (!s.has("lattice.breaking")) c.lattice.breaking = false;
+    c.rate = s.number("transition.rate", 1e-4, Range::positive(), "1/reduced time");
+    c.nu_grip = s.number("transition.nu_grip", 1.0 / 3.0, Range::right_open(0.0, 1.0), "-");
+    c.grip_rows = static_cast<int>(s.integer("transition.grip_rows", 1, 1, 100));
+    c.dt = s.number("integrator.dt", 0.005, Range::positive(), "reduced time");
+    c.t_end_over_t0 = s.number("transition.t_end_over_t0", 12.0, Range::positive(), "t0");
+    c.sample_every = static_cast<int>(s.integer("output.sample_every", 4, 1, 1000000));
+    c.short_fit_over_t0 = s.number("transition.short_fit_over_t0", 0.5, Range::positive(), "t0");
+    c.long_fit_from_over_t0 = s.number("transition.long_fit_from_over_t0", 4.0, Range::positive(), "t0");
+    c.seed = static_cast<std::uint64_t>(s.integer("transition.seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+    c.realization = static_cast<std::uint64_t>(s.integer("transition.realization", 0, 0, std::numeric_limits<std::int64_t>::max()));
+    if (2 * c.grip_rows + 4 >= c.lattice.ny) throw s.error("transition.grip_rows", "fewer grip rows than (ny - 4)/2");
+    if (c.long_fit_from_over_t0 >= c.t_end_over_t0)
+        throw s.error("transition.long_fit_from_over_t0", "a start below transition.t_end_over_t0");
+    return c;
+}
+
+ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    ElasticTransitionResult r;
+    const Geometry g = make_disordered_lattice(c.lattice, c.seed, c.realization);
+    Engine e(g, c.lattice, c.dt, c.threads);
+    const ReducedConstants k0 = ReducedConstants::make(c.lattice.k_mean);
+    r.t0 = kTwoPi * kMeanLinkLength / k0.C_L;  // (D2)
+    r.C11 = k0.C11;
+    r.E_born = k0.E_eps;
+    r.nu_born = k0.nu_eps;
+    const int nx = g.nx, ny = g.ny;
+    const double xc = 0.5 * (g.xmin + g.xmax), yc = 0.5 * (g.ymin + g.ymax);
+    std::vector<std::int32_t> grips, bottom, top, left, right;
+    std::vector<double> gx0, gy0, gvx, gvy;
+    for (std::size_t i = 0; i < e.size(); ++i) {
+        const int row = static_cast<int>(i) / nx, col = static_cast<int>(i) % nx;
+        const bool grip = row < c.grip_rows || row >= ny - c.grip_rows;
+        if (grip) {
+            (row < c.grip_rows ? bottom : top).push_back(static_cast<std::int32_t>(i));
+            grips.push_back(static_cast<std::int32_t>(i));
+            gx0.push_back(g.x[i]);
+            gy0.push_back(g.y[i]);
+            gvx.push_back(-c.nu_grip * c.rate * (g.x[i] - xc));  // (3.3a)
+            gvy.push_back(c.rate * (g.y[i] - yc));               // (3.3b)
+            e.vx()[i] = gvx.back();
+            e.vy()[i] = gvy.back();
+            e.inv_mass()[i] = 0.0;
+        } else {
+            if (col < kEdgeColumns) left.push_back(static_cast<std::int32_t>(i));
+            if (col >= nx - kEdgeColumns) right.push_back(static_cast<std::int32_t>(i));
+        }
+    }
+    RowDriver drive(grips, gx0, gy0, gvx, gvy);
+    const double L0 = mean_of(e.y(), top) - mean_of(e.y(), bottom);
+    const double W0 = mean_of(e.x(), right) - mean_of(e.x(), left);
+    const double area0 = static_cast<double>(material_links(e)) * area_per_link();
+    auto record = [&]() {
+        ElasticTransitionSample s;
+        s.time = e.time();
+        s.eps_y = (mean_of(e.y(), top) - mean_of(e.y(), bottom)) / L0 - 1.0;
+        s.eps_x = (mean_of(e.x(), right) - mean_of(e.x(), left)) / W0 - 1.0;
+        const Stress2D st = virial_stress(e, area0 * (1.0 + s.eps_x) * (1.0 + s.eps_y));
+        s.sigma_y = st.yy;
+        s.sigma_x = st.xx;
+        s.nu = s.eps_y > 0.0 ? -s.eps_x / s.eps_y : 0.0;
+        r.history.push_back(s);
+    };
+    e.compute_forces();
+    record();
+    const std::int64_t nsteps = static_cast<std::int64_t>(std::ceil(c.t_end_over_t0 * r.t0 / c.dt));
+    for (std::int64_t k = 1; k <= nsteps; ++k) {
+        e.step(&drive);
+        if (k % c.sample_every == 0 || k == nsteps) record();
+    }
+    // slopes of σ_y/ε̇ against t (Fig. D1a) and the long-time Poisson ratio (Fig. D1b)
+    std::vector<double> t, s_over_rate;
+    for (const auto& h : r.history) {
+        t.push_back(h.time);
+        s_over_rate.push_back(h.sigma_y / c.rate);
+    }
+    r.E_st = fit_slope(t, s_over_rate, 0.0, c.short_fit_over_t0 * r.t0);
+    const double t_end = r.history.back().time;
+    r.E_lt = fit_slope(t, s_over_rate, c.long_fit_from_over_t0 * r.t0, t_end);
+    double nsum = 0.0;
+    int nn = 0;
+    for (const auto& h : r.history)
+        if (h.time >= c.long_fit_from_over_t0 * r.t0) nsum += h.nu, ++nn;
+    r.nu_lt = nn > 0 ? nsum / nn : std::numeric_limits<double>::quiet_NaN();
+    // transition: the running tangent over windows of t0/2 crosses the mid value
+    const double mid = 0.5 * (r.E_st + r.E_lt), w = 0.5 * r.t0;
+    r.t_transition = std::numeric_limits<double>::quiet_NaN();
+    for (double a = 0.0; a + w <= t_end; a += 0.05 * r.t0) {
+        const double sl = fit_slope(t, s_over_rate, a, a + w);
+        if ((r.E_st > r.E_lt && sl < mid) || (r.E_st <= r.E_lt && sl > mid)) {
+            r.t_transition = a + 0.5 * w;
+            break;
+        }
+    }
+    r.steps = e.step_count();
+    r.particles = e.size();
+    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return r;
+}
+
+}  // namespace brittle::lattice

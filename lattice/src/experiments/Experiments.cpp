@@ -1,0 +1,114 @@
+// Dispatch of the issue-5 book tests (`experiment = ...` in a scene) and their outputs.
+#include "brittle/lattice/experiments/Experiments.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "brittle/common/Error.hpp"
+#include "brittle/common/Scene.hpp"
+#include "brittle/common/Writers.hpp"
+#include "brittle/lattice/experiments/ConcreteImpact.hpp"
+#include "brittle/lattice/experiments/ElasticTransition.hpp"
+
+namespace fs = std::filesystem;
+
+namespace brittle::lattice {
+namespace {
+
+/// NaN-safe JSON number (null when not finite).
+nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+RunInfo base_info(const Scene& scene, std::uint64_t seed, double wall) {
+    RunInfo info;
+    info.program = "brittle-lattice";
+    info.scene_name = scene.name();
+    info.scene_toml = scene.resolved();
+    info.seed = seed;
+    info.realization = 0;
+    info.wall_time_s = wall;
+    return info;
+}
+
+int run_transition(Scene& scene, const SceneRunOptions& o) {
+    ElasticTransitionConfig c = read_elastic_transition_config(scene);
+    scene.finish();
+    if (o.quick) {
+        c.lattice.nx = std::min(c.lattice.nx, 21);
+        c.lattice.ny = std::min(c.lattice.ny, 61);
+        c.t_end_over_t0 = std::min(c.t_end_over_t0, 8.0);
+    }
+    c.threads = o.threads;
+    const fs::path out(o.out);
+    fs::create_directories(out);
+    scene.write_resolved(out / "scene.resolved.toml");
+    const ElasticTransitionResult r = run_elastic_transition(c);
+    CsvWriter csv(out / "history.csv", {"time", "t_over_t0", "eps_y", "eps_x", "sigma_y", "sigma_x", "sigma_y_over_rate", "nu"});
+    for (const auto& h : r.history)
+        csv.row({h.time, h.time / r.t0, h.eps_y, h.eps_x, h.sigma_y, h.sigma_x, h.sigma_y / c.rate, h.nu});
+    csv.commit();
+    RunInfo info = base_info(scene, c.seed, r.wall_time_s);
+    info.realization = static_cast<std::int64_t>(c.realization);
+    info.extra = {{"experiment", "elastic_transition"},
+                  {"quick", o.quick},
+                  {"nx", c.lattice.nx},
+                  {"ny", c.lattice.ny},
+                  {"alpha_l", c.lattice.alpha_l},
+                  {"beta_l", c.lattice.beta_l},
+                  {"rate", c.rate},
+                  {"t0", r.t0},
+                  {"E_st", num(r.E_st)},
+                  {"E_lt", num(r.E_lt)},
+                  {"nu_lt", num(r.nu_lt)},
+                  {"t_transition", num(r.t_transition)},
+                  {"t_transition_over_t0", num(r.t_transition / r.t0)},
+                  {"C11", r.C11},
+                  {"E_born", r.E_born},
+                  {"nu_born", r.nu_born},
+                  {"steps", r.steps},
+                  {"particles", r.particles}};
+    write_sidecar(out / "run.json", info);
+    fmt::print("brittle-lattice elastic_transition: E_st {:.4g}, E_lt {:.4g} (Born E^(eps) {:.4g}, C11 {:.4g}), nu_lt {:.4g}, "
+               "t_transition/t0 {:.3g}, {:.2f} s -> {}\n",
+               r.E_st, r.E_lt, r.E_born, r.C11, r.nu_lt, r.t_transition / r.t0, r.wall_time_s, out.string());
+    return 0;
+}
+
+int run_concrete(Scene& scene, const SceneRunOptions& o) {
+    ConcreteImpactConfig c = read_concrete_impact_config(scene);
+    scene.finish();
+    if (o.quick) c = quick_concrete(c);
+    c.threads = o.threads;
+    const fs::path out(o.out);
+    fs::create_directories(out);
+    scene.write_resolved(out / "scene.resolved.toml");
+    const ConcreteImpactResult r = run_concrete_impact(c, out);
+    RunInfo info = base_info(scene, c.seed, r.wall_time_s);
+    info.extra = concrete_summary_json(c, r);
+    info.extra["quick"] = o.quick;
+    write_sidecar(out / "run.json", info);
+    fmt::print("brittle-lattice concrete_impact: v_P {:.4g} C_L, broken links {} ({:.3g} %), momentum {:.3g}, "
+               "damaged-band width {:.3g} of the target, {:.2f} s -> {}\n",
+               c.v_over_CL, r.broken_links, 100.0 * r.damage, r.momentum_y, r.damaged_band_fraction, r.wall_time_s,
+               out.string());
+    return 0;
+}
+
+}  // namespace
+
+std::vector<std::string> experiment_names() { return {"elastic_transition", "concrete_impact"}; }
+
+bool is_experiment(const std::string& name) {
+    const auto n = experiment_names();
+    return std::find(n.begin(), n.end(), name) != n.end();
+}
+
+int run_experiment_scene(const std::string& name, Scene& scene, const SceneRunOptions& o) {
+    if (name == "elastic_transition") return run_transition(scene, o);
+    if (name == "concrete_impact") return run_concrete(scene, o);
+    throw Error("lattice: unknown experiment " + name);
+}
+
+}  // namespace brittle::lattice
