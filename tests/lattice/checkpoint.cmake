@@ -1,0 +1,7 @@
+# Checkpoints of lattice runs (issue 10): the library API and the brittle-lattice binary
+# (SIGTERM + --resume), so the binary is built first.
+brittle_add_test(lattice_checkpoint_tests
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/checkpoint/test_checkpoint.cpp
+  LIBS brittle::lattice nlohmann_json::nlohmann_json
+  LABELS lattice)
+add_dependencies(lattice_checkpoint_tests brittle-lattice)
