@@ -2,7 +2,13 @@
 //   brittle-cavity SCENE.toml --out DIR                 state.csv + profile.csv for cavity.rate_over_CL
 //   brittle-cavity SCENE.toml --out DIR --rates a:b:n   resistance.csv (or a list r1,r2,...)
 //   brittle-cavity SCENE.toml --out DIR --companions    companions.csv, (3.6)–(4.20)
+//   brittle-cavity sweep TABLE.csv --out DIR [--scene BASE.toml] [--workers N] [--row K]
+//   brittle-cavity collect DIR                          DIR/summary.csv of a sweep
+// Everything is computed before anything is written: a run that fails (exit 2, 3, 4)
+// leaves no output file behind.
+#include <algorithm>
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -13,10 +19,13 @@
 #include "brittle/common/Cli.hpp"
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
+#include "brittle/common/Signals.hpp"
+#include "brittle/common/Sweep.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/continuum/Cavity.hpp"
 #include "brittle/continuum/Companions.hpp"
 #include "brittle/continuum/SceneIO.hpp"
+#include "brittle/continuum/Sweep.hpp"
 
 namespace fs = std::filesystem;
 using namespace brittle;
@@ -26,7 +35,8 @@ namespace {
 
 nlohmann::json report_json(const CavitySolution& s) {
     const auto& r = s.report;
-    return {{"adot_over_CL", s.adot_over_CL}, {"xD", s.xD}, {"xC", s.xC}, {"converged", r.converged},
+    return {{"adot_over_CL", s.adot_over_CL}, {"sigma_r_over_K0", s.cavity.sigma_r}, {"xD", s.xD}, {"xC", s.xC},
+            {"converged", r.converged},
             {"iterations", r.iterations}, {"evaluations", r.evaluations}, {"residual", r.residual},
             {"ode_steps", r.ode_steps}, {"rhs_calls", r.rhs_calls}, {"mass_integral", s.mass_integral},
             {"message", r.message}};
@@ -50,40 +60,98 @@ void write_state(const fs::path& dir, const CavitySolution& s) {
     pw.commit();
 }
 
-void write_companions(const fs::path& dir, const Parameters& p, const CompanionInputs& c) {
-    const double st_formula = static_traction(p.nu0, c.sigma_m_over_K0, c.static_coefficient);
-    const double st = c.sigma_static_over_K0 ? *c.sigma_static_over_K0 : st_formula;
-    const double vt = transition_velocity(p.nu0, st);
-    const auto bl = fit_bilinear(st, c.fit_rates, c.fit_sigma);
-    const auto pa = fit_parabolic(st, c.fit_rates, c.fit_sigma);
+/// The companion formulas (3.6)–(4.20), computed before anything is written.
+struct CompanionValues {
+    double peak_per_rate, saturation_per_rate, coefficient, st_formula, st, vt, sigma_m;
+    BilinearFit bl;
+    ParabolicFit pa;
+};
+
+CompanionValues companion_values(const Parameters& p, const CompanionInputs& c) {
+    CompanionValues v{};
+    v.peak_per_rate = peak_traction(p.nu0, 1.0);
+    v.saturation_per_rate = saturation_traction(p.nu0, 1.0, c.peak_ratio);
+    v.coefficient = static_coefficient(p.nu0, c.static_coefficient);
+    v.st_formula = static_traction(p.nu0, c.sigma_m_over_K0, c.static_coefficient);
+    v.st = c.sigma_static_over_K0 ? *c.sigma_static_over_K0 : v.st_formula;
+    v.vt = transition_velocity(p.nu0, v.st);
+    v.bl = fit_bilinear(v.st, c.fit_rates, c.fit_sigma);
+    v.pa = fit_parabolic(v.st, c.fit_rates, c.fit_sigma);
+    v.sigma_m = c.sigma_m_over_K0;
+    return v;
+}
+
+void write_companions(const fs::path& dir, const CompanionValues& v) {
     CsvWriter w(dir / "companions.csv", {"quantity", "equation", "value", "unit"});
-    w.row({std::string("peak_traction_per_rate"), std::string("(3.6)/(4.17)"), peak_traction(p.nu0, 1.0),
+    w.row({std::string("peak_traction_per_rate"), std::string("(3.6)/(4.17)"), v.peak_per_rate,
            std::string("K0 per C_L")});
-    w.row({std::string("saturation_traction_per_rate"), std::string("(3.7)/(4.18b)"),
-           saturation_traction(p.nu0, 1.0, c.peak_ratio), std::string("K0 per C_L")});
-    w.row({std::string("static_coefficient"), std::string("(3.8)/(4.18a)"),
-           static_coefficient(p.nu0, c.static_coefficient), std::string("1")});
-    w.row({std::string("static_traction_formula"), std::string("(3.8)/(4.18a)"), st_formula, std::string("K0")});
-    w.row({std::string("static_traction_used"), std::string("(4.18a) or companions.sigma_static_over_K0"), st,
+    w.row({std::string("saturation_traction_per_rate"), std::string("(3.7)/(4.18b)"), v.saturation_per_rate,
+           std::string("K0 per C_L")});
+    w.row({std::string("static_coefficient"), std::string("(3.8)/(4.18a)"), v.coefficient, std::string("1")});
+    w.row({std::string("static_traction_formula"), std::string("(3.8)/(4.18a)"), v.st_formula, std::string("K0")});
+    w.row({std::string("static_traction_used"), std::string("(4.18a) or companions.sigma_static_over_K0"), v.st,
            std::string("K0")});
-    w.row({std::string("transition_velocity"), std::string("(4.19)"), vt, std::string("C_L")});
-    w.row({std::string("bilinear_slope"), std::string("(4.18)"), bl.slope, std::string("K0 per C_L")});
-    w.row({std::string("bilinear_transition"), std::string("(4.18)"), bl.transition(), std::string("C_L")});
-    w.row({std::string("parabolic_k"), std::string("(4.20)"), pa.k, std::string("K0 per C_L^2")});
+    w.row({std::string("transition_velocity"), std::string("(4.19)"), v.vt, std::string("C_L")});
+    w.row({std::string("bilinear_slope"), std::string("(4.18)"), v.bl.slope, std::string("K0 per C_L")});
+    w.row({std::string("bilinear_transition"), std::string("(4.18)"), v.bl.transition(), std::string("C_L")});
+    w.row({std::string("parabolic_k"), std::string("(4.20)"), v.pa.k, std::string("K0 per C_L^2")});
     w.commit();
-    fmt::print("peak traction (4.17)        sigma/K0 = {:.6g} * adot/C_L\n", peak_traction(p.nu0, 1.0));
-    fmt::print("saturation (4.18b)          sigma/K0 = {:.6g} * adot/C_L\n", saturation_traction(p.nu0, 1.0, c.peak_ratio));
+    fmt::print("peak traction (4.17)        sigma/K0 = {:.6g} * adot/C_L\n", v.peak_per_rate);
+    fmt::print("saturation (4.18b)          sigma/K0 = {:.6g} * adot/C_L\n", v.saturation_per_rate);
     fmt::print("static traction (4.18a)     sigma/K0 = {:.6g}  (C = {:.6g}, sigma_m/K0 = {:.6g}); used: {:.6g}\n",
-               st_formula, static_coefficient(p.nu0, c.static_coefficient), c.sigma_m_over_K0, st);
-    fmt::print("transition velocity (4.19)  v_nT/C_L = {:.6g}\n", vt);
-    fmt::print("bilinear fit (4.18)         slope {:.6g}, transition {:.6g}\n", bl.slope, bl.transition());
-    fmt::print("parabolic fit (4.20)        sigma/K0 = {:.6g} + {:.6g} (adot/C_L)^2\n", st, pa.k);
+               v.st_formula, v.coefficient, v.sigma_m, v.st);
+    fmt::print("transition velocity (4.19)  v_nT/C_L = {:.6g}\n", v.vt);
+    fmt::print("bilinear fit (4.18)         slope {:.6g}, transition {:.6g}\n", v.bl.slope, v.bl.transition());
+    fmt::print("parabolic fit (4.20)        sigma/K0 = {:.6g} + {:.6g} (adot/C_L)^2\n", v.st, v.pa.k);
+}
+
+/// `sweep` and `collect` (issue 10, docs/scenes/sweeps.md): one child run of this
+/// program per table row (a rate sweep: a `cavity.rate_over_CL` column), and the
+/// summary of a sweep folder.
+int sweep_main(int argc, char** argv) {
+    CLI::App app{"brittle-cavity sweep/collect: one continuum run per row of a parameter table"};
+    app.require_subcommand(1);
+    auto* sw = app.add_subcommand("sweep", "run one continuum run per row of a parameter table (CSV)");
+    std::string table_path, out, base_scene;
+    int workers = 1, row = -1;
+    sw->add_option("table", table_path, "sweep table (CSV: scene keys such as cavity.rate_over_CL, description, scene)")
+        ->required();
+    sw->add_option("--out", out, "sweep folder (one row_KKKK folder per row)")->required();
+    sw->add_option("--scene", base_scene, "base scene for rows without a `scene` cell");
+    sw->add_option("--workers", workers, "rows run at the same time")->check(CLI::Range(1, 1024));
+    sw->add_option("--row", row, "run only this row (0-based; e.g. $SLURM_ARRAY_TASK_ID)")->check(CLI::Range(0, 100000000));
+    auto* co = app.add_subcommand("collect", "gather the rows of a sweep folder into DIR/summary.csv");
+    std::string dir;
+    co->add_option("dir", dir, "sweep folder")->required();
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : static_cast<int>(ExitCode::config);
+    }
+    if (co->parsed()) {
+        const fs::path p = sweep::collect(dir, table_sweep_collector());
+        fmt::print("brittle-cavity collect: {}\n", p.string());
+        return 0;
+    }
+    const sweep::Table table = read_table_sweep(table_path, base_scene);
+    StopRequest stop;
+    sweep::Options o;
+    o.program = kSweepProgram;
+    o.out = out;
+    o.executable = fs::read_symlink("/proc/self/exe");
+    o.workers = workers;
+    if (row >= 0) o.row = row;
+    o.stop_requested = [&stop] { return stop.requested(); };
+    o.arguments = [](const sweep::Row& r, const fs::path& rd) { return table_sweep_arguments(r, rd); };
+    const sweep::Report rep = sweep::run(table, o);
+    return sweep::report_and_status(kSweepProgram, rep, out, stop.requested());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
     return guarded_main("brittle-cavity", [&]() -> int {
+        if (argc > 1 && (std::string(argv[1]) == "sweep" || std::string(argv[1]) == "collect")) return sweep_main(argc, argv);
         CLI::App app{"brittle-cavity: high-velocity cylindrical cavity expansion in a brittle solid (§4.1)"};
         std::string scene_file, out_dir, rates_text;
         std::vector<std::string> sets;
@@ -104,6 +172,33 @@ int main(int argc, char** argv) {
         const auto cs = read_cavity_scene(scene, fs::path(scene_file).parent_path());
         std::vector<double> rates = cs.rates;
         if (!rates_text.empty()) rates = parse_rates(rates_text);
+        const bool single = cs.rate || (!companions && rates.empty());
+        if (single && !cs.rate)
+            throw scene.error("cavity.rate_over_CL", "a rate in (0, 1) (or give --rates / --companions)");
+        // 1. compute everything (a failure throws here, before any output exists)
+        std::optional<CompanionValues> comp;
+        if (companions) comp = companion_values(cs.params, cs.companions);
+        std::vector<ResistancePoint> curve;
+        if (!rates.empty()) {
+            Parameters cp = cs.params;
+            cp.solver.method = cs.curve_method;  // solver.curve_method (default dopri5: docs/results/continuum.md)
+            curve = resistance_curve(cp, rates);
+            const bool any = std::any_of(curve.begin(), curve.end(), [](const ResistancePoint& p) { return p.converged; });
+            if (!any) {
+                // not one rate converged: a named error, not a table of nan.  Solving the
+                // first rate alone throws its own ValidityError / NumericalError.
+                (void)solve(cp, rates.front());
+                throw ValidityError("continuum/cavity", fmt::format("no rate of the resistance curve converged ({} rates); "
+                                                                    "first: {}", curve.size(), curve.front().message));
+            }
+        }
+        std::optional<CavitySolution> sol;
+        if (single) {
+            SolveOptions o;
+            o.profile_points_per_region = cs.profile_points;
+            sol = solve(cs.params, *cs.rate, o);
+        }
+        // 2. write (each file atomically)
         const fs::path dir(out_dir);
         fs::create_directories(dir);
         RunInfo info;
@@ -111,15 +206,8 @@ int main(int argc, char** argv) {
         info.scene_name = scene.name();
         info.scene_toml = scene.resolved();
         if (cs.material_json) info.extra["material_json"] = cs.material_json->string();
-        bool did = false;
-        if (companions) {
-            write_companions(dir, cs.params, cs.companions);
-            did = true;
-        }
+        if (comp) write_companions(dir, *comp);
         if (!rates.empty()) {
-            Parameters cp = cs.params;
-            cp.solver.method = cs.curve_method;  // solver.curve_method (default dopri5: docs/results/continuum.md)
-            const auto curve = resistance_curve(cp, rates);
             CsvWriter w(dir / "resistance.csv", {"adot_over_CL", "sigma_r_over_K0", "xD", "xC", "converged"});
             int failed = 0;
             nlohmann::json msgs = nlohmann::json::array();
@@ -136,17 +224,12 @@ int main(int argc, char** argv) {
                 std::cerr << fmt::format("brittle-cavity: {} of {} rates outside the model's range (converged = 0, "
                                          "no traction written); first: {}\n",
                                          failed, curve.size(), msgs[0]["message"].get<std::string>());
-            did = true;
         }
-        if (cs.rate || !did) {
-            if (!cs.rate) throw scene.error("cavity.rate_over_CL", "a rate in (0, 1) (or give --rates / --companions)");
-            SolveOptions o;
-            o.profile_points_per_region = cs.profile_points;
-            const auto sol = solve(cs.params, *cs.rate, o);
-            write_state(dir, sol);
-            info.extra["cavity"] = report_json(sol);
+        if (sol) {
+            write_state(dir, *sol);
+            info.extra["cavity"] = report_json(*sol);
             fmt::print("adot/C_L = {}: sigma_r(cavity)/K0 = {:.6g}, xD = {:.6g}, xC = {:.6g}; {}\n", *cs.rate,
-                       sol.cavity.sigma_r, sol.xD, sol.xC, sol.report.message);
+                       sol->cavity.sigma_r, sol->xD, sol->xC, sol->report.message);
         }
         scene.write_resolved(dir / "scene.resolved.toml");
         info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

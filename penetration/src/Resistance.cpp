@@ -79,7 +79,18 @@ TabulatedLaw TabulatedLaw::from_csv(const std::filesystem::path& file, double K0
     for (std::size_t r = 0; r < t.rows.size(); ++r) {
         x.push_back(t.number(r, ix));
         y.push_back(t.number(r, iy));
+        // std::from_chars reads "nan", "inf": refuse them here, where file, line and
+        // column are known (a continuum resistance.csv marks a rate that did not
+        // converge with nan: such a row is not a resistance).
+        if (!std::isfinite(x[r]) || x[r] < 0.0)
+            throw ConfigError(file.string(), t.lines[r], "adot_over_CL", t.text(r, ix), "a finite rate >= 0 (adot/C_L)");
+        if (!std::isfinite(y[r]) || !(y[r] > 0.0))
+            throw ConfigError(file.string(), t.lines[r], "sigma_r_over_K0", t.text(r, iy),
+                              "a finite traction > 0 (sigma_r/K0; a nan row is a rate that did not converge)");
     }
+    if (t.rows.size() < 2)
+        throw ConfigError(file.string(), t.rows.empty() ? t.header_line : t.lines[0], "(rows)",
+                          std::to_string(t.rows.size()), "at least two (adot_over_CL, sigma_r_over_K0) rows");
     for (std::size_t r = 1; r < x.size(); ++r) {
         if (!(x[r] > x[r - 1]))
             throw ConfigError(file.string(), t.lines[r], "adot_over_CL", brittle::format_number(x[r]),

@@ -1,5 +1,6 @@
 brittle_add_test(test_common
   SOURCES test_scene.cpp test_csvread.cpp test_writers.cpp test_random.cpp test_progress.cpp test_errors.cpp
+          test_sweep.cpp
   LIBS brittle::common OpenMP::OpenMP_CXX
   LABELS "unit;common")
 
@@ -24,3 +25,20 @@ foreach(spec "brittle-kromm|" "brittle-cavity|" "brittle-penetrate|" "brittle-la
     endforeach()
   endif()
 endforeach()
+
+# Numerical hostility (issue 10): a lattice run whose time step would go unstable ends in
+# NumericalError (exit 3) naming the integrator, and leaves no CSV, no sidecar, no temp
+# file — only the complete files written before the run starts: scene.resolved.toml and
+# the checkpoint's run descriptor checkpoint/run.json (lattice checkpoints); in a sweep the
+# same row fails alone (failed.json, exit 3) and the other rows run.
+if(TARGET brittle-lattice)
+  add_test(NAME common.hostile.lattice_dt_unstable
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_clean.sh 3 lattice.velocity_verlet
+                   ${CMAKE_CURRENT_BINARY_DIR}/hostile_lattice scene.resolved.toml,checkpoint/run.json
+                   $<TARGET_FILE:brittle-lattice> run ${_bad}/lattice_dt_unstable.toml --out ${CMAKE_CURRENT_BINARY_DIR}/hostile_lattice)
+  add_test(NAME common.hostile.lattice_sweep_unstable_row
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_table_sweep.sh $<TARGET_FILE:brittle-lattice>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/sweep_data/lattice_dt.csv ${_bad}/lattice_dt_unstable.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/hostile_lattice_sweep 1 3 peak_sigma_r_over_K0)
+  set_tests_properties(common.hostile.lattice_dt_unstable common.hostile.lattice_sweep_unstable_row PROPERTIES LABELS "cli;common")
+endif()

@@ -1,5 +1,5 @@
 brittle_add_test(test_penetration
-  SOURCES test_geometry_laws.cpp test_force.cpp test_depth.cpp test_validity.cpp
+  SOURCES test_geometry_laws.cpp test_force.cpp test_depth.cpp test_validity.cpp test_sweep.cpp
   LIBS brittle::penetration brittle::common
   LABELS "unit;penetration")
 
@@ -46,4 +46,28 @@ if(TARGET brittle-penetrate)
            COMMAND bash -c "\"$1\" \"$2\" --out \"$3\" 2>/dev/null && grep -q ',table,0.2,' \"$3/depth.csv\" && grep -q 'table_extrapolation' \"$3/depth.csv\""
                    _ $<TARGET_FILE:brittle-penetrate> ${CMAKE_CURRENT_SOURCE_DIR}/data/table_scene.toml ${CMAKE_CURRENT_BINARY_DIR}/table_out)
   set_tests_properties(penetration.cli.table_law PROPERTIES LABELS "cli;penetration")
+endif()
+
+# Numerical hostility (issue 10): a resistance table with nan (a continuum rate that did
+# not converge), inf, a negative rate, or a non-monotone rate is refused with file, line
+# and column (ConfigError, exit 2), and nothing is written (expect_clean.sh).
+if(TARGET brittle-penetrate)
+  foreach(c nan inf negative nonmonotone)
+    add_test(NAME penetration.cli.hostile.table_${c}
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/common/expect_clean.sh 2 ${c}.csv ${CMAKE_CURRENT_BINARY_DIR}/hostile_${c} -
+                     $<TARGET_FILE:brittle-penetrate> ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes/table_${c}.toml
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/hostile_${c})
+    set_tests_properties(penetration.cli.hostile.table_${c} PROPERTIES LABELS "cli;penetration")
+  endforeach()
+endif()
+
+# `brittle-penetrate sweep TABLE --out DIR` / `collect DIR` (issue 10, docs/scenes/sweeps.md):
+# row 1 fails alone (exit 2), a restart skips the finished rows, the summary has the depths,
+# --row K makes only row K.
+if(TARGET brittle-penetrate)
+  add_test(NAME penetration.cli.table_sweep
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/common/check_table_sweep.sh $<TARGET_FILE:brittle-penetrate>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/sweep_data/table_sweep.csv ${PROJECT_SOURCE_DIR}/scenes/penetration_concrete.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/table_sweep 1 2 depth_m)
+  set_tests_properties(penetration.cli.table_sweep PROPERTIES LABELS "cli;penetration")
 endif()
