@@ -363,7 +363,10 @@ std::size_t Engine::active_contacts() const {
 void Engine::compute_forces() {
     if (slots_dirty_) compact_slots();
     if (p_.contacts && 2.0 * list_travel_ >= p_.contact_skin) rebuild_contacts();
-    if (p_.compression == CompressionKind::born_mayer) {
+    if (links() == 0 && !p_.contacts) {  // md (issue 5): atoms only — the force terms below do the work
+        std::fill(fx_.begin(), fx_.end(), 0.0);
+        std::fill(fy_.begin(), fy_.end(), 0.0);
+    } else if (p_.compression == CompressionKind::born_mayer) {
         const Laws<BornMayerCompression> laws{{BornMayerCompression{p_.wall_B}}, {BornMayerCompression{p_.wall_B}}};
         stencil_ ? compute_forces_stencil(laws) : compute_forces_impl(laws);
     } else {

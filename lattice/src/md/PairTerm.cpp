@@ -21,15 +21,66 @@ void VerletList::shift(const Box& b, std::uint8_t code, double& sx, double& sy) 
     sy = na * b.ay + nb * b.by;
 }
 
-void VerletList::wrapped(const std::vector<double>& x, const std::vector<double>& y, const Box& b,
-                         std::vector<double>& xw, std::vector<double>& yw) const {
-    const std::size_t n = x.size();
-    xw.resize(n);
-    yw.resize(n);
+void VerletList::extended(const std::vector<double>& x, const std::vector<double>& y, const Box& b,
+                          std::vector<double>& xw, std::vector<double>& yw) const {
+    const std::size_t n = n_, ng = ghost_src_.size();
+    xw.resize(n + ng);
+    yw.resize(n + ng);
     for (std::size_t i = 0; i < n; ++i) {
         xw[i] = x[i] - (ka_[i] * b.ax + kb_[i] * b.bx);
         yw[i] = y[i] - (ka_[i] * b.ay + kb_[i] * b.by);
     }
+    double shx[9], shy[9];
+    for (std::uint8_t c = 0; c < 9; ++c) shift(b, c, shx[c], shy[c]);
+    for (std::size_t g = 0; g < ng; ++g) {
+        xw[n + g] = xw[ghost_src_[g]] + shx[ghost_img_[g]];
+        yw[n + g] = yw[ghost_src_[g]] + shy[ghost_img_[g]];
+    }
+}
+
+bool VerletList::update(const std::vector<double>& x, const std::vector<double>& y, const Box& b,
+                        std::vector<double>& xw, std::vector<double>& yw) {
+    // one pass over the atoms: wrapped positions and the largest displacement since the build
+    const std::size_t n = x.size();
+    if (!built_ || n != x0_.size()) {
+        build(x, y, b);
+        extended(x, y, b, xw, yw);
+        return true;
+    }
+    const std::size_t ng = ghost_src_.size();
+    xw.resize(n + ng);
+    yw.resize(n + ng);
+    const double* __restrict xs = x.data();
+    const double* __restrict ys = y.data();
+    const double* __restrict x0 = x0_.data();
+    const double* __restrict y0 = y0_.data();
+    const std::int32_t* __restrict ka = ka_.data();
+    const std::int32_t* __restrict kb = kb_.data();
+    double* __restrict ox = xw.data();
+    double* __restrict oy = yw.data();
+    const double ax = b.ax, ay = b.ay, bx = b.bx, by = b.by;
+    double m2 = 0.0;
+#pragma omp simd reduction(max : m2)
+    for (std::size_t i = 0; i < n; ++i) {
+        const double dx = xs[i] - x0[i], dy = ys[i] - y0[i];
+        const double d2 = dx * dx + dy * dy;
+        m2 = d2 > m2 ? d2 : m2;
+        ox[i] = xs[i] - (ka[i] * ax + kb[i] * bx);
+        oy[i] = ys[i] - (ka[i] * ay + kb[i] * by);
+    }
+    const double da = std::hypot(b.ax - box0_.ax, b.ay - box0_.ay), db = std::hypot(b.bx - box0_.bx, b.by - box0_.by);
+    if (!(2.0 * std::sqrt(m2) + da + db <= skin_)) {  // also when a position is not finite
+        build(x, y, b);
+        extended(x, y, b, xw, yw);
+        return true;
+    }
+    double shx[9], shy[9];
+    for (std::uint8_t c = 0; c < 9; ++c) shift(b, c, shx[c], shy[c]);
+    for (std::size_t g = 0; g < ng; ++g) {
+        ox[n + g] = ox[ghost_src_[g]] + shx[ghost_img_[g]];
+        oy[n + g] = oy[ghost_src_[g]] + shy[ghost_img_[g]];
+    }
+    return false;
 }
 
 bool VerletList::needs_rebuild(const std::vector<double>& x, const std::vector<double>& y, const Box& b) const {
@@ -39,9 +90,8 @@ bool VerletList::needs_rebuild(const std::vector<double>& x, const std::vector<d
         const double dx = x[i] - x0_[i], dy = y[i] - y0_[i];
         m2 = std::max(m2, dx * dx + dy * dy);
     }
-    if (!(m2 < std::numeric_limits<double>::infinity())) return true;
     const double da = std::hypot(b.ax - box0_.ax, b.ay - box0_.ay), db = std::hypot(b.bx - box0_.bx, b.by - box0_.by);
-    return 2.0 * std::sqrt(m2) + da + db > skin_;
+    return !(2.0 * std::sqrt(m2) + da + db <= skin_);
 }
 
 void VerletList::build(const std::vector<double>& x, const std::vector<double>& y, const Box& b) {
@@ -54,6 +104,7 @@ void VerletList::build(const std::vector<double>& x, const std::vector<double>& 
         throw Error("md: periodic cell width along b " + std::to_string(b.width_b()) + " must exceed 2 (r_c + skin) = " + std::to_string(2 * cut));
     ++rebuilds_;
     built_ = true;
+    n_ = n;
     x0_ = x;
     y0_ = y;
     box0_ = b;
@@ -79,7 +130,7 @@ void VerletList::build(const std::vector<double>& x, const std::vector<double>& 
         bmin = std::min(bmin, sb[i]);
         bmax = std::max(bmax, sb[i]);
     }
-    // cells in fractional coordinates: each at least `cut` wide (perpendicular width)
+    // cells in fractional coordinates, each at least `cut` wide (perpendicular width)
     auto cells = [&](bool periodic, double lo, double hi, double width, double& origin, double& span) {
         if (periodic) {
             origin = 0.0;
@@ -94,31 +145,37 @@ void VerletList::build(const std::vector<double>& x, const std::vector<double>& 
     const long na = n ? cells(b.periodic_a, amin, amax, b.width_a(), oa, spa) : 1;
     const long nb = n ? cells(b.periodic_b, bmin, bmax, b.width_b(), ob, spb) : 1;
     std::vector<std::int32_t> cell(n);
-    std::vector<std::int64_t> cstart(static_cast<std::size_t>(na * nb) + 1, 0);
+    std::vector<std::int64_t> cst(static_cast<std::size_t>(na * nb) + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const long ca = std::clamp(static_cast<long>((sa[i] - oa) / spa * na), 0L, na - 1);
         const long cb = std::clamp(static_cast<long>((sb[i] - ob) / spb * nb), 0L, nb - 1);
         cell[i] = static_cast<std::int32_t>(cb * na + ca);
-        ++cstart[cell[i] + 1];
+        ++cst[cell[i] + 1];
     }
-    for (std::size_t c = 0; c + 1 < cstart.size(); ++c) cstart[c + 1] += cstart[c];
+    for (std::size_t c = 0; c + 1 < cst.size(); ++c) cst[c + 1] += cst[c];
     std::vector<std::int32_t> members(n);
     {
-        std::vector<std::int64_t> fill(cstart.begin(), cstart.end() - 1);
+        std::vector<std::int64_t> fill(cst.begin(), cst.end() - 1);
         for (std::size_t i = 0; i < n; ++i) members[fill[cell[i]]++] = static_cast<std::int32_t>(i);
     }
-    std::vector<double> xw, yw;
-    wrapped(x, y, b, xw, yw);
-    start_.assign(n + 1, 0);
-    mid_.assign(n, 0);
-    j_.clear();
-    img_.clear();
+    std::vector<double> xw(n), yw(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        xw[i] = x[i] - (ka_[i] * b.ax + kb_[i] * b.bx);
+        yw[i] = y[i] - (ka_[i] * b.ay + kb_[i] * b.by);
+    }
+    // half list per atom (partners j > i; a pair across a periodic edge is kept by its lower
+    // atom, the partner as a ghost), atoms first, ghosts after
+    ghost_src_.clear();
+    ghost_img_.clear();
+    std::vector<std::int32_t> ghost_of;  // (code, atom) → ghost index, −1 none
+    hs_.assign(n + 1, 0);
+    hm_.assign(n, 0);
+    hj_.clear();
     std::vector<std::int32_t> inner, outer;
-    std::vector<std::uint8_t> outer_img;
+    const std::int32_t ni = static_cast<std::int32_t>(n);
     for (std::size_t i = 0; i < n; ++i) {
         inner.clear();
         outer.clear();
-        outer_img.clear();
         const long ca = cell[i] % na, cb = cell[i] / na;
         for (long db = -1; db <= 1; ++db) {
             long cbb = cb + db, ib = 0;
@@ -138,89 +195,77 @@ void VerletList::build(const std::vector<double>& x, const std::vector<double>& 
                 double sx, sy;
                 shift(b, code, sx, sy);
                 const long c = cbb * na + caa;
-                for (std::int64_t m = cstart[c]; m < cstart[c + 1]; ++m) {
+                for (std::int64_t m = cst[c]; m < cst[c + 1]; ++m) {
                     const std::int32_t j = members[m];
                     if (static_cast<std::size_t>(j) <= i) continue;
                     const double dx = xw[j] + sx - xw[i], dy = yw[j] + sy - yw[i];
                     if (dx * dx + dy * dy >= cut2) continue;
                     if (code == kNoImage) {
                         inner.push_back(j);
-                    } else {
-                        outer.push_back(j);
-                        outer_img.push_back(code);
+                        continue;
                     }
+                    if (ghost_of.empty()) ghost_of.assign(9 * n, -1);
+                    std::int32_t& g = ghost_of[code * n + static_cast<std::size_t>(j)];
+                    if (g < 0) {
+                        g = static_cast<std::int32_t>(ghost_src_.size());
+                        ghost_src_.push_back(j);
+                        ghost_img_.push_back(code);
+                    }
+                    outer.push_back(ni + g);
                 }
             }
         }
         std::sort(inner.begin(), inner.end());
-        j_.insert(j_.end(), inner.begin(), inner.end());
-        img_.insert(img_.end(), inner.size(), kNoImage);
-        mid_[i] = static_cast<std::int64_t>(j_.size());
-        j_.insert(j_.end(), outer.begin(), outer.end());
-        img_.insert(img_.end(), outer_img.begin(), outer_img.end());
-        start_[i + 1] = static_cast<std::int64_t>(j_.size());
+        std::sort(outer.begin(), outer.end());
+        hj_.insert(hj_.end(), inner.begin(), inner.end());
+        hm_[i] = static_cast<std::int64_t>(hj_.size());
+        hj_.insert(hj_.end(), outer.begin(), outer.end());
+        hs_[i + 1] = static_cast<std::int64_t>(hj_.size());
     }
 }
 
 // ---- the force loop ------------------------------------------------------------------------
 namespace {
 
-/// Half-list forces of one potential.  Inner loop over the image-free pairs of atom i:
-/// its j are distinct and ≠ i, so the scatter to f_j has no conflicts inside the loop
-/// (omp simd: gathers/scatters with AVX-512).
+/// Half-list forces of one potential (scalar, branch-free: the cutoff is a select).
 template <class P>
-void pair_forces(const P& pot, double rc2, const VerletList& L, const Box& box, const double* __restrict xw,
+void pair_forces(const P& pot_in, double rc2, const VerletList& L, const double* __restrict xw,
                  const double* __restrict yw, double* __restrict fx, double* __restrict fy, std::size_t n) {
-    const std::int64_t* __restrict st = L.start().data();
-    const std::int64_t* __restrict md = L.mid().data();
-    const std::int32_t* __restrict nj = L.neighbours().data();
-    const std::uint8_t* __restrict im = L.images().data();
-    double shx[9], shy[9];
-    for (std::uint8_t c = 0; c < 9; ++c) VerletList::shift(box, c, shx[c], shy[c]);
+    const P pot = pot_in;  // a local copy: no aliasing with the force arrays
+    const std::int64_t* __restrict hs = L.start().data();
+    const std::int64_t* __restrict hm = L.mid().data();
+    const std::int32_t* __restrict hj = L.partners().data();
+    const std::int32_t* __restrict gs = L.ghost_source().data();
+    const std::int32_t ni = static_cast<std::int32_t>(n);
     for (std::size_t i = 0; i < n; ++i) {
         const double xi = xw[i], yi = yw[i];
-        double fxi = 0.0, fyi = 0.0;
-        const std::int64_t k0 = st[i], k1 = md[i], k2 = st[i + 1];
-#pragma omp simd reduction(+ : fxi, fyi)
-        for (std::int64_t k = k0; k < k1; ++k) {
-            const std::int32_t j = nj[k];
+        double ax = 0.0, ay = 0.0;
+        const std::int64_t k1 = hm[i], k2 = hs[i + 1];
+        for (std::int64_t k = hs[i]; k < k1; ++k) {
+            const std::int32_t j = hj[k];
             const double dx = xw[j] - xi, dy = yw[j] - yi;
             const double r2 = dx * dx + dy * dy;
-            const double fr = r2 < rc2 ? pot.force_over_r(r2) : 0.0;
-            fxi -= fr * dx;
-            fyi -= fr * dy;
+            const double f = pot.force_over_r(r2);
+            const double fr = r2 < rc2 ? f : 0.0;
+            ax -= fr * dx;
+            ay -= fr * dy;
             fx[j] += fr * dx;
             fy[j] += fr * dy;
         }
         for (std::int64_t k = k1; k < k2; ++k) {
-            const std::int32_t j = nj[k];
-            const double dx = xw[j] + shx[im[k]] - xi, dy = yw[j] + shy[im[k]] - yi;
+            const std::int32_t e = hj[k], j = gs[e - ni];
+            const double dx = xw[e] - xi, dy = yw[e] - yi;
             const double r2 = dx * dx + dy * dy;
-            const double fr = r2 < rc2 ? pot.force_over_r(r2) : 0.0;
-            fxi -= fr * dx;
-            fyi -= fr * dy;
+            const double f = pot.force_over_r(r2);
+            const double fr = r2 < rc2 ? f : 0.0;
+            ax -= fr * dx;
+            ay -= fr * dy;
             fx[j] += fr * dx;
             fy[j] += fr * dy;
         }
-        fx[i] += fxi;
-        fy[i] += fyi;
+        fx[i] += ax;
+        fy[i] += ay;
     }
-}
-
-/// Every pair within r_c with its separation d = r_j − r_i (not the hot loop).
-template <class F>
-void for_each_pair(const VerletList& L, const Box& box, const std::vector<double>& xw, const std::vector<double>& yw,
-                   double rc, F&& f) {
-    const double rc2 = rc * rc;
-    for (std::size_t i = 0; i + 1 < L.start().size(); ++i)
-        for (std::int64_t k = L.start()[i]; k < L.start()[i + 1]; ++k) {
-            const std::int32_t j = L.neighbours()[k];
-            double sx, sy;
-            VerletList::shift(box, L.images()[k], sx, sy);
-            const double dx = xw[j] + sx - xw[i], dy = yw[j] + sy - yw[i];
-            const double r2 = dx * dx + dy * dy;
-            if (r2 < rc2) f(static_cast<std::int32_t>(i), j, dx, dy, std::sqrt(r2));
-        }
 }
 
 }  // namespace
@@ -233,21 +278,20 @@ void PairTerm::refresh(const Engine& e) const {
 }
 
 void PairTerm::add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) {
-    refresh(e);
-    list_.wrapped(e.x(), e.y(), box_, xw_, yw_);
+    list_.update(e.x(), e.y(), box_, xw_, yw_);
     const double rc2 = rc_ * rc_;
-    std::visit([&](const auto& p) { pair_forces(p, rc2, list_, box_, xw_.data(), yw_.data(), fx.data(), fy.data(), e.size()); },
+    std::visit([&](const auto& p) { pair_forces(p, rc2, list_, xw_.data(), yw_.data(), fx.data(), fy.data(), e.size()); },
                pot_);
 }
 
 double PairTerm::energy(const Engine& e) const {
     refresh(e);
     std::vector<double> xw, yw;
-    list_.wrapped(e.x(), e.y(), box_, xw, yw);
+    list_.extended(e.x(), e.y(), box_, xw, yw);
     double v = 0.0;
     std::visit([&](const auto& p) {
         const Shifted s(p, rc_);
-        for_each_pair(list_, box_, xw, yw, rc_, [&](std::int32_t, std::int32_t, double, double, double r) { v += s.energy(r); });
+        list_.for_each_pair(xw, yw, rc_, [&](std::int32_t, std::int32_t, double, double, double r) { v += s.energy(r); });
     }, pot_);
     return v;
 }
@@ -255,10 +299,10 @@ double PairTerm::energy(const Engine& e) const {
 void PairTerm::visit_pairs(const Engine& e, const std::function<void(const PairView&)>& visit) const {
     refresh(e);
     std::vector<double> xw, yw;
-    list_.wrapped(e.x(), e.y(), box_, xw, yw);
+    list_.extended(e.x(), e.y(), box_, xw, yw);
     std::visit([&](const auto& p) {
         const Shifted s(p, rc_);
-        for_each_pair(list_, box_, xw, yw, rc_, [&](std::int32_t i, std::int32_t j, double dx, double dy, double r) {
+        list_.for_each_pair(xw, yw, rc_, [&](std::int32_t i, std::int32_t j, double dx, double dy, double r) {
             PairView pv{i, j, -1, LinkState::contact_only, r, rc_, 0.0, s.force(r), s.tangent(r), s.energy(r), dx, dy};
             visit(pv);
         });
@@ -268,10 +312,10 @@ void PairTerm::visit_pairs(const Engine& e, const std::function<void(const PairV
 void PairTerm::add_frequency_rows(const Engine& e, std::vector<double>& row) const {
     refresh(e);
     std::vector<double> xw, yw;
-    list_.wrapped(e.x(), e.y(), box_, xw, yw);
+    list_.extended(e.x(), e.y(), box_, xw, yw);
     std::visit([&](const auto& p) {
         const Shifted s(p, rc_);
-        for_each_pair(list_, box_, xw, yw, rc_, [&](std::int32_t i, std::int32_t j, double, double, double r) {
+        list_.for_each_pair(xw, yw, rc_, [&](std::int32_t i, std::int32_t j, double, double, double r) {
             const double v = std::abs(s.tangent(r)) + std::abs(s.force(r)) / r;
             row[i] += v;
             row[j] += v;
@@ -282,11 +326,11 @@ void PairTerm::add_frequency_rows(const Engine& e, std::vector<double>& row) con
 std::array<double, 3> PairTerm::virial(const Engine& e) const {
     refresh(e);
     std::vector<double> xw, yw;
-    list_.wrapped(e.x(), e.y(), box_, xw, yw);
+    list_.extended(e.x(), e.y(), box_, xw, yw);
     std::array<double, 3> w{0, 0, 0};
     std::visit([&](const auto& p) {
         const Shifted s(p, rc_);
-        for_each_pair(list_, box_, xw, yw, rc_, [&](std::int32_t, std::int32_t, double dx, double dy, double r) {
+        list_.for_each_pair(xw, yw, rc_, [&](std::int32_t, std::int32_t, double dx, double dy, double r) {
             const double fr = s.force(r) / r;
             w[0] += fr * dx * dx;
             w[1] += fr * dy * dy;

@@ -3,9 +3,7 @@
 /// A pair potential (md/Potentials.hpp) as an Engine ForceTerm, over a Verlet list with a
 /// skin built from a cell list (§2.1: "all surrounding atoms within an extended cut-off").
 ///
-/// Verlet list: half list (each pair once, i < j), pairs within r_c + skin; per atom the
-/// pairs that need no periodic image come first (the vectorised loop), the few across a
-/// periodic edge after them with an image code.  Rebuilt by the displacement criterion:
+/// Verlet list: pairs within r_c + skin (layout below).  Rebuilt by the displacement criterion:
 /// 2 max_i |r_i − r_i(build)| + |Δa| + |Δb| > skin (|Δa|, |Δb|: change of the cell edges,
 /// nonzero only for a variable cell), i.e. max displacement > skin/2 in a fixed cell.
 /// The cell list bins the atoms in fractional coordinates, so an oblique cell works too.
@@ -24,9 +22,16 @@
 
 namespace brittle::lattice::md {
 
-/// Image code of a pair: (n_a + 1)·3 + (n_b + 1), n ∈ {−1, 0, 1}; 4 = no image.
+/// Image code: (n_a + 1)·3 + (n_b + 1), n ∈ {−1, 0, 1}; 4 = no image.
 inline constexpr std::uint8_t kNoImage = 4;
-
+/// Verlet list with skin.  Layout for the force loop: a HALF list (each unordered pair once,
+/// from its lower atom), CSR per atom, over an extended coordinate array: the atoms, then
+/// ghost copies of the atoms that neighbour across a periodic edge (ghost = atom + image
+/// shift, refreshed every call), so the loop never applies an image.  Per atom the
+/// partners that are atoms come first ([start(i), mid(i))), ghosts after ([mid(i), start(i+1)),
+/// reaction to the ghost's source atom).  The loop is scalar and branch-free: measured on
+/// the in.lj2d crystal it beat AVX-512 gather/scatter variants (half list with scattered
+/// reactions, full list in chunked ELL form) by 1.3–2× per core (docs/results/md_integrators.md).
 class VerletList {
 public:
     VerletList(double cutoff, double skin);
@@ -34,33 +39,61 @@ public:
     void build(const std::vector<double>& x, const std::vector<double>& y, const Box& box);
     /// The displacement criterion (see the file comment); true when never built.
     bool needs_rebuild(const std::vector<double>& x, const std::vector<double>& y, const Box& box) const;
-    /// Wrapped positions x − h·k for the current box (k: the wrap counts of the last build).
-    void wrapped(const std::vector<double>& x, const std::vector<double>& y, const Box& box,
-                 std::vector<double>& xw, std::vector<double>& yw) const;
+    /// The force call's one pass: extended coordinates (atoms wrapped into the cell, ghosts)
+    /// into (xw, yw), rebuilding first when the criterion says so.  Returns whether it rebuilt.
+    bool update(const std::vector<double>& x, const std::vector<double>& y, const Box& box,
+                std::vector<double>& xw, std::vector<double>& yw);
+    /// Extended coordinates for the current box without the rebuild check.
+    void extended(const std::vector<double>& x, const std::vector<double>& y, const Box& box,
+                  std::vector<double>& xw, std::vector<double>& yw) const;
     /// Image shift (sx, sy) = n_a a + n_b b of an image code.
     static void shift(const Box& box, std::uint8_t code, double& sx, double& sy);
 
     double cutoff() const { return rc_; }
     double skin() const { return skin_; }
     int rebuilds() const { return rebuilds_; }
-    std::size_t pairs() const { return j_.size(); }
-    /// Pairs of atom i: [start(i), mid(i)) without image, [mid(i), start(i+1)) with one.
-    const std::vector<std::int64_t>& start() const { return start_; }
-    const std::vector<std::int64_t>& mid() const { return mid_; }
-    const std::vector<std::int32_t>& neighbours() const { return j_; }
-    const std::vector<std::uint8_t>& images() const { return img_; }
+    std::size_t atoms() const { return n_; }
+    std::size_t ghosts() const { return ghost_src_.size(); }
+    /// Unordered pairs within r_c + skin.
+    std::size_t pairs() const { return hj_.size(); }
+    /// Partners of atom i: [start[i], mid[i]) atoms j > i, [mid[i], start[i+1]) ghosts (index ≥ atoms()).
+    const std::vector<std::int64_t>& start() const { return hs_; }
+    const std::vector<std::int64_t>& mid() const { return hm_; }
+    const std::vector<std::int32_t>& partners() const { return hj_; }
+    /// The atom a ghost copies and its image code.
+    const std::vector<std::int32_t>& ghost_source() const { return ghost_src_; }
+    const std::vector<std::uint8_t>& ghost_image() const { return ghost_img_; }
+    /// Calls f(i, j, dx, dy, r) once per unordered pair within `rc` (atoms i, j; d = r_j − r_i
+    /// by the stored image), from extended coordinates (xw, yw).
+    template <class F>
+    void for_each_pair(const std::vector<double>& xw, const std::vector<double>& yw, double rc, F&& f) const;
 
 private:
     double rc_, skin_;
     int rebuilds_ = 0;
     bool built_ = false;
-    std::vector<std::int64_t> start_, mid_;
-    std::vector<std::int32_t> j_;
-    std::vector<std::uint8_t> img_;
+    std::size_t n_ = 0;
+    std::vector<std::int64_t> hs_, hm_;
+    std::vector<std::int32_t> hj_;
+    std::vector<std::int32_t> ghost_src_;
+    std::vector<std::uint8_t> ghost_img_;
     std::vector<std::int32_t> ka_, kb_;  ///< wrap counts per atom
     std::vector<double> x0_, y0_;        ///< positions at the build
     Box box0_;
 };
+
+template <class F>
+void VerletList::for_each_pair(const std::vector<double>& xw, const std::vector<double>& yw, double rc, F&& f) const {
+    const double rc2 = rc * rc;
+    for (std::size_t i = 0; i < n_; ++i)
+        for (std::int64_t k = hs_[i]; k < hs_[i + 1]; ++k) {
+            const std::size_t e = static_cast<std::size_t>(hj_[static_cast<std::size_t>(k)]);
+            const std::size_t j = e < n_ ? e : static_cast<std::size_t>(ghost_src_[e - n_]);
+            const double dx = xw[e] - xw[i], dy = yw[e] - yw[i];
+            const double r2 = dx * dx + dy * dy;
+            if (r2 < rc2) f(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), dx, dy, std::sqrt(r2));
+        }
+}
 
 /// The pair term: forces, energy, pairs and frequency rows of one PairPotential cut at r_c
 /// (energy-shifted, Shifted<P>), for all atoms of the engine.

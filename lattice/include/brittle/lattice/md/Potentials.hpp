@@ -20,15 +20,15 @@ struct LennardJones {
     double epsilon = 1.0;  ///< well depth ε_LJ [energy]
     double r0 = 1.0;       ///< equilibrium distance [length]
     double energy(double r) const {
-        const double s6 = std::pow(r0 / r, 6);
+        const double s = r0 / r, s2 = s * s, s6 = s2 * s2 * s2;
         return epsilon * (s6 * s6 - 2.0 * s6);
     }
     double force(double r) const {
-        const double s6 = std::pow(r0 / r, 6);
+        const double s = r0 / r, s2 = s * s, s6 = s2 * s2 * s2;
         return 12.0 * epsilon * (s6 * s6 - s6) / r;
     }
     double tangent(double r) const {
-        const double s6 = std::pow(r0 / r, 6);
+        const double s = r0 / r, s2 = s * s, s6 = s2 * s2 * s2;
         return epsilon * (156.0 * s6 * s6 - 84.0 * s6) / (r * r);
     }
     /// f/r from r² (no square root): 12 ε (s¹² − s⁶)/r², s = r0/r.
