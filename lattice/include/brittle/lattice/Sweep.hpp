@@ -6,7 +6,8 @@
 /// array).  A row that finished is marked by `done.json` (written atomically, last)
 /// and is never run again; a failed row gets `failed.json` with its error and does
 /// not stop the others.  `collect` gathers the rows into `DIR/summary.csv`.
-/// Table format and files: docs/scenes/lattice_sweep.md.
+/// Table format and files: docs/scenes/lattice_sweep.md, docs/scenes/sweeps.md; the
+/// generic machinery is common/Sweep.hpp.
 #include <filesystem>
 #include <functional>
 #include <optional>
