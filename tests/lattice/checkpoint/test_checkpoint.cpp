@@ -49,7 +49,8 @@ std::string slurp(const fs::path& p) {
 
 /// Runs brittle-lattice with `args`; returns its exit status (output into `log`).
 int run_exe(const std::string& args, const fs::path& log) {
-    const std::string cmd = "'" + exe().string() + "' " + args + " > '" + log.string() + "' 2>&1";
+    std::string cmd = "'";  // built by appending (GCC 12 warns falsely on "literal" + string)
+    cmd.append(exe().string()).append("' ").append(args).append(" > '").append(log.string()).append("' 2>&1");
     const int rc = std::system(cmd.c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
@@ -249,4 +250,30 @@ TEST_CASE("lattice checkpoint: a finished realization is not run again; another 
     CHECK_THROWS_WITH(run_cavity(other, 0, resume_hooks(dir)), Catch::Contains("another scene"));
     // and the realization it belongs to
     CHECK_THROWS_WITH(run_cavity(c, 1, resume_hooks(dir)), Catch::Contains("expected cavity realization 1"));
+}
+
+TEST_CASE("lattice checkpoint: an ensemble stopped by SIGTERM and at --max-walltime resumes bit-identically",
+          "[lattice][checkpoint]") {
+    REQUIRE(fs::exists(exe()));
+    const fs::path d = fresh_dir("ensemble");
+    const std::string scene = "'" + book_scene().string() + "' --quick --set output.every=50 --realizations 2";
+    REQUIRE(run_exe("run " + scene + " --out '" + (d / "full").string() + "'", d / "full.log") == 0);
+    // realization 0 gets SIGTERM after step 333; realization 1 (run after it on one thread)
+    // sees the stop request before its first step and starts from scratch on resume
+    const fs::path part = d / "part";
+    REQUIRE(run_exe("run " + scene + " --out '" + part.string() + "' --test-sigterm-at-step 333", d / "part.log") == 130);
+    // the resumed session itself stops at once (--max-walltime 1e-9 s: a checkpoint after one step)
+    REQUIRE(run_exe("run --resume '" + part.string() + "' --max-walltime 1e-9", d / "resume1.log") == 130);
+    const auto mid = nlohmann::json::parse(slurp(part / "run.json"));
+    CHECK(mid.at("runs").at(0).at("stop_reason") == "max walltime reached");
+    CHECK(mid.at("runs").at(0).at("steps").get<std::int64_t>() == 334);
+    REQUIRE(run_exe("run --resume '" + part.string() + "' --threads 2", d / "resume2.log") == 0);
+    for (const char* f : {"traction.csv", "traction_mean.csv", "regions.csv", "fronts.csv", "realization_000/traction.csv",
+                          "realization_001/traction.csv", "realization_001/regions.csv", "realization_001/fronts.csv"}) {
+        INFO(f);
+        CHECK(slurp(part / f) == slurp(d / "full" / f));
+    }
+    // --realizations must match the interrupted run's
+    CHECK(run_exe("run --resume '" + (d / "full").string() + "'", d / "finished.log") != 0);  // finished: nothing to resume
+    CHECK(slurp(d / "finished.log").find("no checkpoint/run.json") != std::string::npos);
 }
