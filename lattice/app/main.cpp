@@ -4,6 +4,7 @@
 //   brittle-lattice run --resume DIR        (docs/scenes/lattice_checkpoint.md)
 //   brittle-lattice sweep TABLE.csv --out DIR [--scene BASE.toml] [--workers N] [--row K] [--threads T] [--quick]
 //   brittle-lattice collect DIR
+//   brittle-lattice export-lammps SCENE.toml --out DIR [--set k=v]... [--realization R]   (docs/scenes/lattice_lammps.md)
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -23,6 +24,10 @@
 namespace fs = std::filesystem;
 using namespace brittle;
 using namespace brittle::lattice;
+
+namespace brittle::lattice {
+CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run);  // app/export_lammps.cpp (issue 10)
+}
 
 int main(int argc, char** argv) {
     return guarded_main("brittle-lattice", [&]() -> int {
@@ -63,6 +68,8 @@ int main(int argc, char** argv) {
         auto* collect = app.add_subcommand("collect", "gather the rows of a sweep folder into DIR/summary.csv");
         std::string collect_dir;
         collect->add_option("dir", collect_dir, "sweep folder")->required();
+        std::function<int()> export_lammps_run;
+        auto* export_lammps = add_export_lammps(app, export_lammps_run);  // docs/scenes/lattice_lammps.md
         try {
             app.parse(argc, argv);
         } catch (const CLI::ParseError& e) {
@@ -87,6 +94,7 @@ int main(int argc, char** argv) {
             if (stop_sweep.requested()) return static_cast<int>(ExitCode::interrupted);
             return rep.failed > 0 ? static_cast<int>(ExitCode::failure) : 0;
         }
+        if (export_lammps->parsed()) return export_lammps_run();
         if (collect->parsed()) {
             const fs::path p = collect_sweep(collect_dir);
             fmt::print("brittle-lattice collect: {}\n", p.string());

@@ -1,0 +1,96 @@
+// brittle-lattice export-lammps SCENE.toml --out DIR [--set k=v]... [--realization R] ...
+// The hand-off to LAMMPS (issue 10): docs/scenes/lattice_lammps.md.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+
+#include "brittle/common/Error.hpp"
+#include "brittle/common/Scene.hpp"
+#include "brittle/common/Writers.hpp"
+#include "brittle/lattice/Cavity.hpp"
+#include "brittle/lattice/LammpsExport.hpp"
+
+namespace fs = std::filesystem;
+
+namespace brittle::lattice {
+
+/// Adds the `export-lammps` subcommand to `app`; `run` is set to what main calls
+/// when the subcommand was parsed.  Returns the subcommand.
+CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run) {
+    struct Args {
+        std::string scene, out;
+        std::vector<std::string> sets;
+        bool quick = false;
+        LammpsExportOptions opt;
+    };
+    auto a = std::make_shared<Args>();
+    auto* sub = app.add_subcommand("export-lammps", "write one realization of a cavity scene as a LAMMPS data file + input deck");
+    sub->add_option("scene", a->scene, "scene file (TOML; experiment = cavity)")->required();
+    sub->add_option("--out", a->out, "output folder (data.lammps, in.lammps, tables)")->required();
+    sub->add_option("--set", a->sets, "override a scene key: table.key=value");
+    sub->add_option("--realization", a->opt.realization, "realization index (as in run --realizations)");
+    sub->add_flag("--quick", a->quick, "the --quick variant of the scene");
+    sub->add_option("--r0-resolution", a->opt.r0_resolution, "relative r0 tolerance of a bond type (0: exact)")->check(CLI::Range(0.0, 1.0));
+    sub->add_option("--k-resolution", a->opt.k_resolution, "relative stiffness tolerance of a bond type (0: exact)")->check(CLI::Range(0.0, 1.0));
+    sub->add_option("--break-every", a->opt.break_every, "fix bond/break interval [steps]")->check(CLI::Range(1, 1000000));
+    sub->add_option("--release-every", a->opt.release_every, "release-check interval of the compression bonds [steps]")->check(CLI::Range(1, 1000000));
+    sub->add_option("--table-points", a->opt.table_points, "points per bond table")->check(CLI::Range(3, 100000));
+    sub->add_option("--dump-every", a->opt.dump_every, "default dump interval of the deck (0: none)")->check(CLI::Range(0, 100000000));
+    run = [a]() -> int {
+        Scene scene = Scene::load(a->scene, a->sets);
+        const std::string experiment = scene.string("experiment", "cavity");
+        if (experiment != "cavity")
+            throw ValidityError("lattice LAMMPS export",
+                                "experiment = \"" + experiment + "\": only the cavity expansion is exported (docs/scenes/lattice_lammps.md)");
+        CavityConfig cfg = read_cavity_config(scene);
+        scene.finish();
+        if (a->quick) cfg = quick_variant(cfg);
+        cfg.validate(&scene);
+        const fs::path out(a->out);
+        fs::create_directories(out);
+        a->opt.scene_name = fs::path(a->scene).filename().string();
+        std::string cl = "brittle-lattice export-lammps " + a->opt.scene_name;
+        for (const auto& s : a->sets) cl += " --set " + s;
+        if (a->quick) cl += " --quick";
+        cl += fmt::format(" --realization {} --r0-resolution {} --k-resolution {} --break-every {}", a->opt.realization,
+                          a->opt.r0_resolution, a->opt.k_resolution, a->opt.break_every);
+        a->opt.command_line = cl;
+        const LammpsExportSummary s = export_lammps(cfg, a->opt, out);
+        scene.write_resolved(out / "scene.resolved.toml");
+        RunInfo info;
+        info.program = "brittle-lattice export-lammps";
+        info.scene_name = a->opt.scene_name;
+        info.scene_toml = scene.resolved();
+        info.seed = cfg.seed;
+        info.realization = static_cast<std::int64_t>(a->opt.realization);
+        std::size_t tension_types = 0;
+        for (const auto& c : s.classes) tension_types += c.kind == LammpsBondClass::Kind::tension;
+        info.extra = {{"atoms", s.atoms}, {"removed", s.removed}, {"perimeter", s.perimeter},
+                      {"links", s.links}, {"contact_only", s.contact_only}, {"bonds", s.bonds()},
+                      {"bond_types", s.classes.size()}, {"tension_types", tension_types},
+                      {"never_linked_contacts_exported", false}, {"scene_contacts", cfg.lattice.contacts},
+                      {"max_prestrain", s.max_prestrain}, {"rms_prestrain", s.rms_prestrain},
+                      {"max_k_error", s.max_k_error}, {"rms_k_error", s.rms_k_error},
+                      {"r0_resolution", a->opt.r0_resolution}, {"k_resolution", a->opt.k_resolution},
+                      {"break_every", a->opt.break_every}, {"release_every", a->opt.release_every},
+                      {"release_margin", a->opt.release_margin}, {"table_points", a->opt.table_points},
+                      {"center", {s.center_x, s.center_y}}, {"rim_radius0", s.rim_radius0},
+                      {"rim_speed", s.rim_speed}, {"K0", s.K0}, {"steps", s.steps}, {"dt", cfg.dt},
+                      {"output_every", cfg.output_every}};
+        write_sidecar(out / "export.json", info);
+        fmt::print("brittle-lattice export-lammps: {} atoms, {} bonds ({} links x 2 + {} contact_only) in {} bond types "
+                   "(max prestrain {:.3g}, max stiffness error {:.3g}), {} steps -> {}\n",
+                   s.atoms, s.bonds(), s.links, s.contact_only, s.classes.size(), s.max_prestrain, s.max_k_error, s.steps,
+                   (out / "in.lammps").string());
+        if (cfg.lattice.contacts)
+            fmt::print("  note: contacts between never-linked particles are not exported (docs/scenes/lattice_lammps.md); "
+                       "compare with a brittle run at --set lattice.contacts=false\n");
+        return 0;
+    };
+    return sub;
+}
+
+}  // namespace brittle::lattice

@@ -1,0 +1,428 @@
+// The hand-off to LAMMPS (issue 10): data file, input deck and tables of one cavity
+// realization.  Mapping and inexactness: docs/scenes/lattice_lammps.md.
+#include "brittle/lattice/LammpsExport.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "brittle/common/Error.hpp"
+#include "brittle/common/Writers.hpp"
+#include "brittle/lattice/LinkLaws.hpp"
+
+namespace fs = std::filesystem;
+
+namespace brittle::lattice {
+namespace {
+
+/// Row spacing √3/2 of the triangular lattice [l_c] (as in Cavity.cpp).
+constexpr double kRowSpacing = 0.5 * kSqrt3;
+/// Contact distance of never-linked pairs, λ̄ (Engine.cpp kContactDistance) [l_c].
+constexpr double kContactDistance = kMeanLinkLength;
+/// Neighbour-list skin of the deck [l_c] (LAMMPS `neighbor`; in.bond2d uses the same).
+constexpr double kNeighborSkin = 0.3;
+/// LAMMPS's estimate of the longest bond, as a multiple of the longest rest length
+/// (comm.cpp warns when the communication cutoff is shorter) [-].
+constexpr double kCommBondFactor = 1.5;
+/// Margin of the data file's box around the particles [l_c] (the deck shrink-wraps it).
+constexpr double kBoxMargin = 1.0;
+/// Table sections per table file: `bond_coeff` scans its file from the top, so
+/// T sections in one file cost O(T²) lines read; files of this many keep it linear.
+constexpr int kSectionsPerFile = 16;
+/// Half-thickness of the 2D slab (LAMMPS needs a periodic z extent) [l_c].
+constexpr double kSlabHalf = 0.5;
+
+/// Half-extent of the smaller side of an nx × ny lattice [l_c] (Cavity.cpp inscribed_radius).
+double inscribed_radius(int nx, int ny) {
+    const double w = (nx - 1) + 0.5, h = (ny - 1) * kRowSpacing;
+    return 0.5 * std::min(w, h);
+}
+
+std::string num(double x) { return fmt::format("{:.17g}", x); }
+
+/// Groups `idx` (sorted by value) into classes whose values lie within a relative
+/// `res` of the class's first value (res = 0: equal values).  Returns class ranges.
+std::vector<std::pair<std::size_t, std::size_t>> cluster(const std::vector<std::size_t>& idx,
+                                                         const std::vector<double>& value, double res) {
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    std::size_t a = 0;
+    while (a < idx.size()) {
+        const double v0 = value[idx[a]];
+        std::size_t b = a + 1;
+        while (b < idx.size() && (res > 0.0 ? value[idx[b]] <= v0 * (1.0 + res) : value[idx[b]] == v0)) ++b;
+        out.emplace_back(a, b);
+        a = b;
+    }
+    return out;
+}
+
+/// The compression law of the scene as a callable pair (force, energy) for r < r0.
+struct Compression {
+    CompressionKind kind;
+    double B;
+    double force(double r, double r0, double k) const {
+        return kind == CompressionKind::born_mayer ? BornMayerCompression{B}.force(r, r0, k) : HookeCompression{}.force(r, r0, k);
+    }
+    double energy(double r, double r0, double k) const {
+        return kind == CompressionKind::born_mayer ? BornMayerCompression{B}.energy(r, r0, k) : HookeCompression{}.energy(r, r0, k);
+    }
+};
+
+/// Uniform grid of n points with r0 on a node covering [lo_req, hi_req].
+void table_range(LammpsBondClass& c, double lo_req, double hi_req, int n) {
+    const double d = (hi_req - lo_req) / (n - 2);
+    const double nc = std::ceil((c.r0 - lo_req) / d);
+    c.r_lo = c.r0 - nc * d;
+    c.r_hi = c.r_lo + (n - 1) * d;
+}
+
+void write_table_section(std::ostream& o, const std::string& key, const std::vector<LammpsTableRow>& rows) {
+    o << key << "\nN " << rows.size() << "\n\n";
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        o << (i + 1) << ' ' << num(rows[i].r) << ' ' << num(rows[i].e) << ' ' << num(rows[i].f) << '\n';
+    o << '\n';
+}
+
+}  // namespace
+
+std::vector<LammpsTableRow> lammps_bond_table(const LammpsBondClass& c, const LatticeParams& p, int n) {
+    if (n < 3) throw Error("lattice: LAMMPS tables need at least 3 points");
+    const Compression comp{p.compression, p.wall_B};
+    const double d = (c.r_hi - c.r_lo) / (n - 1);
+    const auto nc = static_cast<int>(std::lround((c.r0 - c.r_lo) / d));
+    std::vector<LammpsTableRow> rows(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        // r0 exactly on node nc, so the kink of the law sits on the grid
+        const double r = i == nc ? c.r0 : c.r0 + (i - nc) * d;
+        LammpsTableRow& row = rows[static_cast<std::size_t>(i)];
+        row = {r, 0.0, 0.0};
+        if (c.kind == LammpsBondClass::Kind::tension && r > c.r0) {
+            row.e = 0.5 * c.k * (r - c.r0) * (r - c.r0);  // Hookean tension, E = k (r − r0)²/2
+            row.f = -c.k * (r - c.r0);
+        } else if (c.kind == LammpsBondClass::Kind::compression && r < c.r0) {
+            row.e = comp.energy(r, c.r0, c.k);
+            row.f = comp.force(r, c.r0, c.k);
+        }
+    }
+    return rows;
+}
+
+LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExportOptions& opt, const fs::path& dir) {
+    if (config_in.boundary == BoundaryMode::absorbing)
+        throw ValidityError("lattice LAMMPS export",
+                            "boundary.mode = \"absorbing\": the graded viscous layer (v ← v exp(−γ(s) δt)) has no "
+                            "Debian-12 LAMMPS form; export with \"stop_at_wave\" or \"enlarge\"");
+    if (opt.break_every < 1) throw Error("lattice: LAMMPS export: break_every must be >= 1");
+    if (opt.release_every < 1) throw Error("lattice: LAMMPS export: release_every must be >= 1");
+    if (opt.table_points < 3) throw Error("lattice: LAMMPS export: tables need >= 3 points");
+    if (!(opt.compression_range > 0.0 && opt.compression_range < 1.0))
+        throw Error("lattice: LAMMPS export: compression_range must lie in (0, 1)");
+    if (!(opt.r0_resolution >= 0.0) || !(opt.k_resolution >= 0.0) || !(opt.tension_margin > 0.0) || !(opt.release_margin > 0.0))
+        throw Error("lattice: LAMMPS export: resolutions must be >= 0 and the tension margin > 0");
+    config_in.validate();
+    const CavityConfig cfg = config_in.resolved();
+    const LatticeParams& lp = cfg.lattice;
+    const ReducedConstants k0 = cfg.constants();
+    const double rate = cfg.rate_over_CL * k0.C_L;
+    const Geometry g = make_disordered_lattice(lp, cfg.seed, opt.realization);
+    const std::size_t n = g.size();
+
+    LammpsExportSummary sum;
+    // ---- the cavity and its rim, as Cavity.cpp's Rim builds them ------------------------------
+    const double cx = 0.5 * (g.xmin + g.xmax), cy = 0.5 * (g.ymin + g.ymax);
+    std::vector<double> r(n);
+    for (std::size_t i = 0; i < n; ++i) r[i] = std::hypot(g.x[i] - cx, g.y[i] - cy);
+    std::vector<std::uint8_t> gone(n, 0), perim(n, 0);
+    if (cfg.a0_over_lc <= 0.0) gone[static_cast<std::size_t>(std::min_element(r.begin(), r.end()) - r.begin())] = 1;
+    else
+        for (std::size_t i = 0; i < n; ++i) gone[i] = r[i] < cfg.a0_over_lc;
+    for (std::size_t l = 0; l < g.links(); ++l) {
+        if (g.link_state[l] != LinkState::intact) continue;
+        const auto a = static_cast<std::size_t>(g.link_i[l]), b = static_cast<std::size_t>(g.link_j[l]);
+        if (gone[a] && !gone[b]) perim[b] = 1;
+        if (gone[b] && !gone[a]) perim[a] = 1;
+    }
+    double rsum = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (perim[i]) {
+            rsum += r[i];
+            ++sum.perimeter;
+        }
+    if (sum.perimeter == 0) throw Error("lattice: the cavity has no perimeter particles");
+    const double R0 = rsum / static_cast<double>(sum.perimeter);
+    double t_end = cfg.end_time();
+    if (cfg.boundary == BoundaryMode::stop_at_wave && !cfg.delta_a_over_lc)
+        t_end = (inscribed_radius(lp.nx, lp.ny) - R0) / k0.C_L;
+    sum.steps = static_cast<std::int64_t>(std::floor(t_end / cfg.dt + 1e-9));
+    sum.center_x = cx;
+    sum.center_y = cy;
+    sum.rim_radius0 = R0;
+    sum.rim_speed = rate;
+    sum.K0 = k0.K0;
+
+    // ---- atom ids: live particles in index order ----------------------------------------------
+    std::vector<std::int64_t> id(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (gone[i]) {
+            ++sum.removed;
+            continue;
+        }
+        id[i] = static_cast<std::int64_t>(++sum.atoms);
+    }
+
+    // ---- bond classes ---------------------------------------------------------------------------
+    std::vector<std::size_t> links, contact;
+    for (std::size_t l = 0; l < g.links(); ++l) {
+        if (gone[g.link_i[l]] || gone[g.link_j[l]]) continue;
+        if (g.link_state[l] == LinkState::intact) links.push_back(l);
+        else if (g.link_state[l] == LinkState::contact_only) contact.push_back(l);
+    }
+    sum.links = links.size();
+    sum.contact_only = contact.size();
+    // class of each written link / contact_only pair (index into `groups`)
+    struct Group {
+        bool contact_only;
+        double r0, k;
+        std::int64_t members;
+    };
+    std::vector<Group> groups;
+    std::vector<std::size_t> link_group(g.links(), 0);
+    double pre2 = 0.0, kerr2 = 0.0;
+    auto make_groups = [&](std::vector<std::size_t> list, bool contact_only) {
+        std::sort(list.begin(), list.end(), [&](std::size_t a, std::size_t b) {
+            return g.link_r0[a] != g.link_r0[b] ? g.link_r0[a] < g.link_r0[b] : a < b;
+        });
+        for (const auto& [a, b] : cluster(list, g.link_r0, opt.r0_resolution)) {
+            std::vector<std::size_t> sub(list.begin() + static_cast<std::ptrdiff_t>(a), list.begin() + static_cast<std::ptrdiff_t>(b));
+            std::sort(sub.begin(), sub.end(), [&](std::size_t p, std::size_t q) {
+                return g.link_k[p] != g.link_k[q] ? g.link_k[p] < g.link_k[q] : p < q;
+            });
+            for (const auto& [c0, c1] : cluster(sub, g.link_k, opt.k_resolution)) {
+                Group c{contact_only, 0.0, 0.0, static_cast<std::int64_t>(c1 - c0)};
+                double r0s = 0.0, ks = 0.0, r0min = g.link_r0[sub[c0]];
+                for (std::size_t m = c0; m < c1; ++m) {
+                    r0s += g.link_r0[sub[m]];
+                    ks += g.link_k[sub[m]];
+                    r0min = std::min(r0min, g.link_r0[sub[m]]);
+                }
+                // links: the members' mean; contact_only: the smallest contact distance of
+                // the members, so that none starts compressed (the others engage a little late)
+                c.r0 = contact_only ? r0min : r0s / static_cast<double>(c.members);
+                c.k = ks / static_cast<double>(c.members);
+                if (c1 - c0 == 1) c.r0 = g.link_r0[sub[c0]], c.k = g.link_k[sub[c0]];
+                groups.push_back(c);
+                for (std::size_t m = c0; m < c1; ++m) {
+                    const std::size_t l = sub[m];
+                    link_group[l] = groups.size() - 1;
+                    const double pe = g.link_r0[l] / c.r0 - 1.0, ke = g.link_k[l] / c.k - 1.0;
+                    sum.max_prestrain = std::max(sum.max_prestrain, std::abs(pe));
+                    sum.max_k_error = std::max(sum.max_k_error, std::abs(ke));
+                    pre2 += pe * pe;
+                    kerr2 += ke * ke;
+                }
+            }
+        }
+    };
+    make_groups(links, false);
+    const std::size_t link_groups = groups.size();
+    make_groups(contact, true);
+    const double nw = static_cast<double>(links.size() + contact.size());
+    if (nw > 0) {
+        sum.rms_prestrain = std::sqrt(pre2 / nw);
+        sum.rms_k_error = std::sqrt(kerr2 / nw);
+    }
+    // bond types: 1 … G_links the tension bonds of the link classes, then one compression
+    // type per class (links first, then contact_only)
+    auto tension_type = [&](std::size_t grp) { return static_cast<std::int64_t>(grp + 1); };
+    auto compression_type = [&](std::size_t grp) { return static_cast<std::int64_t>(link_groups + grp + 1); };
+    double max_hi = kContactDistance;
+    const double lo_frac = 1.0 - opt.compression_range;
+    for (std::size_t grp = 0; grp < link_groups; ++grp) {
+        const Group& gr = groups[grp];
+        LammpsBondClass c{LammpsBondClass::Kind::tension, false, gr.r0, gr.k, gr.members, 0.0, 0.0, 0.0};
+        // without breaking a link may stretch as far as it may compress
+        c.r_break = lp.breaking ? gr.r0 * (1.0 + lp.eps_cr) : 0.0;
+        table_range(c, gr.r0 * lo_frac, lp.breaking ? c.r_break + opt.tension_margin : gr.r0 * (1.0 + opt.compression_range),
+                    opt.table_points);
+        sum.classes.push_back(c);
+    }
+    for (std::size_t grp = 0; grp < groups.size(); ++grp) {
+        const Group& gr = groups[grp];
+        LammpsBondClass c{LammpsBondClass::Kind::compression, gr.contact_only, gr.r0, gr.k, gr.members, 0.0, 0.0, 0.0};
+        // released once opened by release_margin beyond the breaking length (never, for an
+        // unbreakable link)
+        const bool release = gr.contact_only || lp.breaking;
+        c.r_break = release ? gr.r0 * (1.0 + lp.eps_cr) + opt.release_margin : 0.0;
+        table_range(c, gr.r0 * lo_frac, release ? c.r_break + opt.tension_margin : gr.r0 * (1.0 + opt.compression_range),
+                    opt.table_points);
+        sum.classes.push_back(c);
+    }
+    for (const auto& c : sum.classes) max_hi = std::max(max_hi, c.r_hi);
+
+    // ---- files ------------------------------------------------------------------------------------
+    fs::create_directories(dir / "tables");
+    const std::string header = fmt::format("brittle-lattice export-lammps: scene {}, seed {}, realization {}", opt.scene_name,
+                                           cfg.seed, opt.realization);
+    auto record = [&](const fs::path& rel) { sum.files.push_back(rel); };
+    {
+        AtomicFile f(dir / "data.lammps");
+        auto& o = f.stream();
+        o << "LAMMPS data file (atom_style bond): " << header << "\n\n";
+        o << sum.atoms << " atoms\n" << sum.bonds() << " bonds\n1 atom types\n"
+          << std::max<std::size_t>(sum.classes.size(), 1) << " bond types\n\n";
+        double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300;
+        for (std::size_t i = 0; i < n; ++i)
+            if (!gone[i]) {
+                xlo = std::min(xlo, g.x[i]);
+                xhi = std::max(xhi, g.x[i]);
+                ylo = std::min(ylo, g.y[i]);
+                yhi = std::max(yhi, g.y[i]);
+            }
+        o << num(xlo - kBoxMargin) << ' ' << num(xhi + kBoxMargin) << " xlo xhi\n"
+          << num(ylo - kBoxMargin) << ' ' << num(yhi + kBoxMargin) << " ylo yhi\n"
+          << num(-kSlabHalf) << ' ' << num(kSlabHalf) << " zlo zhi\n\n";
+        o << "Masses\n\n1 " << num(kParticleMass) << "\n\n";
+        o << "Atoms # bond\n\n";
+        // columns: atom-ID molecule-ID atom-type x y z; molecule 1 marks the rim's
+        // perimeter particles (driven from t = 0), 0 the others
+        for (std::size_t i = 0; i < n; ++i)
+            if (!gone[i]) o << id[i] << ' ' << (perim[i] ? 1 : 0) << " 1 " << num(g.x[i]) << ' ' << num(g.y[i]) << " 0\n";
+        o << "\nVelocities\n\n";
+        for (std::size_t i = 0; i < n; ++i) {
+            if (gone[i]) continue;
+            double vx = 0.0, vy = 0.0;
+            if (perim[i] && r[i] > 0.0) {
+                vx = rate * (g.x[i] - cx) / r[i];
+                vy = rate * (g.y[i] - cy) / r[i];
+            }
+            o << id[i] << ' ' << num(vx) << ' ' << num(vy) << " 0\n";
+        }
+        if (sum.bonds() > 0) {
+            // columns: bond-ID type atom1 atom2; a link's tension bond, then its compression bond
+            o << "\nBonds\n\n";
+            std::int64_t b = 0;
+            for (std::size_t l : links) {
+                o << ++b << ' ' << tension_type(link_group[l]) << ' ' << id[g.link_i[l]] << ' ' << id[g.link_j[l]] << '\n';
+                o << ++b << ' ' << compression_type(link_group[l]) << ' ' << id[g.link_i[l]] << ' ' << id[g.link_j[l]] << '\n';
+            }
+            for (std::size_t l : contact)
+                o << ++b << ' ' << compression_type(link_group[l]) << ' ' << id[g.link_i[l]] << ' ' << id[g.link_j[l]] << '\n';
+        }
+        f.commit();
+        record("data.lammps");
+    }
+    // tables, kSectionsPerFile sections per file; bond_coeffs.lammps names them
+    {
+        AtomicFile coeffs(dir / "bond_coeffs.lammps");
+        coeffs.stream() << "# bond types of " << header << "\n# type file section: tension bonds (Hookean "
+                        << "above r0; breaks at eps_cr) and compression bonds ("
+                        << (lp.compression == CompressionKind::born_mayer ? "Born-Mayer (2.16)" : "Hookean")
+                        << " below r0, of links and of contact_only pairs)\n";
+        for (std::size_t f0 = 0; f0 < sum.classes.size(); f0 += kSectionsPerFile) {
+            const fs::path rel = fs::path("tables") / fmt::format("bonds_{:05d}.table", f0 / kSectionsPerFile);
+            AtomicFile tf(dir / rel);
+            auto& o = tf.stream();
+            o << "# LAMMPS bond tables (r, E, F = -dE/dr) of " << header << "\n\n";
+            for (std::size_t t = f0; t < std::min(sum.classes.size(), f0 + kSectionsPerFile); ++t) {
+                const LammpsBondClass& c = sum.classes[t];
+                const std::string key = fmt::format("B{}", t + 1);
+                o << "# type " << (t + 1) << ": "
+                  << (c.kind == LammpsBondClass::Kind::tension ? "tension" : c.contact_only ? "compression (contact_only)" : "compression")
+                  << " r0 = " << num(c.r0) << " k = " << num(c.k) << " members = " << c.members << '\n';
+                write_table_section(o, key, lammps_bond_table(c, lp, opt.table_points));
+                coeffs.stream() << "bond_coeff " << (t + 1) << ' ' << rel.generic_string() << ' ' << key << '\n';
+            }
+            tf.commit();
+            record(rel);
+        }
+        if (sum.classes.empty()) coeffs.stream() << "bond_coeff 1 NULL\n";
+        coeffs.commit();
+        record("bond_coeffs.lammps");
+    }
+    {
+        AtomicFile f(dir / "breaks.lammps");
+        f.stream() << "# fix bond/break per bond type (LAMMPS 29 Sep 2021 breaks one type per fix): tension bonds at\n"
+                      "# r0 (1 + eps_cr) every brk_every steps, compression bonds released once opened by the release margin\n";
+        for (std::size_t t = 0; t < sum.classes.size(); ++t) {
+            const LammpsBondClass& c = sum.classes[t];
+            if (c.r_break <= 0.0) continue;
+            f.stream() << "fix brk" << (t + 1) << " all bond/break "
+                       << (c.kind == LammpsBondClass::Kind::tension ? "${brk_every} " : "${rel_every} ") << (t + 1) << ' '
+                       << num(c.r_break) << '\n';
+        }
+        f.commit();
+        record("breaks.lammps");
+    }
+    {
+        // LAMMPS warns below 1.5 × the longest rest length (its bond-length estimate)
+        double max_r0 = 0.0;
+        for (const auto& c : sum.classes) max_r0 = std::max(max_r0, c.r0);
+        const double comm_cut = std::max(max_hi, kCommBondFactor * max_r0) + kNeighborSkin;
+        AtomicFile f(dir / "in.lammps");
+        auto& o = f.stream();
+        o << "# " << header << "\n";
+        if (!opt.command_line.empty()) o << "# written by: " << opt.command_line << "\n";
+        o << "# Run from this folder: lmp -in in.lammps   (MPI: mpirun -np 2 lmp -in in.lammps)\n"
+             "# Override with -var: nsteps, out_every, brk_every, dump_every.  Mapping and what is not exact:\n"
+             "# docs/scenes/lattice_lammps.md.  Units: lj = the lattice's reduced units (l_c = 1, m = 1).\n";
+        o << fmt::format(
+            "# {} atoms, {} links (a tension + a compression bond each) + {} contact_only pairs in {} bond types; "
+            "max prestrain {:.3g}, max stiffness error {:.3g}\n",
+            sum.atoms, links.size(), contact.size(), sum.classes.size(), sum.max_prestrain, sum.max_k_error);
+        if (lp.contacts)
+            o << "# NOT exported: contacts between never-linked particles (lattice.contacts = true in the scene)\n";
+        o << "variable nsteps index " << sum.steps << "      # brittle's run: until the wave reaches the edge / the requested expansion\n"
+          << "variable out_every index " << cfg.output_every << "    # output.every: traction averaged over this many steps\n"
+          << "variable brk_every index " << opt.break_every << "      # fix bond/break interval of tension bonds (brittle: every step)\n"
+          << "variable rel_every index " << opt.release_every << "     # release check of compression bonds\n"
+          << "variable dump_every index " << opt.dump_every << "     # > 0: dump custom (atoms) and dump local (bonds)\n";
+        o << "units lj\ndimension 2\natom_style bond\nboundary s s p\n";
+        o << "bond_style table linear " << opt.table_points << "\n";
+        o << "pair_style none   # contacts of never-linked pairs are not exported\n";
+        o << "read_data data.lammps\n";
+        o << "include bond_coeffs.lammps\n";
+        o << "neighbor " << num(kNeighborSkin) << " bin\nneigh_modify every 1 delay 0 check yes\n";
+        o << "comm_modify cutoff " << num(comm_cut) << "   # >= the longest bond table + skin (bonds across ranks)\n";
+        o << "timestep " << num(cfg.dt) << "\n";
+        o << "# ---- the cavity rim (lattice/src/Cavity.cpp): R(t) = R0 + adot t; a particle inside R joins the rim\n"
+             "# for good and moves radially at adot (fix setforce makes its next half-kicks land on that velocity)\n";
+        o << "variable cx equal " << num(cx) << "\nvariable cy equal " << num(cy) << "\n";
+        o << "variable R0 equal " << num(R0) << "\nvariable adot equal " << num(rate) << "\n";
+        o << "variable K0 equal " << num(k0.K0) << "   # pristine bulk modulus: traction unit\n";
+        o << "variable R equal v_R0+v_adot*time\n";
+        o << "group perim molecule 1\n";
+        o << "variable dist atom sqrt((x-v_cx)^2+(y-v_cy)^2)\n";
+        o << "variable inrim atom \"gmask(perim) || (v_dist < v_R)\"\n";
+        o << "group rim dynamic all var inrim every 1\n";
+        o << "include breaks.lammps\n";
+        o << "fix integrate all nve\n";
+        o << "fix rimforce all store/force   # the lattice's forces, before fix rimdrive replaces those of the rim\n";
+        o << "variable rimfx atom (v_adot*(x-v_cx)/v_dist-vx)/dt\n";
+        o << "variable rimfy atom (v_adot*(y-v_cy)/v_dist-vy)/dt\n";
+        o << "fix rimdrive rim setforce v_rimfx v_rimfy 0.0\n";
+        o << "fix plane all enforce2d\n";
+        o << "# ---- output: sigma_r^c / K0 = sum over the rim of the inward radial force / (2 pi R) / K0\n";
+        o << "variable frad atom -(f_rimforce[1]*(x-v_cx)+f_rimforce[2]*(y-v_cy))/v_dist\n";
+        o << "compute rimf rim reduce sum v_frad\n";
+        o << "variable one atom 1\ncompute rimn rim reduce sum v_one\n";
+        o << "variable traction equal c_rimf/(2*PI*v_R)/v_K0\n";
+        o << "variable rimcount equal c_rimn\n";
+        o << "fix traction all ave/time 1 ${out_every} ${out_every} v_traction v_R v_rimcount file traction.lammps.txt format \" %.12g\"\n";
+        o << "if \"${dump_every} > 0\" then &\n"
+             "  \"dump atoms all custom ${dump_every} dump.atoms id mol x y vx vy\" &\n"
+             "  \"compute bonds all property/local batom1 batom2 btype\" &\n"
+             "  \"compute blen all bond/local dist engpot\" &\n"
+             "  \"dump bonds all local ${dump_every} dump.bonds index c_bonds[1] c_bonds[2] c_bonds[3] c_blen[1] c_blen[2]\"\n";
+        o << "thermo_style custom step time v_R v_traction bonds ke pe\n";
+        o << "thermo ${out_every}\n";
+        o << "run ${nsteps}\n";
+        f.commit();
+        record("in.lammps");
+    }
+    return sum;
+}
+
+}  // namespace brittle::lattice
