@@ -186,3 +186,23 @@ TEST_CASE("common.sweep: a row whose command line cannot be made fails with its 
     CHECK(rep.rows[0].exit_code == static_cast<int>(ExitCode::config));
     CHECK(rep.rows[0].message.find("row.toml:3") != std::string::npos);
 }
+
+TEST_CASE("common.sweep: a stop request: running rows get SIGTERM and no marker, the rest not run", "[common][sweep]") {
+    const fs::path d = fresh_dir("stop");
+    const auto t = sweep::read_table(write_table(d), d / "base.toml");
+    auto o = shell_options(d / "out");
+    o.workers = 1;
+    // row 0 would run for a minute; the stop comes while it runs
+    o.arguments = [](const sweep::Row&, const fs::path&) { return std::vector<std::string>{"-c", "exec sleep 60"}; };
+    int polls = 0;
+    o.stop_requested = [&polls] { return ++polls > 3; };
+    const auto rep = sweep::run(t, o);
+    REQUIRE(rep.rows.size() == 3);
+    CHECK(rep.not_run == 3);
+    CHECK(rep.ran == 0);
+    CHECK(rep.failed == 0);
+    CHECK(rep.rows[0].status == "not_run");
+    CHECK_FALSE(fs::exists(d / "out" / "row_0000" / "done.json"));
+    CHECK_FALSE(fs::exists(d / "out" / "row_0000" / "failed.json"));
+    CHECK_FALSE(fs::exists(d / "out" / "row_0001"));  // never started
+}

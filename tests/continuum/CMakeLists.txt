@@ -42,3 +42,11 @@ if(TARGET brittle-cavity)
                    ${CMAKE_CURRENT_BINARY_DIR}/sweep_fronts 1 3 converged)
   set_tests_properties(continuum.cli.rate_sweep continuum.cli.sweep_fronts_not_converged PROPERTIES LABELS "cli;continuum")
 endif()
+# The shipped rate sweep against the model: traction rising with the rate, fronts ordered,
+# mass conserved, the 0.135 row equal to the single run.
+if(TARGET brittle-cavity)
+  add_test(NAME continuum.cli.rate_sweep_physics
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_rate_sweep.sh $<TARGET_FILE:brittle-cavity>
+                   ${PROJECT_SOURCE_DIR}/scenes/sweeps/continuum_rates.csv ${CMAKE_CURRENT_BINARY_DIR}/rate_sweep_physics)
+  set_tests_properties(continuum.cli.rate_sweep_physics PROPERTIES LABELS "cli;continuum")
+endif()

@@ -71,3 +71,11 @@ if(TARGET brittle-penetrate)
                    ${CMAKE_CURRENT_BINARY_DIR}/table_sweep 1 2 depth_m)
   set_tests_properties(penetration.cli.table_sweep PROPERTIES LABELS "cli;penetration")
 endif()
+# The sweep's summary against physics: twice the mass, twice every tunnel depth (4.33).
+if(TARGET brittle-penetrate)
+  add_test(NAME penetration.cli.table_sweep_mass_scaling
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_mass.sh $<TARGET_FILE:brittle-penetrate>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/sweep_data/table_sweep.csv ${PROJECT_SOURCE_DIR}/scenes/penetration_concrete.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/table_sweep_mass)
+  set_tests_properties(penetration.cli.table_sweep_mass_scaling PROPERTIES LABELS "cli;penetration")
+endif()
