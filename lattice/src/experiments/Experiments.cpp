@@ -12,6 +12,7 @@
 #include "brittle/common/Writers.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
 #include "brittle/lattice/experiments/ElasticTransition.hpp"
+#include "brittle/lattice/experiments/LjTests.hpp"
 
 namespace fs = std::filesystem;
 
@@ -96,9 +97,51 @@ int run_concrete(Scene& scene, const SceneRunOptions& o) {
     return 0;
 }
 
+int run_taylor_scene(Scene& scene, const SceneRunOptions& o) {
+    TaylorConfig c = read_taylor_config(scene);
+    scene.finish();
+    if (o.quick) c = quick_taylor(c);
+    c.md.threads = o.threads;
+    const fs::path out(o.out);
+    fs::create_directories(out);
+    scene.write_resolved(out / "scene.resolved.toml");
+    const TaylorResult r = run_taylor(c, out);
+    RunInfo info = base_info(scene, 0, r.wall_time_s);
+    info.realization = -1;
+    info.extra = taylor_summary_json(c, r);
+    info.extra["quick"] = o.quick;
+    write_sidecar(out / "run.json", info);
+    fmt::print("brittle-lattice taylor: {} x {} at {:.4g} C_L: L1/L0 {:.4g}, {} fragments (largest {}), disturbance velocity {:.4g} "
+               "(C_L = 9), energy drift {:.2g}, {:.2f} s -> {}\n",
+               c.nx, c.ny, c.v_over_CL, r.L1 / r.L0, r.fragment_sizes.size(), r.fragment_sizes.empty() ? 0 : r.fragment_sizes.front(),
+               r.c_disturbance, r.energy_drift, r.wall_time_s, out.string());
+    return 0;
+}
+
+int run_plate_scene(Scene& scene, const SceneRunOptions& o) {
+    PlateImpactConfig c = read_plate_impact_config(scene);
+    scene.finish();
+    if (o.quick) c = quick_plate_impact(c);
+    c.md.threads = o.threads;
+    const fs::path out(o.out);
+    fs::create_directories(out);
+    scene.write_resolved(out / "scene.resolved.toml");
+    const PlateImpactResult r = run_plate_impact(c, out);
+    RunInfo info = base_info(scene, 0, r.wall_time_s);
+    info.realization = -1;
+    info.extra = plate_summary_json(c, r);
+    info.extra["quick"] = o.quick;
+    write_sidecar(out / "run.json", info);
+    fmt::print("brittle-lattice plate_impact: {} m/s: peak sigma_y P1 {:.4g} GPa, p_m {:.4g} GPa, shock velocity {:.4g} m/s, "
+               "spall at {:.3g} r0 from the free surface (flyer {:.3g} r0), {:.2f} s -> {}\n",
+               c.v_m_s, info.extra["peak_sigma_y_GPa"][0].get<double>(), info.extra["p_m_GPa"].get<double>(),
+               info.extra["shock_velocity_m_s"].get<double>(), r.spall_depth, r.flyer_thickness, r.wall_time_s, out.string());
+    return 0;
+}
+
 }  // namespace
 
-std::vector<std::string> experiment_names() { return {"elastic_transition", "concrete_impact"}; }
+std::vector<std::string> experiment_names() { return {"elastic_transition", "concrete_impact", "taylor", "plate_impact"}; }
 
 bool is_experiment(const std::string& name) {
     const auto n = experiment_names();
@@ -108,6 +151,8 @@ bool is_experiment(const std::string& name) {
 int run_experiment_scene(const std::string& name, Scene& scene, const SceneRunOptions& o) {
     if (name == "elastic_transition") return run_transition(scene, o);
     if (name == "concrete_impact") return run_concrete(scene, o);
+    if (name == "taylor") return run_taylor_scene(scene, o);
+    if (name == "plate_impact") return run_plate_scene(scene, o);
     throw Error("lattice: unknown experiment " + name);
 }
 

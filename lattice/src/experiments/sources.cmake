@@ -3,3 +3,6 @@ target_sources(brittle_lattice PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/Experiments.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ElasticTransition.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ConcreteImpact.cpp)
+target_sources(brittle_lattice PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/MdTools.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/LjTests.cpp)

@@ -1,0 +1,114 @@
+#pragma once
+/// \file LjTests.hpp
+/// The two Lennard-Jones tests of the monograph on the lattice Engine with an md::PairTerm
+/// (nearest-neighbour cutoff, the book's "first-nearest neighbors approximation"):
+///  - the Taylor (rigid-anvil) test of §3.1: a flat-nosed nx × ny projectile (nx atoms
+///    across, ny rows along its axis y) against a rigid wall (WallTerm): fragment sizes
+///    (Fig. 3.1), L1/L0 (Fig. 3.2), disturbance velocity from the axis gauges M1–M6
+///    (Figs. 3.3–3.4, Table 3.1), temperature at 0.2 L0 for several R_av and the
+///    temperature field (Figs. 3.6–3.9, tungsten preset);
+///  - the planar impact of §3.2 (Figs. 3.10–3.15): a flyer nx_f × ny_f at v onto a target
+///    nx_t × ny_t held at its far corners; σ_y at P1–P5, shock velocity, p_m, spall plane.
+/// Reduced MD units (ε = 1, r0 = 1, m = 1); SI through md::kTungsten.  Equations and
+/// measurement rules: docs/equations/md_experiments.md (M1–M9).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace brittle {
+class Scene;
+}
+
+namespace brittle::lattice {
+
+/// Exact longitudinal wave speed of the nearest-neighbour LJ triangular crystal,
+/// C_L = sqrt(9 V''(r0)/8 m) r0 = sqrt(9·72/8) = 9 r0/t0 (§3.1.3; docs M2).
+inline constexpr double kLjCL = 9.0;
+
+struct LjCommon {
+    double cutoff = 1.5;          ///< pair cutoff [r0] (between the first and second neighbours 1 and √3)
+    double dt = 0.005;            ///< time step [t0] (book: (1/30 … 1/60) 2π/ω_E ≈ 0.01)
+    double bond_cutoff = 1.5;     ///< fragments / damage: atoms closer than this are bonded [r0]
+    bool tungsten = false;        ///< report SI values with md::kTungsten
+    int threads = 1;
+};
+
+struct TaylorConfig {
+    LjCommon md;
+    int nx = 19, ny = 301;        ///< atoms across × rows along the axis (book Fig. 3.1: 19 × 301)
+    double v_over_CL = 0.22;      ///< striking velocity v / C_L (C_L = 9) [-]
+    double t_end_over_transit = 4.0;  ///< run length in L0 / C_L [-]
+    bool stop_at_rest = false;    ///< stop when the mean v_y of all atoms reaches 0 (L1 of Fig. 3.2)
+    double stop_at_eroded = 0.0;  ///< stop when this fraction of the atoms left the largest fragment (Fig. 3.1c: 0.2; 0: off)
+    bool gauges = true;           ///< M1–M6 (Fig. 3.3)
+    double gauge_radius = 2.0;    ///< gauge circle [r0]
+    double arrival_fraction = 0.1;///< a gauge "sees" the signal when its mean v_y changed by this × v [-]
+    std::vector<double> temperature_radii;     ///< R_av at 0.2 L0 from the nose (Fig. 3.9) [r0]
+    std::vector<double> field_times_over_transit; ///< temperature-field snapshots (Figs. 3.6–3.7)
+    double field_radius = 3.0;    ///< R_av of the field maps [r0]
+    double field_spacing = 2.0;   ///< grid spacing of the field maps [r0]
+    int samples = 400;            ///< history rows
+    int snapshots = 0;            ///< extra snapshots (LAMMPS dump/VTU) besides the final one
+};
+
+struct TaylorResult {
+    double L0 = 0, W0 = 0, v = 0;         ///< [r0], [r0/t0]
+    double L1 = 0;                        ///< length of the largest fragment at rest (or at the end) [r0]
+    double t_rest = -1;                   ///< time the mean v_y reached 0 (−1: not reached)
+    std::vector<double> gauge_y0;         ///< M1–M6 initial distance from the nose [r0]
+    std::vector<double> arrival;          ///< arrival times at M1–M6 (−1: none) [t0]
+    double c_disturbance = 0;             ///< 0.8 L0-ish (M6 − M1 distance) / (t6 − t1) [r0/t0]
+    double c_near = 0, c_mid = 0, c_far = 0;  ///< local velocities M1–M2, M3–M4, M5–M6 [r0/t0]
+    std::vector<std::int64_t> fragment_sizes; ///< at the end, largest first [atoms]
+    double eroded_fraction = 0;           ///< atoms not in the largest fragment [-]
+    double wall_time_s = 0;
+    std::int64_t steps = 0;
+    std::size_t atoms = 0;
+    double max_temperature = 0;           ///< highest field value seen [ε/k_B]
+    double energy_drift = 0;              ///< |E_end − E_0| / E_0 (conservative system) [-]
+};
+
+struct PlateImpactConfig {
+    LjCommon md;
+    int flyer_nx = 51, flyer_ny = 21;     ///< book (a): 51 × 21 (as the issue reads the sizes)
+    int target_nx = 51, target_ny = 41;   ///< book (a): 51 × 41
+    double v_m_s = 700.0;                 ///< impact velocity [m/s] (tungsten preset)
+    int support_atoms = 2;                ///< atoms held in y at each far corner of the target
+    std::vector<double> gauge_depths = {1.0 / 6, 2.0 / 6, 3.0 / 6, 4.0 / 6, 5.0 / 6};  ///< P1–P5: depth / target thickness from the impact face
+    double gauge_radius = 2.5;            ///< [r0] (below half the gauge spacing)
+    double t_end_over_transit = 3.0;      ///< run length in target thickness / C_L [-]
+    int samples = 600;
+};
+
+struct PlateImpactResult {
+    double v = 0;                         ///< [r0/t0]
+    double flyer_thickness = 0, target_thickness = 0;  ///< [r0]
+    std::vector<double> peak_sigma_y;     ///< compressive peak of −σ_y at P1–P5 [ε/r0²]
+    std::vector<double> arrival;          ///< time −σ_y first reaches half of P1's peak [t0]
+    std::vector<double> gauge_depth;      ///< [r0]
+    double shock_velocity = 0;            ///< (depth P5 − depth P1) / (t5 − t1) [r0/t0]
+    double spall_depth = -1;              ///< distance of the most damaged row from the target's free surface [r0]
+    double spall_damage = 0;              ///< bond-loss fraction of that row [-]
+    double nu = 1.0 / 3.0;                ///< ν of p_m = (1+ν)² σ_y / 3 (the lattice's ν^(ε)) [-]
+    double wall_time_s = 0;
+    std::int64_t steps = 0;
+    std::size_t atoms = 0;
+};
+
+TaylorConfig read_taylor_config(Scene& scene);
+PlateImpactConfig read_plate_impact_config(Scene& scene);
+TaylorConfig quick_taylor(TaylorConfig c);
+PlateImpactConfig quick_plate_impact(PlateImpactConfig c);
+
+/// Runs the test and writes its files into `out` (if not empty): history.csv, gauges.csv,
+/// fragments.csv, temperature.csv, field_K.csv, snapshots/ (Taylor); stress.csv,
+/// damage_profile.csv, snapshots/ (plate impact).
+TaylorResult run_taylor(const TaylorConfig& c, const std::filesystem::path& out = {});
+PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const std::filesystem::path& out = {});
+nlohmann::json taylor_summary_json(const TaylorConfig& c, const TaylorResult& r);
+nlohmann::json plate_summary_json(const PlateImpactConfig& c, const PlateImpactResult& r);
+
+}  // namespace brittle::lattice

@@ -1,0 +1,494 @@
+// The LJ Taylor test (§3.1) and planar impact (§3.2) on the Engine + md::PairTerm
+// (docs/equations/md_experiments.md M1–M9).
+#include "brittle/lattice/experiments/LjTests.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "brittle/common/Error.hpp"
+#include "brittle/common/Scene.hpp"
+#include "brittle/common/Writers.hpp"
+#include "brittle/lattice/Cavity.hpp"
+#include "brittle/lattice/Constants.hpp"
+#include "brittle/lattice/Output.hpp"
+#include "brittle/lattice/experiments/MdTools.hpp"
+#include "brittle/lattice/md/PairTerm.hpp"
+#include "brittle/lattice/md/Potentials.hpp"
+#include "brittle/lattice/md/System.hpp"
+#include "brittle/lattice/md/Units.hpp"
+
+namespace fs = std::filesystem;
+
+namespace brittle::lattice {
+namespace {
+
+/// Row spacing of the triangular crystal √3/2 r0.
+constexpr double kRow = 0.5 * kSqrt3;
+/// Initial clearance between the projectile nose and the wall's range r0 [r0].
+constexpr double kWallClearance = 0.01;
+/// Initial clearance between flyer and target beyond the pair cutoff [r0] (no force at t = 0).
+constexpr double kPlateClearance = 0.05;
+/// Gauges M1–M6 along the axis, distance from the nose / L0 (§3.1.3: M1 ≈ 0.1 L0 from the
+/// nose, M6 ≈ 0.1 L0 from the distal end; the local pairs M1–M2, M3–M4, M5–M6 ≈ 0.05 L0 apart).
+constexpr double kGaugeFractions[6] = {0.10, 0.15, 0.475, 0.525, 0.85, 0.90};
+/// Temperature probe of Fig. 3.9: 0.2 L0 from the proximal end.
+constexpr double kProbeFraction = 0.2;
+/// Fewest atoms in an averaging circle for a reported field value.
+constexpr std::size_t kMinFieldAtoms = 3;
+/// Initial nearest-neighbour bonds for the damage profile: pairs closer than this [r0].
+constexpr double kNeighbourShell = 1.2;
+/// Shock arrival: −σ_y reaches this fraction of P1's compressive peak.
+constexpr double kArrivalFraction = 0.5;
+/// A row counts as a spall plane when at least this fraction of its initial bonds is lost [-].
+constexpr double kSpallLoss = 0.25;
+/// The planar-impact p_m = (1+ν)² σ_y / 3 with the triangular lattice's ν^(ε) = 1/3 (§3.2).
+constexpr double kPlaneStrainNu = 1.0 / 3.0;
+/// Quick variants: Taylor 7 × 101 (Table 3.1's second size), plate 21 × 9 onto 21 × 17.
+constexpr int kQuickTaylorNx = 7, kQuickTaylorNy = 101;
+constexpr int kQuickFlyerNx = 21, kQuickFlyerNy = 9, kQuickTargetNx = 21, kQuickTargetNy = 17;
+
+/// A big non-periodic box: on a free axis the edge vectors only orient the cell list.
+md::Box free_box(const Geometry& g) {
+    return md::Box::rectangular(g.xmax - g.xmin + 10.0, g.ymax - g.ymin + 10.0, false, false);
+}
+
+LjCommon read_common(Scene& s) {
+    LjCommon c;
+    c.cutoff = s.number("md.cutoff", 1.5, Range::open(1.0, 5.0), "r0");
+    c.dt = s.number("integrator.dt", 0.005, Range::open(0.0, 0.05), "t0");
+    c.bond_cutoff = s.number("md.bond_cutoff", 1.5, Range::open(1.0, 5.0), "r0");
+    if (c.bond_cutoff > c.cutoff) throw s.error("md.bond_cutoff", "a bond cutoff <= md.cutoff");
+    const std::string units = s.string("md.units", "reduced", {"reduced", "tungsten"});
+    c.tungsten = units == "tungsten";
+    return c;
+}
+
+double mean_vy(const Engine& e, const std::vector<std::int32_t>& idx) {
+    double s = 0.0;
+    for (auto i : idx) s += e.vy()[i];
+    return idx.empty() ? 0.0 : s / static_cast<double>(idx.size());
+}
+
+void write_snapshot(std::unique_ptr<SnapshotWriter>& w, const Engine& e) {
+    if (w) w->write(Frame{e.step_count(), e.time(), e, 0.0});
+}
+
+}  // namespace
+
+TaylorConfig read_taylor_config(Scene& s) {
+    TaylorConfig c;
+    c.md = read_common(s);
+    c.nx = static_cast<int>(s.integer("taylor.nx", 19, 2, 10000));
+    c.ny = static_cast<int>(s.integer("taylor.ny", 301, 3, 100000));
+    const auto v_ms = s.optional_number("taylor.v_m_s", Range::positive(), "m/s");
+    c.v_over_CL = s.number("taylor.v_over_CL", 0.22, Range::open(0.0, 2.0), "C_L");
+    if (v_ms) {
+        if (!c.md.tungsten) throw s.error("taylor.v_m_s", "md.units = \"tungsten\" for a velocity in m/s");
+        c.v_over_CL = md::kTungsten.velocity_reduced(*v_ms) / kLjCL;
+    }
+    c.t_end_over_transit = s.number("taylor.t_end_over_transit", 4.0, Range::positive(), "L0/C_L");
+    c.stop_at_rest = s.boolean("taylor.stop_at_rest", false);
+    c.stop_at_eroded = s.number("taylor.stop_at_eroded", 0.0, Range::right_open(0.0, 1.0), "-");
+    c.gauges = s.boolean("gauges.enabled", true);
+    c.gauge_radius = s.number("gauges.radius", 2.0, Range::positive(), "r0");
+    c.arrival_fraction = s.number("gauges.arrival_fraction", 0.1, Range::open(0.0, 1.0), "v");
+    c.temperature_radii = s.numbers("temperature.radii", {}, Range::positive(), "r0");
+    c.field_times_over_transit = s.numbers("temperature.field_times_over_transit", {}, Range::positive(), "L0/C_L");
+    c.field_radius = s.number("temperature.field_radius", 3.0, Range::positive(), "r0");
+    c.field_spacing = s.number("temperature.field_spacing", 2.0, Range::positive(), "r0");
+    c.samples = static_cast<int>(s.integer("output.samples", 400, 2, 10000000));
+    c.snapshots = static_cast<int>(s.integer("output.snapshots", 0, 0, 10000));
+    return c;
+}
+
+TaylorConfig quick_taylor(TaylorConfig c) {
+    c.nx = std::min(c.nx, kQuickTaylorNx);
+    c.ny = std::min(c.ny, kQuickTaylorNy);
+    return c;
+}
+
+PlateImpactConfig read_plate_impact_config(Scene& s) {
+    PlateImpactConfig c;
+    c.md = read_common(s);
+    c.md.tungsten = true;  // the planar impact is posed in SI (tungsten, §3.2)
+    c.flyer_nx = static_cast<int>(s.integer("flyer.nx", 51, 2, 100000));
+    c.flyer_ny = static_cast<int>(s.integer("flyer.ny", 21, 2, 100000));
+    c.target_nx = static_cast<int>(s.integer("target.nx", 51, 2, 100000));
+    c.target_ny = static_cast<int>(s.integer("target.ny", 41, 3, 100000));
+    c.v_m_s = s.number("flyer.v_m_s", 700.0, Range::positive(), "m/s");
+    c.support_atoms = static_cast<int>(s.integer("target.support_atoms", 2, 0, 1000));
+    if (2 * c.support_atoms > c.target_nx) throw s.error("target.support_atoms", "at most target.nx / 2 atoms per corner");
+    c.gauge_depths = s.numbers("gauges.depths", c.gauge_depths, Range::open(0.0, 1.0), "target thickness");
+    c.gauge_radius = s.number("gauges.radius", 2.5, Range::positive(), "r0");
+    c.t_end_over_transit = s.number("impact.t_end_over_transit", 3.0, Range::positive(), "h_target/C_L");
+    c.samples = static_cast<int>(s.integer("output.samples", 600, 2, 10000000));
+    if (c.gauge_depths.size() != 5) throw s.error("gauges.depths", "five depths (P1–P5)");
+    return c;
+}
+
+PlateImpactConfig quick_plate_impact(PlateImpactConfig c) {
+    c.flyer_nx = kQuickFlyerNx;
+    c.flyer_ny = kQuickFlyerNy;
+    c.target_nx = kQuickTargetNx;
+    c.target_ny = kQuickTargetNy;
+    c.gauge_radius = std::min(c.gauge_radius, 1.0);
+    return c;
+}
+
+TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    TaylorResult r;
+    Geometry g;
+    const double y_nose = 1.0 + kWallClearance;  // wall at y = 0, range r0
+    append_block(g, c.nx, c.ny, 0.0, y_nose);
+    Engine e(g, md::md_params(), c.md.dt, c.md.threads);
+    auto pair = md::attach_pair_term(e, md::LennardJones{}, c.md.cutoff, free_box(g));
+    auto wall = std::make_shared<WallTerm>(0.0);
+    e.add_force_term(wall);
+    r.L0 = (c.ny - 1) * kRow;
+    r.W0 = c.nx - 1 + (c.ny > 1 ? 0.5 : 0.0);
+    r.v = c.v_over_CL * kLjCL;
+    for (std::size_t i = 0; i < e.size(); ++i) e.vy()[i] = -r.v;
+    e.compute_forces();
+    const Energies en0 = e.energies();
+    const double E0 = en0.kinetic + en0.potential;
+    const double xc = 0.5 * (g.xmin + g.xmax);
+    // gauges M1–M6: the atoms within gauge_radius of the axis points (material gauges)
+    std::vector<std::vector<std::int32_t>> gauges;
+    if (c.gauges)
+        for (double f : kGaugeFractions) {
+            r.gauge_y0.push_back(f * r.L0);
+            gauges.push_back(atoms_in_circle(e, xc, y_nose + f * r.L0, c.gauge_radius));
+            if (gauges.back().empty()) throw Error("taylor: gauge without atoms (increase gauges.radius)");
+        }
+    r.arrival.assign(gauges.size(), -1.0);
+    const double t_end = c.t_end_over_transit * r.L0 / kLjCL;
+    const std::int64_t nsteps = static_cast<std::int64_t>(std::ceil(t_end / c.md.dt));
+    const std::int64_t every = std::max<std::int64_t>(1, nsteps / c.samples);
+    const std::int64_t snap_every = c.snapshots > 0 ? std::max<std::int64_t>(1, nsteps / (c.snapshots + 1)) : 0;
+    std::unique_ptr<SnapshotWriter> snaps;
+    if (!out.empty()) snaps = std::make_unique<SnapshotWriter>(out / "snapshots");
+    write_snapshot(snaps, e);
+    std::unique_ptr<CsvWriter> hist, gcsv, tcsv;
+    if (!out.empty()) {
+        hist = std::make_unique<CsvWriter>(out / "history.csv",
+                                           std::vector<std::string>{"time", "v_mean", "kinetic", "potential", "wall_force"});
+        if (c.gauges) {
+            std::vector<std::string> cols{"time"};
+            for (int k = 1; k <= 6; ++k) cols.push_back(fmt::format("M{}_vy", k));
+            gcsv = std::make_unique<CsvWriter>(out / "gauges.csv", cols);
+        }
+        if (!c.temperature_radii.empty()) {
+            std::vector<std::string> cols{"time"};
+            if (c.md.tungsten) cols.push_back("time_ps");
+            for (double R : c.temperature_radii) cols.push_back(fmt::format("T_R{}", R));
+            if (c.md.tungsten)
+                for (double R : c.temperature_radii) cols.push_back(fmt::format("T_R{}_K", R));
+            tcsv = std::make_unique<CsvWriter>(out / "temperature.csv", cols);
+        }
+    }
+    std::vector<double> field_steps;
+    for (double f : c.field_times_over_transit) field_steps.push_back(std::round(f * r.L0 / kLjCL / c.md.dt));
+    int field_no = 0;
+    auto write_field = [&]() {
+        // temperature map on a grid over the atoms' bounding box (M5), Figs. 3.6–3.7
+        double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+        for (std::size_t i = 0; i < e.size(); ++i) {
+            if (e.y()[i] > y_nose + 1.2 * r.L0) continue;  // far fragments
+            x0 = std::min(x0, e.x()[i]), x1 = std::max(x1, e.x()[i]);
+            y0 = std::min(y0, e.y()[i]), y1 = std::max(y1, e.y()[i]);
+        }
+        std::vector<std::string> cols{"x", "y", "T"};
+        if (c.md.tungsten) cols.push_back("T_K");
+        CsvWriter f(out / fmt::format("field_{}.csv", field_no++), cols);
+        for (double y = y0; y <= y1; y += c.field_spacing)
+            for (double x = x0; x <= x1; x += c.field_spacing) {
+                const auto idx = atoms_in_circle(e, x, y, c.field_radius);
+                if (idx.size() < kMinFieldAtoms) continue;
+                const double T = local_temperature(e, idx);
+                r.max_temperature = std::max(r.max_temperature, T);
+                if (c.md.tungsten) f.row({x, y, T, md::kTungsten.temperature_K(T)});
+                else f.row({x, y, T});
+            }
+        f.commit();
+    };
+    auto sample = [&]() {
+        double vm = 0.0;
+        for (std::size_t i = 0; i < e.size(); ++i) vm += e.vy()[i];
+        vm /= static_cast<double>(e.size());
+        if (hist) {
+            const Energies en = e.energies();
+            hist->row({e.time(), vm, en.kinetic, en.potential, wall->last_force()});
+        }
+        if (tcsv) {
+            std::vector<double> row{e.time()};
+            if (c.md.tungsten) row.push_back(md::kTungsten.time_s(e.time()) * 1e12);
+            std::vector<double> Ts;
+            for (double R : c.temperature_radii) Ts.push_back(local_temperature(e, atoms_in_circle(e, xc, y_nose + kProbeFraction * r.L0, R)));
+            row.insert(row.end(), Ts.begin(), Ts.end());
+            if (c.md.tungsten)
+                for (double T : Ts) row.push_back(md::kTungsten.temperature_K(T));
+            tcsv->row(row);
+        }
+        return vm;
+    };
+    sample();
+    for (std::int64_t k = 1; k <= nsteps; ++k) {
+        e.step();
+        // gauges every step (arrival times to δt)
+        if (c.gauges) {
+            std::vector<double> vs;
+            for (std::size_t m = 0; m < gauges.size(); ++m) {
+                const double v = mean_vy(e, gauges[m]);
+                vs.push_back(v);
+                if (r.arrival[m] < 0 && v + r.v > c.arrival_fraction * r.v) r.arrival[m] = e.time();
+            }
+            if (gcsv && k % std::max<std::int64_t>(1, every / 4) == 0) {
+                std::vector<double> row{e.time()};
+                row.insert(row.end(), vs.begin(), vs.end());
+                gcsv->row(row);
+            }
+        }
+        if (out.empty() == false)
+            for (double fs_ : field_steps)
+                if (static_cast<double>(k) == fs_) write_field();
+        if (snap_every > 0 && k % snap_every == 0) write_snapshot(snaps, e);
+        if (k % every == 0 || k == nsteps) {
+            const double vm = sample();
+            if (r.t_rest < 0 && vm >= 0.0) {
+                r.t_rest = e.time();
+                if (c.stop_at_rest) break;
+            }
+            if (c.stop_at_eroded > 0.0) {
+                const auto sz = fragment_sizes(fragment_labels(e, *pair, c.md.bond_cutoff));
+                if (1.0 - static_cast<double>(sz.front()) / static_cast<double>(e.size()) >= c.stop_at_eroded) break;
+            }
+        }
+    }
+    // fragments and the final length (largest fragment's extent along y)
+    const auto labels = fragment_labels(e, *pair, c.md.bond_cutoff);
+    r.fragment_sizes = fragment_sizes(labels);
+    std::vector<std::int64_t> count(r.fragment_sizes.size() + 1, 0);
+    for (auto l : labels) ++count[l];
+    const auto big = static_cast<std::int32_t>(std::max_element(count.begin(), count.end()) - count.begin());
+    double ylo = 1e300, yhi = -1e300;
+    for (std::size_t i = 0; i < e.size(); ++i)
+        if (labels[i] == big) ylo = std::min(ylo, e.y()[i]), yhi = std::max(yhi, e.y()[i]);
+    r.L1 = yhi - ylo;
+    r.eroded_fraction = 1.0 - static_cast<double>(r.fragment_sizes.front()) / static_cast<double>(e.size());
+    if (c.gauges && r.arrival[0] > 0 && r.arrival[5] > r.arrival[0]) {
+        r.c_disturbance = (r.gauge_y0[5] - r.gauge_y0[0]) / (r.arrival[5] - r.arrival[0]);
+        auto local = [&](int a, int b) {
+            return r.arrival[a] > 0 && r.arrival[b] > r.arrival[a] ? (r.gauge_y0[b] - r.gauge_y0[a]) / (r.arrival[b] - r.arrival[a]) : 0.0;
+        };
+        r.c_near = local(0, 1);
+        r.c_mid = local(2, 3);
+        r.c_far = local(4, 5);
+    }
+    const Energies en1 = e.energies();
+    r.energy_drift = std::abs(en1.kinetic + en1.potential - E0) / std::abs(E0);
+    if (!out.empty()) {
+        if (hist) hist->commit();
+        if (gcsv) gcsv->commit();
+        if (tcsv) tcsv->commit();
+        std::vector<double> m, n;
+        cumulative_distribution(r.fragment_sizes, m, n);
+        CsvWriter f(out / "fragments.csv", {"size", "cumulative_count"});
+        for (std::size_t k = 0; k < m.size(); ++k) f.row({m[k], n[k]});
+        f.commit();
+        write_snapshot(snaps, e);
+        snaps->finish();
+    }
+    r.steps = e.step_count();
+    r.atoms = e.size();
+    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return r;
+}
+
+nlohmann::json taylor_summary_json(const TaylorConfig& c, const TaylorResult& r) {
+    std::vector<double> m, n;
+    cumulative_distribution(r.fragment_sizes, m, n);
+    const BilinearFit fit = fit_bilinear_exponential(m, n);
+    nlohmann::json j = {{"experiment", "taylor"},
+                        {"nx", c.nx},
+                        {"ny", c.ny},
+                        {"atoms", r.atoms},
+                        {"L0", r.L0},
+                        {"W0", r.W0},
+                        {"slenderness", r.L0 / r.W0},
+                        {"v_over_CL", c.v_over_CL},
+                        {"v_reduced", r.v},
+                        {"cutoff", c.md.cutoff},
+                        {"dt", c.md.dt},
+                        {"steps", r.steps},
+                        {"t_rest", r.t_rest},
+                        {"L1", r.L1},
+                        {"L1_over_L0", r.L1 / r.L0},
+                        {"fragments", r.fragment_sizes.size()},
+                        {"largest_fragment", r.fragment_sizes.empty() ? 0 : r.fragment_sizes.front()},
+                        {"eroded_fraction", r.eroded_fraction},
+                        {"energy_drift", r.energy_drift},
+                        {"max_field_temperature", r.max_temperature},
+                        {"gauge_distance_from_nose", r.gauge_y0},
+                        {"arrival", r.arrival},
+                        {"c_disturbance", r.c_disturbance},
+                        {"c_disturbance_over_CL", r.c_disturbance / kLjCL},
+                        {"c_near", r.c_near},
+                        {"c_mid", r.c_mid},
+                        {"c_far", r.c_far},
+                        {"fit", {{"ok", fit.ok}, {"points", fit.points}, {"break_size", fit.break_size}, {"m1", fit.m1},
+                                 {"m2", fit.m2}, {"rms_log", fit.rms_log}, {"rms_log_single", fit.rms_log_single}}}};
+    if (c.md.tungsten) {
+        j["v_m_s"] = md::kTungsten.velocity_m_s(r.v);
+        j["max_field_temperature_K"] = md::kTungsten.temperature_K(r.max_temperature);
+        j["c_disturbance_m_s"] = md::kTungsten.velocity_m_s(r.c_disturbance);
+    }
+    return j;
+}
+
+PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const fs::path& out) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    PlateImpactResult r;
+    Geometry g;
+    // target rows 0 … ny_t − 1 from y = 0 up; flyer below it, centred, moving +y
+    const std::size_t t0i = append_block(g, c.target_nx, c.target_ny, 0.0, 0.0);
+    const double flyer_top = -(c.md.cutoff + kPlateClearance);
+    double fx0 = 0.5 * ((c.target_nx - 1) - (c.flyer_nx - 1));
+    // continue the stacking: the flyer's top row is offset by r0/2 from the target's row 0
+    if ((c.flyer_ny - 1) % 2 == 0) fx0 += 0.5;
+    const std::size_t f0 = append_block(g, c.flyer_nx, c.flyer_ny, fx0, flyer_top - (c.flyer_ny - 1) * kRow);
+    const std::size_t nt = f0 - t0i, n = g.size();
+    Engine e(g, md::md_params(), c.md.dt, c.md.threads);
+    auto pair = md::attach_pair_term(e, md::LennardJones{}, c.md.cutoff, free_box(g));
+    r.v = md::kTungsten.velocity_reduced(c.v_m_s);
+    for (std::size_t i = f0; i < n; ++i) e.vy()[i] = r.v;
+    // supports: the outermost atoms of the target's far (top) row held in y (Fig. 3.10)
+    std::vector<std::int32_t> sup;
+    std::vector<double> sy0;
+    const std::size_t top = static_cast<std::size_t>(c.target_ny - 1) * c.target_nx;
+    for (int k = 0; k < c.support_atoms; ++k) {
+        sup.push_back(static_cast<std::int32_t>(top + k));
+        sup.push_back(static_cast<std::int32_t>(top + c.target_nx - 1 - k));
+    }
+    for (auto i : sup) sy0.push_back(g.y[i]);
+    SupportDriver drive(sup, sy0);
+    r.flyer_thickness = (c.flyer_ny - 1) * kRow;
+    r.target_thickness = (c.target_ny - 1) * kRow;
+    const double xc = 0.5 * (c.target_nx - 1) + 0.25;
+    std::vector<double> gx, gy;
+    for (double d : c.gauge_depths) {
+        gx.push_back(xc);
+        gy.push_back(d * r.target_thickness);
+        r.gauge_depth.push_back(d * r.target_thickness);
+    }
+    const StressGauges gauges(e, gx, gy, c.gauge_radius);
+    // initial nearest-neighbour bonds of the target (damage profile, spall plane)
+    std::vector<std::pair<std::int32_t, std::int32_t>> bonds;
+    pair->visit_pairs(e, [&](const PairView& p) {
+        if (p.r < kNeighbourShell && static_cast<std::size_t>(p.i) < nt && static_cast<std::size_t>(p.j) < nt) bonds.emplace_back(p.i, p.j);
+    });
+    const double t_end = c.t_end_over_transit * (r.target_thickness + r.flyer_thickness) / kLjCL;
+    const std::int64_t nsteps = static_cast<std::int64_t>(std::ceil(t_end / c.md.dt));
+    const std::int64_t every = std::max<std::int64_t>(1, nsteps / c.samples);
+    std::vector<double> times;
+    std::vector<std::vector<double>> sig(5);
+    auto sample = [&]() {
+        const auto s = gauges.measure(e, *pair);
+        times.push_back(e.time());
+        for (int k = 0; k < 5; ++k) sig[k].push_back(s[k].yy);
+    };
+    std::unique_ptr<SnapshotWriter> snaps;
+    if (!out.empty()) snaps = std::make_unique<SnapshotWriter>(out / "snapshots");
+    write_snapshot(snaps, e);
+    sample();
+    for (std::int64_t k = 1; k <= nsteps; ++k) {
+        e.step(&drive);
+        if (k % every == 0 || k == nsteps) sample();
+        if (snaps && k == nsteps / 2) write_snapshot(snaps, e);
+    }
+    r.peak_sigma_y.assign(5, 0.0);
+    for (int k = 0; k < 5; ++k)
+        for (double s : sig[k]) r.peak_sigma_y[k] = std::max(r.peak_sigma_y[k], -s);
+    r.arrival.assign(5, -1.0);
+    for (int k = 0; k < 5; ++k)
+        for (std::size_t q = 0; q < times.size(); ++q)
+            if (-sig[k][q] >= kArrivalFraction * r.peak_sigma_y[0]) {
+                r.arrival[k] = times[q];
+                break;
+            }
+    if (r.arrival[0] >= 0 && r.arrival[4] > r.arrival[0])
+        r.shock_velocity = (r.gauge_depth[4] - r.gauge_depth[0]) / (r.arrival[4] - r.arrival[0]);
+    // bond loss per target row; the spall plane is the row with the largest loss
+    std::vector<double> row_b(c.target_ny, 0.0), row_l(c.target_ny, 0.0);
+    std::vector<std::uint8_t> held(n, 0);
+    for (auto i : sup) held[i] = 1;
+    for (const auto& [i, j] : bonds) {
+        if (held[i] || held[j]) continue;  // the supports tear their neighbours locally
+        const int row = static_cast<int>(std::min(i, j)) / c.target_nx;
+        row_b[row] += 1.0;
+        if (std::hypot(e.x()[j] - e.x()[i], e.y()[j] - e.y()[i]) > c.md.bond_cutoff) row_l[row] += 1.0;
+    }
+    int best = -1;
+    for (int q = 0; q < c.target_ny; ++q)
+        if (row_b[q] > 0 && (best < 0 || row_l[q] / row_b[q] > row_l[best] / row_b[best])) best = q;
+    if (best >= 0 && row_l[best] >= kSpallLoss * row_b[best]) {
+        r.spall_depth = (c.target_ny - 1 - best) * kRow + 0.5 * kRow;  // bond between rows best and best+1
+        r.spall_damage = row_l[best] / row_b[best];
+    }
+    if (!out.empty()) {
+        const md::MdPreset& W = md::kTungsten;
+        CsvWriter sc(out / "stress.csv", {"time", "time_ps", "P1_sigma_y_GPa", "P2_sigma_y_GPa", "P3_sigma_y_GPa", "P4_sigma_y_GPa",
+                                          "P5_sigma_y_GPa"});
+        for (std::size_t q = 0; q < times.size(); ++q) {
+            std::vector<double> row{times[q], W.time_s(times[q]) * 1e12};
+            for (int k = 0; k < 5; ++k) row.push_back(W.stress_Pa(sig[k][q]) * 1e-9);
+            sc.row(row);
+        }
+        sc.commit();
+        CsvWriter dc(out / "damage_profile.csv", {"depth_from_free_surface", "bond_loss"});
+        for (int q = c.target_ny - 1; q >= 0; --q)
+            if (row_b[q] > 0) dc.row({(c.target_ny - 1 - q) * kRow + 0.5 * kRow, row_l[q] / row_b[q]});
+        dc.commit();
+        write_snapshot(snaps, e);
+        snaps->finish();
+    }
+    r.steps = e.step_count();
+    r.atoms = n;
+    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return r;
+}
+
+nlohmann::json plate_summary_json(const PlateImpactConfig& c, const PlateImpactResult& r) {
+    const md::MdPreset& W = md::kTungsten;
+    std::vector<double> peak_GPa;
+    for (double s : r.peak_sigma_y) peak_GPa.push_back(W.stress_Pa(s) * 1e-9);
+    const double pm = (1.0 + kPlaneStrainNu) * (1.0 + kPlaneStrainNu) * peak_GPa.front() / 3.0;
+    return {{"experiment", "plate_impact"},
+            {"flyer", {c.flyer_nx, c.flyer_ny}},
+            {"target", {c.target_nx, c.target_ny}},
+            {"atoms", r.atoms},
+            {"v_m_s", c.v_m_s},
+            {"v_reduced", r.v},
+            {"v_over_CL", r.v / kLjCL},
+            {"cutoff", c.md.cutoff},
+            {"dt", c.md.dt},
+            {"steps", r.steps},
+            {"flyer_thickness", r.flyer_thickness},
+            {"target_thickness", r.target_thickness},
+            {"gauge_depth", r.gauge_depth},
+            {"peak_sigma_y_GPa", peak_GPa},
+            {"p_m_GPa", pm},
+            {"arrival", r.arrival},
+            {"shock_velocity", r.shock_velocity},
+            {"shock_velocity_m_s", W.velocity_m_s(r.shock_velocity)},
+            {"spall_depth_from_free_surface", r.spall_depth},
+            {"spall_bond_loss", r.spall_damage},
+            {"C_L_m_s", W.velocity_m_s(kLjCL)}};
+}
+
+}  // namespace brittle::lattice
