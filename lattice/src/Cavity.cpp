@@ -406,6 +406,7 @@ std::uint64_t cavity_config_hash(const CavityConfig& c) {
     w.f64(c.dt);
     for (double v : {c.guards.max_energy_error, c.guards.energy_floor, c.guards.max_step_displacement}) w.f64(v);
     w.i64(c.guards.check_every);
+    w.u8(c.guards.allow_unstable);
     w.f64(c.rate_over_CL);
     w.f64(c.a0_over_lc);
     w.u8(c.delta_a_over_lc.has_value());

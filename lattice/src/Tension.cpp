@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include "brittle/common/Error.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
 
 namespace brittle::lattice {
 namespace {
@@ -69,6 +70,22 @@ public:
         if (have_) e.add_work(0.5 * (power + last_) * e.dt());
         last_ = power;
         have_ = true;
+    }
+
+    /// The work-rate accumulator for a checkpoint (the rest follows from the lattice).
+    std::string save() const {
+        ByteWriter w;
+        w.u64(grips_.size());
+        w.f64(last_);
+        w.u8(have_);
+        return std::move(w.bytes());
+    }
+    void load(std::string_view bytes, const std::string& what) {
+        ByteReader r(bytes, what + " [grips]");
+        if (r.u64() != grips_.size()) throw CheckpointError(what + " [grips]: another number of driven particles");
+        last_ = r.f64();
+        have_ = r.u8() != 0;
+        r.expect_done();
     }
 
 private:
@@ -184,6 +201,40 @@ void finish_result(TensionResult& r, const Monitor& m) {
     r.damage_at_peak = m.damage_peak;
 }
 
+// ---- checkpoints (issue 10; docs/scenes/lattice_checkpoint.md) ----------------------------
+/// The curve so far and the peak bookkeeping, field by field.
+std::string save_curve(const std::vector<TensionSample>& curve, const Monitor& m) {
+    ByteWriter w;
+    w.f64(m.peak);
+    w.f64(m.eps_peak);
+    w.f64(m.damage_peak);
+    w.u64(curve.size());
+    for (const auto& s : curve) {
+        for (double v : {s.time, s.eps_y, s.eps_x, s.sigma_y_over_E0, s.sigma_x_over_E0, s.sigma_xy_over_E0,
+                         s.sigma_y_grip_over_E0, s.damage, s.kinetic, s.potential, s.rupture, s.work_in})
+            w.f64(v);
+        w.vec(s.eps_gauge);
+    }
+    return std::move(w.bytes());
+}
+void load_curve(std::string_view bytes, const std::string& what, std::vector<TensionSample>& curve, Monitor& m) {
+    ByteReader r(bytes, what + " [curve]");
+    m.peak = r.f64();
+    m.eps_peak = r.f64();
+    m.damage_peak = r.f64();
+    const std::uint64_t n = r.u64();
+    curve.clear();
+    for (std::uint64_t k = 0; k < n; ++k) {
+        TensionSample s;
+        for (double* v : {&s.time, &s.eps_y, &s.eps_x, &s.sigma_y_over_E0, &s.sigma_x_over_E0, &s.sigma_xy_over_E0,
+                          &s.sigma_y_grip_over_E0, &s.damage, &s.kinetic, &s.potential, &s.rupture, &s.work_in})
+            *v = r.f64();
+        s.eps_gauge = r.vec<double>();
+        curve.push_back(std::move(s));
+    }
+    r.expect_done();
+}
+
 TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, const TensionHooks& hooks) {
     TensionResult r;
     r.realization = realization;
@@ -225,10 +276,48 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
     const auto t0 = std::chrono::steady_clock::now();
     Monitor mon;
     const double transit = s.L0 / k0.C_L;
-    r.curve.push_back(sample(e, s, k0, 0.0, 0.0, true));
-    mon.add(r.curve.back());
     r.stop_reason = "max_strain";
-    for (;;) {
+    // checkpoints: resume from the newest good one; write at sample points every N steps /
+    // T seconds, on a stop request, at the deadline and at the end (the realization is done)
+    CheckpointPolicy ckpt = hooks.checkpoint;
+    const bool checkpointing = !ckpt.dir.empty();
+    if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = tension_config_hash(c);
+    std::uint64_t generation = 0;
+    bool resumed = false, finished_before = false;
+    if (checkpointing && ckpt.resume) {
+        if (const auto d = load_checkpoint(ckpt)) {
+            const std::string what = ckpt.dir.string();
+            if (d->meta.value("experiment", std::string()) != "tension" || d->meta.value("realization", std::uint64_t{0}) != realization)
+                throw CheckpointError(what + ": checkpoint of experiment '" + d->meta.value("experiment", std::string()) +
+                                      "', realization " + std::to_string(d->meta.value("realization", std::uint64_t{0})) +
+                                      "; expected tension realization " + std::to_string(realization));
+            e.import_state(decode_engine_state(d->section("engine"), what));
+            drive.load(d->section("grips"), what);
+            load_curve(d->section("curve"), what, r.curve, mon);
+            generation = d->meta.value("generation", std::uint64_t{0}) + 1;
+            finished_before = d->meta.value("finished", false);
+            r.stop_reason = d->meta.value("stop_reason", r.stop_reason);
+            resumed = true;
+        }
+    }
+    auto save = [&](bool finished) {
+        CheckpointData d;
+        d.meta = {{"experiment", "tension"}, {"realization", realization}, {"step", e.step_count()}, {"time", e.time()},
+                  {"particles", e.size()}, {"links", e.links()}, {"finished", finished}, {"stop_reason", r.stop_reason},
+                  {"seed", c.seed}, {"lattice_nx", c.lattice.nx}, {"lattice_ny", c.lattice.ny},
+                  {"sections", {"curve", "engine", "grips"}}};
+        d.sections["engine"] = encode_engine_state(e.export_state());
+        d.sections["grips"] = drive.save();
+        d.sections["curve"] = save_curve(r.curve, mon);
+        if (write_checkpoint(ckpt, std::move(d), generation)) ++generation;
+    };
+    if (!resumed) {
+        r.curve.push_back(sample(e, s, k0, 0.0, 0.0, true));
+        mon.add(r.curve.back());
+    }
+    auto last_ckpt = std::chrono::steady_clock::now();
+    std::int64_t last_ckpt_step = e.step_count();
+    for (; !finished_before;) {
         for (std::int64_t k = 0; k < every; ++k) e.step(&drive);
         const double eps = rate * e.time();
         r.curve.push_back(sample(e, s, k0, e.time(), eps, true));
@@ -249,12 +338,27 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
             r.stop_reason = "failed";
             break;
         }
-        if (eps >= c.max_strain) break;
-        if (hooks.stop_requested && hooks.stop_requested()) {
-            r.stop_reason = "interrupted";
+        if (eps >= c.max_strain) {
+            r.stop_reason = "max_strain";
             break;
         }
+        const bool stop = hooks.stop_requested && hooks.stop_requested();
+        const auto now = std::chrono::steady_clock::now();
+        const bool late = ckpt.deadline && now >= *ckpt.deadline;
+        if (stop) r.stop_reason = "interrupted";
+        else if (late) r.stop_reason = "max walltime reached";
+        if (checkpointing) {
+            const bool due = (ckpt.every_steps > 0 && e.step_count() / ckpt.every_steps > last_ckpt_step / ckpt.every_steps) ||
+                             (ckpt.every_seconds > 0.0 && std::chrono::duration<double>(now - last_ckpt).count() >= ckpt.every_seconds);
+            if (stop || late || due) {
+                save(false);
+                last_ckpt = now;
+                last_ckpt_step = e.step_count();
+            }
+        }
+        if (stop || late) break;
     }
+    if (checkpointing && !finished_before && r.stop_reason != "interrupted" && r.stop_reason != "max walltime reached") save(true);
     if (c.setup == TensionSetup::natural && r.stop_reason == "failed") {
         // time of the peak in wave transits
         const double t_peak = mon.eps_peak / rate;
@@ -361,6 +465,31 @@ double TensionConfig::dt_used() const {
     // (T7) resolve the time to reach ε_cr with at least steps_per_eps_cr steps, capped
     const double t_cr = lattice.eps_cr / rate_reduced();
     return std::min(dt_cap, t_cr / steps_per_eps_cr);
+}
+
+std::uint64_t tension_config_hash(const TensionConfig& c) {
+    // every value that changes the results (not threads), in a fixed order
+    ByteWriter w;
+    const LatticeParams& l = c.lattice;
+    w.str("tension");
+    w.i64(l.nx);
+    w.i64(l.ny);
+    for (double v : {l.k_mean, l.alpha_l, l.beta_l, l.eps_cr, l.wall_B, l.contact_skin}) w.f64(v);
+    w.u8(l.breaking);
+    w.u8(static_cast<std::uint8_t>(l.compression));
+    w.u8(l.contacts);
+    for (double v : {c.strain_rate_per_s, c.material.time_unit_s, c.nu_eps, c.dt, c.dt_cap, c.max_strain, c.stop_fraction,
+                     c.gauge_length, c.gauge_width, c.qs_strain_increment, c.guards.max_energy_error, c.guards.energy_floor,
+                     c.guards.max_step_displacement})
+        w.f64(v);
+    for (std::int64_t v : {static_cast<std::int64_t>(c.setup), static_cast<std::int64_t>(c.method),
+                           static_cast<std::int64_t>(c.grip_rows), static_cast<std::int64_t>(c.steps_per_eps_cr),
+                           static_cast<std::int64_t>(c.samples_per_eps_cr), static_cast<std::int64_t>(c.guards.check_every)})
+        w.i64(v);
+    w.vec(c.gauge_positions);
+    w.u8(c.guards.allow_unstable);
+    w.u64(c.seed);
+    return fnv1a64(w.bytes());
 }
 
 TensionResult run_tension(const TensionConfig& c, std::uint64_t realization, const TensionHooks& hooks) {

@@ -22,6 +22,7 @@
 #include "brittle/common/Writers.hpp"
 #include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
+#include "brittle/lattice/Tension.hpp"
 
 namespace fs = std::filesystem;
 using namespace brittle;
@@ -276,4 +277,43 @@ TEST_CASE("lattice checkpoint: an ensemble stopped by SIGTERM and at --max-wallt
     // --realizations must match the interrupted run's
     CHECK(run_exe("run --resume '" + (d / "full").string() + "'", d / "finished.log") != 0);  // finished: nothing to resume
     CHECK(slurp(d / "finished.log").find("no checkpoint/run.json") != std::string::npos);
+}
+
+TEST_CASE("lattice checkpoint: a dynamic tension run stopped at a seeded sample point resumes bit-identically",
+          "[lattice][checkpoint]") {
+    TensionConfig c = quick_tension(TensionConfig{});  // 21 x 61, book parameters, 1e7 /s
+    c.strain_rate_per_s = 1e7;
+    const TensionResult full = run_tension(c, 0);
+    REQUIRE(full.curve.size() > 20);
+    RandomStream rs(20261213, 1, 0);
+    const int at = 2 + static_cast<int>(rs.uniform() * static_cast<double>(full.curve.size() - 10));
+    std::cout << "lattice checkpoint test: tension stopped at sample " << at << " of " << full.curve.size() << "\n";
+    INFO("stopped at sample point " << at);
+    const fs::path dir = fresh_dir("tension");
+    TensionHooks h;
+    h.checkpoint.dir = dir;
+    h.checkpoint.every_steps = 500;
+    h.checkpoint.note = [](const std::string&) {};
+    int polls = 0;
+    h.stop_requested = [&polls, at] { return ++polls == at; };
+    const TensionResult part = run_tension(c, 0, h);
+    REQUIRE(part.stop_reason == "interrupted");
+    TensionHooks again;
+    again.checkpoint.dir = dir;
+    again.checkpoint.resume = true;
+    const TensionResult resumed = run_tension(c, 0, again);
+    REQUIRE(resumed.curve.size() == full.curve.size());
+    bool same = resumed.stop_reason == full.stop_reason && resumed.steps == full.steps;
+    for (std::size_t k = 0; k < full.curve.size(); ++k) {
+        const TensionSample &a = full.curve[k], &b = resumed.curve[k];
+        for (auto f : {&TensionSample::time, &TensionSample::eps_y, &TensionSample::eps_x, &TensionSample::sigma_y_over_E0,
+                       &TensionSample::sigma_x_over_E0, &TensionSample::damage, &TensionSample::kinetic,
+                       &TensionSample::potential, &TensionSample::rupture, &TensionSample::work_in})
+            same = same && std::memcmp(&(a.*f), &(b.*f), sizeof(double)) == 0;
+        same = same && a.eps_gauge == b.eps_gauge;
+    }
+    CHECK(same);
+    CHECK(std::memcmp(&resumed.sigma_m_over_E0, &full.sigma_m_over_E0, sizeof(double)) == 0);
+    // another realization does not take this one's checkpoint
+    CHECK_THROWS_AS(run_tension(c, 1, again), CheckpointError);
 }

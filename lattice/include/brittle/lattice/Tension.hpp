@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/Engine.hpp"
 #include "brittle/lattice/QuasiStatic.hpp"
@@ -112,7 +113,13 @@ struct TensionResult {
 struct TensionHooks {
     std::function<bool()> stop_requested;
     std::function<void(const Engine&)> on_finish;
+    /// Checkpoints of this realization, dynamic method only (issue 10,
+    /// docs/scenes/lattice_checkpoint.md); polled at the curve's sample points.  Empty dir: none.
+    CheckpointPolicy checkpoint;
 };
+
+/// Hash of every configuration value of a tension test that changes its results (not threads).
+std::uint64_t tension_config_hash(const TensionConfig& c);
 
 /// One realization.  Throws ValidityError("lattice.tension", …) when the driven rows
 /// separate from the lattice (natural set-up at high rate) — no strength is reported —
