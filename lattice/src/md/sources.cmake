@@ -3,5 +3,7 @@ target_sources(brittle_lattice PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/PairTerm.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Integrators.cpp
   ${CMAKE_CURRENT_LIST_DIR}/System.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Thermostat.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Temperature.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Units.cpp)
 target_link_libraries(brittle_lattice PRIVATE GSL::gsl Boost::headers)
