@@ -114,19 +114,7 @@ int main(int argc, char** argv) {
             ckpt.resume = resume_dir;
         }
         Scene scene = Scene::load(scene_path, sets);
-        // top-level `experiment` picks the virtual test (default: the cavity, §3.4)
-        std::vector<std::string> experiments{"cavity", "tension", "biaxial"};
-        for (const auto& n : experiment_names()) experiments.push_back(n);  // issue 5 book tests
-        const std::string experiment = scene.string("experiment", "cavity", experiments);
-        if (experiment != "cavity") {
-            if (!resume_dir.empty()) throw Error("lattice: --resume covers the cavity experiment only (this run is '" + experiment + "')");
-            StopRequest stop_test;
-            const SceneRunOptions opts{out_dir, realizations, threads, quick, [&stop_test] { return stop_test.requested(); }};
-            if (is_experiment(experiment)) return run_experiment_scene(experiment, scene, opts);
-            return experiment == "tension" ? run_tension_scene(scene, opts) : run_biaxial_scene(scene, opts);
-        }
-        // the cavity experiment (§3.4), with checkpoints: checkpoint/CavityRun.cpp
-        CavityRunOptions co;
+        CavityRunOptions co;  // run options with checkpoints: checkpoint/CavityRun.cpp
         co.out = out_dir;
         co.realizations = realizations;
         co.realizations_given = realizations_opt->count() > 0;
@@ -134,6 +122,18 @@ int main(int argc, char** argv) {
         co.quick = quick;
         co.quick_given = quick_flag->count() > 0;
         co.checkpoint = ckpt;
-        return run_cavity_scene(scene, co);
+        // top-level `experiment` picks the virtual test (default: the cavity, §3.4)
+        std::vector<std::string> experiments{"cavity", "tension", "biaxial"};
+        for (const auto& n : experiment_names()) experiments.push_back(n);  // issue 5 book tests
+        const std::string experiment = scene.string("experiment", "cavity", experiments);
+        if (experiment != "cavity") {
+            if (experiment == "tension") return run_tension_scene_checkpointed(scene, co);  // checkpoints (issue 10)
+            if (!resume_dir.empty()) throw Error("lattice: --resume covers the cavity and tension experiments only (this run is '" + experiment + "')");
+            StopRequest stop_test;
+            const SceneRunOptions opts{out_dir, realizations, threads, quick, [&stop_test] { return stop_test.requested(); }};
+            if (is_experiment(experiment)) return run_experiment_scene(experiment, scene, opts);
+            return experiment == "tension" ? run_tension_scene(scene, opts) : run_biaxial_scene(scene, opts);
+        }
+        return run_cavity_scene(scene, co);  // the cavity experiment (§3.4), with checkpoints
     });
 }

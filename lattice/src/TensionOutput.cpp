@@ -52,6 +52,7 @@ int run_tension_scene(Scene& scene, const SceneRunOptions& o) {
     auto hooks_for = [&](std::uint64_t r) {
         TensionHooks h;
         h.stop_requested = o.stop_requested;
+        if (o.checkpoint_for) h.checkpoint = o.checkpoint_for(r);  // issue 10: docs/scenes/lattice_checkpoint.md
         if (r == 0) h.on_finish = [&](const Engine& e) { write_damage_segments(o.out / "damage.dat", e); };
         return h;
     };

@@ -16,6 +16,7 @@
 #include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Output.hpp"
+#include "brittle/lattice/Tension.hpp"
 
 namespace fs = std::filesystem;
 
@@ -77,7 +78,69 @@ void merge_pvd(const fs::path& pvd, const std::vector<std::string>& earlier) {
     write_file_atomic(pvd, out);
 }
 
+/// On --resume: the interrupted run's realizations and --quick from DIR/checkpoint/run.json
+/// (refusing other values given on the command line and another experiment).
+void take_run_record(CavityRunOptions& o, const std::string& experiment) {
+    const auto rec = nlohmann::json::parse(slurp(run_record(o.out)));
+    const std::string ex = rec.value("experiment", std::string("cavity"));
+    if (ex != experiment)
+        throw Error("lattice: --resume: DIR/checkpoint/run.json is of experiment '" + ex + "', the scene's is '" + experiment + "'");
+    const int n = rec.at("realizations").get<int>();
+    const bool q = rec.at("quick").get<bool>();
+    if ((o.realizations_given && o.realizations != n) || (o.quick_given && o.quick != q))
+        throw Error(fmt::format("lattice: --resume: the run has --realizations {}{}; drop --realizations/--quick", n, q ? " --quick" : ""));
+    o.realizations = n;
+    o.quick = q;
+}
+
+/// A fresh run: no earlier checkpoints in the folder, and the run's record.
+void start_run_record(const fs::path& out, const std::string& experiment, int realizations, bool quick,
+                      const std::string& hash) {
+    fs::create_directories(out);
+    fs::remove_all(checkpoint_root(out));  // an earlier run's checkpoints in the same folder
+    fs::create_directories(checkpoint_root(out));
+    nlohmann::json rec{{"experiment", experiment}, {"realizations", realizations}, {"quick", quick},
+                       {"format_version", kCheckpointFormatVersion}};
+    if (!hash.empty()) rec["scene_hash"] = hash;
+    write_file_atomic(run_record(out), rec.dump(1));
+}
+
+std::optional<std::chrono::steady_clock::time_point> deadline_of(double max_walltime_s) {
+    if (!(max_walltime_s > 0.0)) return std::nullopt;
+    return std::chrono::steady_clock::now() +
+           std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(max_walltime_s));
+}
+
 }  // namespace
+
+int run_tension_scene_checkpointed(Scene& scene, const CavityRunOptions& o_in) {
+    CavityRunOptions o = o_in;
+    const bool resuming = !o.checkpoint.resume.empty();
+    if (resuming) take_run_record(o, "tension");
+    else start_run_record(o.out, "tension", o.realizations, o.quick, "");
+    StopRequest stop;
+    const auto deadline = deadline_of(o.checkpoint.max_walltime_s);
+    SceneRunOptions so{o.out, o.realizations, o.threads, o.quick, [&stop, &deadline] {
+                           // --max-walltime acts as a stop request at the next sample point
+                           return stop.requested() || (deadline && std::chrono::steady_clock::now() >= *deadline);
+                       }};
+    so.checkpoint_for = [&](std::uint64_t r) {
+        CheckpointPolicy p;
+        p.dir = realization_dir(o.out, r);
+        p.every_steps = o.checkpoint.every_steps;
+        p.every_seconds = o.checkpoint.every_seconds;
+        p.resume = resuming;
+        return p;
+    };
+    const int rc = run_tension_scene(scene, so);
+    if (rc == static_cast<int>(ExitCode::interrupted)) {
+        fmt::print(stderr, "brittle-lattice: stopped ({}); checkpoints in {}; continue with: brittle-lattice run --resume {}\n",
+                   stop.requested() ? "signal" : "--max-walltime", checkpoint_root(o.out).string(), o.out.string());
+    } else if (rc == 0 && !o.checkpoint.keep) {
+        fs::remove_all(checkpoint_root(o.out));
+    }
+    return rc;
+}
 
 fs::path resume_scene_path(const fs::path& dir, const std::string& scene_arg, const std::vector<std::string>& sets) {
     if (!scene_arg.empty() || !sets.empty())
@@ -96,17 +159,7 @@ int run_cavity_scene(Scene& scene, const CavityRunOptions& o_in) {
     CavityConfig cfg = read_cavity_config(scene);
     scene.finish();
     const fs::path out(o.out);
-    if (resuming) {
-        // the interrupted run's realizations and --quick
-        const auto rec = nlohmann::json::parse(slurp(run_record(out)));
-        const int n = rec.at("realizations").get<int>();
-        const bool q = rec.at("quick").get<bool>();
-        if ((o.realizations_given && o.realizations != n) || (o.quick_given && o.quick != q))
-            throw Error(fmt::format("lattice: --resume: the run has --realizations {}{}; drop --realizations/--quick", n,
-                                    q ? " --quick" : ""));
-        o.realizations = n;
-        o.quick = q;
-    }
+    if (resuming) take_run_record(o, "cavity");
     if (o.quick) cfg = quick_variant(cfg);
     cfg.validate(&scene);
     fs::create_directories(out);
@@ -116,22 +169,11 @@ int run_cavity_scene(Scene& scene, const CavityRunOptions& o_in) {
     const std::uint64_t hash = cavity_config_hash(cfg.resolved());
     if (!resuming) {
         scene.write_resolved(out / "scene.resolved.toml");
-        fs::remove_all(checkpoint_root(out));  // an earlier run's checkpoints in the same folder
-        fs::create_directories(checkpoint_root(out));
-        write_file_atomic(run_record(out), nlohmann::json{{"experiment", "cavity"},
-                                                          {"realizations", realizations},
-                                                          {"quick", o.quick},
-                                                          {"scene_hash", fmt::format("{:016x}", hash)},
-                                                          {"format_version", kCheckpointFormatVersion}}
-                                               .dump(1));
+        start_run_record(out, "cavity", realizations, o.quick, fmt::format("{:016x}", hash));
     }
     StopRequest stop;
     const CavityConfig built = cfg.resolved();
-    const auto deadline = o.checkpoint.max_walltime_s > 0.0
-                              ? std::optional(std::chrono::steady_clock::now() +
-                                              std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                  std::chrono::duration<double>(o.checkpoint.max_walltime_s)))
-                              : std::nullopt;
+    const auto deadline = deadline_of(o.checkpoint.max_walltime_s);
     std::unique_ptr<SnapshotWriter> snaps;
     std::vector<std::string> earlier_frames;
     if (cfg.snapshot_every > 0) {

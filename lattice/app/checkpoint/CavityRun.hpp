@@ -40,4 +40,8 @@ std::filesystem::path resume_scene_path(const std::filesystem::path& dir, const 
 /// Runs the cavity experiment of `scene` (already loaded, not yet read); returns the exit code.
 int run_cavity_scene(Scene& scene, const CavityRunOptions& o);
 
+/// Runs the tension test of `scene` (run_tension_scene) with checkpoints per realization
+/// (dynamic method; a quasi-static realization is run again from the start on resume).
+int run_tension_scene_checkpointed(Scene& scene, const CavityRunOptions& o);
+
 }  // namespace brittle::lattice

@@ -153,6 +153,8 @@ struct SceneRunOptions {
     int threads = 1;
     bool quick = false;
     std::function<bool()> stop_requested;
+    /// Checkpoints of realization r (issue 10; dynamic tension only); empty: none.
+    std::function<CheckpointPolicy(std::uint64_t)> checkpoint_for = {};
 };
 /// Reads the tension scene, runs it, writes DIR/strength.csv (`realization`,
 /// `sigma_m_over_E0`, …), DIR/curve.csv (realization 0; each realization in
