@@ -40,5 +40,10 @@ if(TARGET brittle-lattice)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_table_sweep.sh $<TARGET_FILE:brittle-lattice>
                    ${CMAKE_CURRENT_SOURCE_DIR}/sweep_data/lattice_dt.csv ${_bad}/lattice_dt_unstable.toml
                    ${CMAKE_CURRENT_BINARY_DIR}/hostile_lattice_sweep 1 3 peak_sigma_r_over_K0)
-  set_tests_properties(common.hostile.lattice_dt_unstable common.hostile.lattice_sweep_unstable_row PROPERTIES LABELS "cli;common")
+  add_test(NAME common.hostile.lattice_energy_midrun
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_clean.sh 3 "energy error"
+                   ${CMAKE_CURRENT_BINARY_DIR}/hostile_lattice_midrun scene.resolved.toml,checkpoint/run.json
+                   $<TARGET_FILE:brittle-lattice> run ${_bad}/lattice_energy_midrun.toml --out ${CMAKE_CURRENT_BINARY_DIR}/hostile_lattice_midrun)
+  set_tests_properties(common.hostile.lattice_dt_unstable common.hostile.lattice_sweep_unstable_row
+                       common.hostile.lattice_energy_midrun PROPERTIES LABELS "cli;common")
 endif()
