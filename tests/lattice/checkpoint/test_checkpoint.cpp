@@ -317,3 +317,19 @@ TEST_CASE("lattice checkpoint: a dynamic tension run stopped at a seeded sample 
     // another realization does not take this one's checkpoint
     CHECK_THROWS_AS(run_tension(c, 1, again), CheckpointError);
 }
+
+TEST_CASE("lattice checkpoint: brittle-lattice run --resume continues a tension scene stopped at --max-walltime",
+          "[lattice][checkpoint]") {
+    REQUIRE(fs::exists(exe()));
+    const fs::path d = fresh_dir("tension_cli");
+    const std::string scene = "'" + (fs::path(BRITTLE_SOURCE_DIR) / "scenes" / "tension_book.toml").string() + "' --quick";
+    REQUIRE(run_exe("run " + scene + " --out '" + (d / "full").string() + "'", d / "full.log") == 0);
+    const fs::path part = d / "part";
+    // 1e-9 s: the stop comes at the first sample point after the start
+    REQUIRE(run_exe("run " + scene + " --out '" + part.string() + "' --max-walltime 1e-9", d / "part.log") == 130);
+    REQUIRE(fs::exists(part / "checkpoint" / "realization_000"));
+    CHECK(slurp(part / "curve.csv").size() < slurp(d / "full" / "curve.csv").size());
+    REQUIRE(run_exe("run --resume '" + part.string() + "'", d / "resume.log") == 0);
+    CHECK(slurp(part / "curve.csv") == slurp(d / "full" / "curve.csv"));
+    CHECK_FALSE(fs::exists(part / "checkpoint"));
+}
