@@ -42,15 +42,15 @@ constexpr double kProbeFraction = 0.2;
 constexpr std::size_t kMinFieldAtoms = 3;
 /// Initial nearest-neighbour bonds for the damage profile: pairs closer than this [r0].
 constexpr double kNeighbourShell = 1.2;
-/// Shock arrival: −σ_y reaches this fraction of P1's compressive peak.
+/// Shock arrival at a gauge: −σ_y first reaches this fraction of that gauge's compressive peak.
 constexpr double kArrivalFraction = 0.5;
 /// A row counts as a spall plane when at least this fraction of its initial bonds is lost [-].
 constexpr double kSpallLoss = 0.25;
 /// The planar-impact p_m = (1+ν)² σ_y / 3 with the triangular lattice's ν^(ε) = 1/3 (§3.2).
 constexpr double kPlaneStrainNu = 1.0 / 3.0;
-/// Quick variants: Taylor 7 × 101 (Table 3.1's second size), plate 21 × 9 onto 21 × 17.
+/// Quick variants: Taylor 7 × 101 (Table 3.1's second size), plate 21 × 13 onto 21 × 33.
 constexpr int kQuickTaylorNx = 7, kQuickTaylorNy = 101;
-constexpr int kQuickFlyerNx = 21, kQuickFlyerNy = 9, kQuickTargetNx = 21, kQuickTargetNy = 17;
+constexpr int kQuickFlyerNx = 21, kQuickFlyerNy = 13, kQuickTargetNx = 21, kQuickTargetNy = 33;
 
 /// A big non-periodic box: on a free axis the edge vectors only orient the cell list.
 md::Box free_box(const Geometry& g) {
@@ -96,7 +96,7 @@ TaylorConfig read_taylor_config(Scene& s) {
     c.stop_at_eroded = s.number("taylor.stop_at_eroded", 0.0, Range::right_open(0.0, 1.0), "-");
     c.gauges = s.boolean("gauges.enabled", true);
     c.gauge_radius = s.number("gauges.radius", 2.0, Range::positive(), "r0");
-    c.arrival_fraction = s.number("gauges.arrival_fraction", 0.1, Range::open(0.0, 1.0), "v");
+    c.arrival_fraction = s.number("gauges.arrival_fraction", 0.01, Range::open(0.0, 1.0), "v");
     c.temperature_radii = s.numbers("temperature.radii", {}, Range::positive(), "r0");
     c.field_times_over_transit = s.numbers("temperature.field_times_over_transit", {}, Range::positive(), "L0/C_L");
     c.field_radius = s.number("temperature.field_radius", 3.0, Range::positive(), "r0");
@@ -136,7 +136,7 @@ PlateImpactConfig quick_plate_impact(PlateImpactConfig c) {
     c.flyer_ny = kQuickFlyerNy;
     c.target_nx = kQuickTargetNx;
     c.target_ny = kQuickTargetNy;
-    c.gauge_radius = std::min(c.gauge_radius, 1.0);
+    c.gauge_radius = std::min(c.gauge_radius, 2.0);
     return c;
 }
 
@@ -417,7 +417,7 @@ PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const fs::path& o
     r.arrival.assign(5, -1.0);
     for (int k = 0; k < 5; ++k)
         for (std::size_t q = 0; q < times.size(); ++q)
-            if (-sig[k][q] >= kArrivalFraction * r.peak_sigma_y[0]) {
+            if (-sig[k][q] >= kArrivalFraction * r.peak_sigma_y[k]) {
                 r.arrival[k] = times[q];
                 break;
             }

@@ -45,7 +45,7 @@ struct TaylorConfig {
     double stop_at_eroded = 0.0;  ///< stop when this fraction of the atoms left the largest fragment (Fig. 3.1c: 0.2; 0: off)
     bool gauges = true;           ///< M1–M6 (Fig. 3.3)
     double gauge_radius = 2.0;    ///< gauge circle [r0]
-    double arrival_fraction = 0.1;///< a gauge "sees" the signal when its mean v_y changed by this × v [-]
+    double arrival_fraction = 0.01;///< a gauge "sees" the signal when its mean v_y changed by this × v [-] (the front of the dispersive wave)
     std::vector<double> temperature_radii;     ///< R_av at 0.2 L0 from the nose (Fig. 3.9) [r0]
     std::vector<double> field_times_over_transit; ///< temperature-field snapshots (Figs. 3.6–3.7)
     double field_radius = 3.0;    ///< R_av of the field maps [r0]
@@ -87,7 +87,7 @@ struct PlateImpactResult {
     double v = 0;                         ///< [r0/t0]
     double flyer_thickness = 0, target_thickness = 0;  ///< [r0]
     std::vector<double> peak_sigma_y;     ///< compressive peak of −σ_y at P1–P5 [ε/r0²]
-    std::vector<double> arrival;          ///< time −σ_y first reaches half of P1's peak [t0]
+    std::vector<double> arrival;          ///< time −σ_y first reaches half of the gauge's own peak [t0]
     std::vector<double> gauge_depth;      ///< [r0]
     double shock_velocity = 0;            ///< (depth P5 − depth P1) / (t5 − t1) [r0/t0]
     double spall_depth = -1;              ///< distance of the most damaged row from the target's free surface [r0]
