@@ -334,24 +334,23 @@ TEST_CASE("lattice checkpoint: brittle-lattice run --resume continues a tension 
     CHECK_FALSE(fs::exists(part / "checkpoint"));
 }
 
-TEST_CASE("lattice checkpoint: a cavity of radius a0 in an absorbing layer, on two threads, resumes bit-identically",
+TEST_CASE("lattice checkpoint: a cavity of radius a0 in an absorbing layer, stopped on two threads, resumes bit-identically on one",
           "[lattice][checkpoint]") {
     // many removed particles (a0 = 3 l_c), the damping layer's arrays and energy, 2 threads
     CavityConfig c = small_config();
     c.a0_over_lc = 3.0;
     c.boundary = BoundaryMode::absorbing;
     c.absorbing_width = 4.0;
-    c.delta_a_over_lc = 1.5;
-    c.threads = 2;
+    c.delta_a_over_lc = 1.0;
     const CavityResult full = run_cavity(c, 2);
     REQUIRE(full.final_energies.damped > 0.0);
     const fs::path dir = fresh_dir("absorbing");
     bool flag = false;
-    const CavityResult part = run_cavity(c, 2, stopping_hooks(dir, full.steps / 2 + 7, 0, &flag));
+    CavityConfig two = c;
+    two.threads = 2;  // bit-identical for any thread count, across a resume too
+    const CavityResult part = run_cavity(two, 2, stopping_hooks(dir, full.steps / 4 + 7, 0, &flag));
     REQUIRE(part.stop_reason == "interrupted");
-    CavityConfig one = c;
-    one.threads = 1;  // bit-identical for any thread count, across a resume too
-    const CavityResult resumed = run_cavity(one, 2, resume_hooks(dir));
-    CHECK(resumed.resumed_from_step == full.steps / 2 + 7);
+    const CavityResult resumed = run_cavity(c, 2, resume_hooks(dir));
+    CHECK(resumed.resumed_from_step == full.steps / 4 + 7);
     CHECK(same_series(resumed, full));
 }
