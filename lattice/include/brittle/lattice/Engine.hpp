@@ -255,6 +255,8 @@ public:
     /// is the constructor's, minus the slots of removed links), so the force loop sums in
     /// the same order.  The integrator and the guards are the caller's (set_integrator,
     /// set_guards); the damping layer is stored (set_damping is then not needed again).
+    /// Extra ForceTerms (add_force_term, md) are not part of it: a caller that adds them
+    /// saves and restores their own state.
     struct State {
         double dt = 0.0, t = 0.0;
         std::int64_t steps = 0;
