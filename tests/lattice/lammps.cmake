@@ -1,0 +1,20 @@
+# The hand-off to LAMMPS (issue 10): docs/scenes/lattice_lammps.md.
+#  1. lattice_lammps_tests: the exporter's files (Catch2, always run).
+#  2. test_lattice_lmp: Debian's `lmp` runs the exported deck.  Registered with add_test (not
+#     brittle_add_test) for SKIP_RETURN_CODE: without lmp a test exits 77 and ctest shows it
+#     as skipped, never as passed (as the validation Chromium tests do).
+brittle_add_test(lattice_lammps_tests
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/lammps/test_export.cpp
+  LIBS brittle::lattice
+  LABELS "lattice;lammps")
+target_include_directories(lattice_lammps_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/lammps)
+
+add_executable(test_lattice_lmp ${CMAKE_CURRENT_LIST_DIR}/lammps/test_lmp.cpp)
+target_link_libraries(test_lattice_lmp PRIVATE brittle::lattice brittle_test_main brittle::warnings brittle_sanitize)
+target_include_directories(test_lattice_lmp PRIVATE ${CMAKE_CURRENT_LIST_DIR}/lammps)
+foreach(_name "lammps: lmp runs the exported deck for a few hundred steps"
+              "lammps: the deck reproduces brittle's rim traction on 1 and 2 MPI ranks (tiny cavity)")
+  add_test(NAME "${_name}" COMMAND test_lattice_lmp "${_name}" WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("${_name}" PROPERTIES SKIP_RETURN_CODE 77 LABELS "lattice;lammps" TIMEOUT 300
+                       ENVIRONMENT "BRITTLE_BUILD=${CMAKE_BINARY_DIR}")
+endforeach()

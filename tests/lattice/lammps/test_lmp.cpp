@@ -1,0 +1,127 @@
+// Debian 12's LAMMPS runs what brittle-lattice export-lammps writes (issue 10).  Each
+// test exits 77 (ctest: skipped, SKIP_RETURN_CODE in tests/lattice/lammps.cmake) when
+// `lmp` is not installed; BRITTLE_LMP / BRITTLE_MPIRUN name other executables.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "LammpsFiles.hpp"
+#include "brittle/lattice/Cavity.hpp"
+#include "brittle/lattice/LammpsExport.hpp"
+
+namespace fs = std::filesystem;
+using namespace brittle::lattice;
+using namespace brittle::lattice::testing;
+
+namespace {
+
+/// Exit code ctest reads as "skipped".
+constexpr int kSkipExitCode = 77;
+/// Points per bond table in these tests (the default 1001 only makes the files larger:
+/// the tension branch is exact at any N, the Born–Mayer branch to (h²/8) f'').
+constexpr int kTestTablePoints = 201;
+
+std::string find_program(const char* env, const char* name) {
+    if (const char* e = std::getenv(env)) return fs::exists(e) ? std::string(e) : std::string();
+    for (const char* d : {"/usr/bin/", "/usr/local/bin/"})
+        if (fs::exists(fs::path(d) / name)) return (fs::path(d) / name).string();
+    return {};
+}
+
+std::string lmp_or_skip() {
+    const std::string lmp = find_program("BRITTLE_LMP", "lmp");
+    if (lmp.empty()) {
+        WARN("lmp (Debian package lammps) not found: skipped");
+        std::exit(kSkipExitCode);
+    }
+    return lmp;
+}
+
+fs::path work_dir(const std::string& name) {
+    const char* b = std::getenv("BRITTLE_BUILD");
+    const fs::path d = fs::path(b ? b : BRITTLE_BUILD_DIR) / "test-lammps-lmp" / name;
+    fs::remove_all(d);
+    return d;
+}
+
+/// Runs `prefix lmp -in in.lammps ...` in `dir`; returns the exit status.
+int run_lmp(const std::string& prefix, const std::string& lmp, const fs::path& dir, int nsteps, const std::string& log) {
+    const std::string cmd = "cd '" + dir.string() + "' && " + prefix + "'" + lmp + "' -in in.lammps -var nsteps " +
+                            std::to_string(nsteps) + " -log " + log + " -screen none -nocite > lmp.out 2>&1";
+    return std::system(cmd.c_str());
+}
+
+/// The book's lattice and law (α_l = 0.01, β_l = 0.6, B = 5, ε_cr = 0.1 %) on 13 × 15 particles,
+/// without never-linked contacts (the export has none: docs/scenes/lattice_lammps.md).
+CavityConfig tiny_cavity() {
+    CavityConfig c;
+    c.lattice.nx = 13;
+    c.lattice.ny = 15;
+    c.lattice.contacts = false;
+    c.region_count = 2;
+    c.seed = 3;
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("lammps: lmp runs the exported deck for a few hundred steps") {
+    const std::string lmp = lmp_or_skip();
+    const fs::path dir = work_dir("run");
+    LammpsExportOptions opt;
+    opt.table_points = kTestTablePoints;
+    const LammpsExportSummary s = export_lammps(tiny_cavity(), opt, dir);
+    const int steps = 300;
+    REQUIRE(steps < s.steps);
+    INFO(slurp(dir / "lmp.out"));
+    REQUIRE(run_lmp("", lmp, dir, steps, "log.lammps") == 0);
+    const std::string log = slurp(dir / "log.lammps");
+    CHECK(log.find("ERROR") == std::string::npos);
+    CHECK(log.find("Loop time") != std::string::npos);
+    const auto rows = read_traction(dir / "traction.lammps.txt");
+    REQUIRE(rows.size() == static_cast<std::size_t>(steps / 100));
+    for (const auto& r : rows) {
+        CHECK(std::isfinite(r[1]));
+        CHECK(r[1] > 0.0);       // the expanding rim is pushed back: compressive traction
+        CHECK(r[3] >= static_cast<double>(s.perimeter));  // the rim only grows
+    }
+}
+
+TEST_CASE("lammps: the deck reproduces brittle's rim traction on 1 and 2 MPI ranks (tiny cavity)") {
+    const std::string lmp = lmp_or_skip();
+    const CavityConfig cfg = tiny_cavity();
+    const CavityResult b = run_cavity(cfg, 0);
+    // The first 300 steps: the rim has broken its first links but the two runs have not yet
+    // parted (they do later: fracture amplifies the 1e-16 differences of summation order and
+    // the one-step difference in when a link leaves the force loop; the ensemble comparison
+    // is scripts/results-lattice-lammps).  Observed agreement ~1e-5 of the traction; the
+    // tolerance 1e-3 K0 covers the Born–Mayer table interpolation at 201 points.
+    const int steps = 300;
+    constexpr double kTolerance = 1e-3;  // [K0]
+    const fs::path dir = work_dir("compare");
+    LammpsExportOptions opt;
+    opt.table_points = kTestTablePoints;
+    (void)export_lammps(cfg, opt, dir);
+    std::vector<std::string> prefixes{""};
+    const std::string mpirun = find_program("BRITTLE_MPIRUN", "mpirun");
+    if (!mpirun.empty())
+        prefixes.push_back("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '" + mpirun +
+                           "' -np 2 --oversubscribe --mca mpi_yield_when_idle 1 ");
+    else
+        WARN("mpirun not found: the 2-rank run is not checked");
+    for (std::size_t p = 0; p < prefixes.size(); ++p) {
+        const std::string log = "log." + std::to_string(p + 1) + ".lammps";
+        INFO("ranks: " << p + 1 << "\n" << slurp(dir / "lmp.out"));
+        REQUIRE(run_lmp(prefixes[p], lmp, dir, steps, log) == 0);
+        if (p == 1) CHECK(slurp(dir / log).find("on 2 procs") != std::string::npos);
+        const auto rows = read_traction(dir / "traction.lammps.txt");
+        REQUIRE(rows.size() == static_cast<std::size_t>(steps / cfg.output_every));
+        for (std::size_t k = 0; k < rows.size(); ++k) {
+            INFO("row " << k << ": LAMMPS " << rows[k][1] << ", brittle " << b.traction[k].sigma_r_over_K0);
+            CHECK(rows[k][0] == Approx(b.traction[k].time / cfg.dt));
+            CHECK(std::abs(rows[k][1] - b.traction[k].sigma_r_over_K0) < kTolerance);
+        }
+    }
+}
