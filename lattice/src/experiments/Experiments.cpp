@@ -19,6 +19,9 @@ namespace fs = std::filesystem;
 namespace brittle::lattice {
 namespace {
 
+/// Quick Appendix D run: 40 t0 with the long-time fit from 8 t0 (the test's settings).
+constexpr double kQuickTransitionT0 = 40.0, kQuickTransitionFit = 8.0;
+
 /// NaN-safe JSON number (null when not finite).
 nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
@@ -39,7 +42,8 @@ int run_transition(Scene& scene, const SceneRunOptions& o) {
     if (o.quick) {
         c.lattice.nx = std::min(c.lattice.nx, 21);
         c.lattice.ny = std::min(c.lattice.ny, 61);
-        c.t_end_over_t0 = std::min(c.t_end_over_t0, 8.0);
+        c.t_end_over_t0 = std::min(c.t_end_over_t0, kQuickTransitionT0);
+        c.long_fit_from_over_t0 = std::min(c.long_fit_from_over_t0, kQuickTransitionFit);
     }
     c.threads = o.threads;
     const fs::path out(o.out);
