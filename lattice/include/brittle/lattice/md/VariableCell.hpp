@@ -13,7 +13,9 @@
 /// spurious shear; the Li–Johnson cell deforms isotropically (tests/lattice/md/test_cell.cpp).
 /// Integration: a velocity-Verlet-type splitting (half kicks of cell and particles, drift of
 /// s and h, forces, half kicks), with the velocity-dependent G⁻¹Ġṡ term taken explicitly:
-/// second order in δt for the cell, first order in that coupling term.
+/// second order in δt for the cell, first order in that coupling term.  The engine's energy
+/// guard does not apply (E is not conserved when the cell moves): raise Guards::max_energy_error.
+/// Hydrostatic load only (Σ = 0 in C2; the general applied stress of C4 is not implemented).
 #include <array>
 #include <memory>
 
