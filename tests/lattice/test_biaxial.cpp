@@ -74,6 +74,22 @@ TEST_CASE("lattice_biaxial: a pristine ideal lattice ruptures at the analytic st
     }
 }
 
+TEST_CASE("lattice_biaxial: the r_c = 0 state of an ideal lattice gives C11 and C12", "[lattice][biaxial]") {
+    // T12 (docs/equations/lattice_tension.md): with eps_x = 0 no link is shortened, sigma_y = C11 eps_y and
+    // sigma_x = C12 eps_y; the ideal triangular lattice has C11 = 3√3 k̄/4 and C12 = √3 k̄/4 (A9: E^(ε) = (2/√3) k̄,
+    // ν^(ε) = 1/3).  Tolerance 1 %: the first rupture is at eps_y = eps_cr/0.75 ≈ 1.3e-3 (finite-strain terms
+    // of that order), the same bound as the C66 check above.
+    const BiaxialConfig c = ideal();
+    const BiaxialPoint pt = run_biaxial_point(c, 0.0, 0);
+    const auto k0 = c.constants();
+    const double c11 = 0.75 * kSqrt3 * c.lattice.k_mean, c12 = 0.25 * kSqrt3 * c.lattice.k_mean;
+    CHECK(pt.eps_x == Approx(0.0).margin(1e-15));
+    CHECK(pt.sigma_y_over_K0 * k0.K0 / pt.eps_y == Approx(c11).epsilon(0.01));
+    CHECK(pt.sigma_x_over_K0 * k0.K0 / pt.eps_y == Approx(c12).epsilon(0.01));
+    const double e_eps = (c11 * c11 - c12 * c12) / c11;
+    CHECK(e_eps == Approx(k0.E_eps).epsilon(1e-12));
+}
+
 TEST_CASE("lattice_biaxial: an all-compression ratio is outside the test's range and says so", "[lattice][biaxial]") {
     // r_c > 3 leaves every link of the ideal lattice in compression (−r ε < 0 and (3 − r)ε/4 < 0)
     CHECK_THROWS_AS(run_biaxial_point(ideal(), 3.5, 0), ValidityError);
