@@ -411,12 +411,19 @@ PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const fs::path& o
         if (k % every == 0 || k == nsteps) sample();
         if (snaps && k == nsteps / 2) write_snapshot(snaps, e);
     }
+    // the first compressive pulse at each gauge: from the first interaction (the faces enter the
+    // cutoff, t_c; the attraction then pulls them together) until the first reflection can
+    // arrive — from the target's free surface or the flyer's rear, at C_L (M8)
+    const double t_contact = kPlateClearance / r.v;
+    std::vector<double> window(5);
+    for (int k = 0; k < 5; ++k)
+        window[k] = t_contact + std::min(2.0 * r.target_thickness - r.gauge_depth[k], 2.0 * r.flyer_thickness + r.gauge_depth[k]) / kLjCL;
     r.peak_sigma_y.assign(5, 0.0);
     for (int k = 0; k < 5; ++k)
-        for (double s : sig[k]) r.peak_sigma_y[k] = std::max(r.peak_sigma_y[k], -s);
+        for (std::size_t q = 0; q < times.size() && times[q] <= window[k]; ++q) r.peak_sigma_y[k] = std::max(r.peak_sigma_y[k], -sig[k][q]);
     r.arrival.assign(5, -1.0);
     for (int k = 0; k < 5; ++k)
-        for (std::size_t q = 0; q < times.size(); ++q)
+        for (std::size_t q = 0; q < times.size() && times[q] <= window[k]; ++q)
             if (-sig[k][q] >= kArrivalFraction * r.peak_sigma_y[k]) {
                 r.arrival[k] = times[q];
                 break;

@@ -86,7 +86,7 @@ struct PlateImpactConfig {
 struct PlateImpactResult {
     double v = 0;                         ///< [r0/t0]
     double flyer_thickness = 0, target_thickness = 0;  ///< [r0]
-    std::vector<double> peak_sigma_y;     ///< compressive peak of −σ_y at P1–P5 [ε/r0²]
+    std::vector<double> peak_sigma_y;     ///< compressive peak of −σ_y at P1–P5 in the first pulse (before any release can arrive) [ε/r0²]
     std::vector<double> arrival;          ///< time −σ_y first reaches half of the gauge's own peak [t0]
     std::vector<double> gauge_depth;      ///< [r0]
     double shock_velocity = 0;            ///< (depth P5 − depth P1) / (t5 − t1) [r0/t0]
