@@ -21,12 +21,13 @@ struct Brute {
     std::vector<double> fx, fy;
     double energy = 0;
 };
-Brute brute_force(const Engine& e, const Box& box, double rc) {
+template <class P = LennardJones>
+Brute brute_force(const Engine& e, const Box& box, double rc, P pot = P{}) {
     Brute b;
     const std::size_t n = e.size();
     b.fx.assign(n, 0.0);
     b.fy.assign(n, 0.0);
-    const Shifted s(LennardJones{}, rc);
+    const Shifted s(pot, rc);
     for (std::size_t i = 0; i < n; ++i)
         for (std::size_t j = i + 1; j < n; ++j) {
             double dx = e.x()[j] - e.x()[i], dy = e.y()[j] - e.y()[i];
@@ -52,9 +53,10 @@ void jiggle(Engine& e, double amp, std::uint64_t seed) {
     }
 }
 
-void compare(Engine& e, const PairTerm& t, double rc) {
+template <class P = LennardJones>
+void compare(Engine& e, const PairTerm& t, double rc, P pot = P{}) {
     e.compute_forces();
-    const Brute b = brute_force(e, t.box(), rc);
+    const Brute b = brute_force(e, t.box(), rc, pot);
     std::set<std::pair<int, int>> got;
     e.visit_pairs([&](const PairView& p) { got.insert({std::min(p.i, p.j), std::max(p.i, p.j)}); });
     CHECK(got == b.pairs);
@@ -137,4 +139,31 @@ TEST_CASE("md engine: LJ crystal in NVE conserves energy with velocity Verlet th
     // the stability guard knows the pair term: ω_max from its Gershgorin rows
     CHECK(e.max_frequency_bound() > 20.0);
     CHECK(e.max_frequency_bound() < 60.0);
+}
+
+TEST_CASE("md pair term: Morse and Born-Mayer through the same list match the O(N^2) reference", "[md]") {
+    Crystal c = triangular_crystal(12, 12, 1.0, true, false);  // periodic in x only: free top and bottom
+    Engine e(c.geometry, md_params(), 0.002);
+    jiggle(e, 0.06, 5);
+    const Morse mo{1.3, 1.0, 5.0};
+    auto t = attach_pair_term(e, mo, 2.0, c.box, 0.25);
+    compare(e, *t, 2.0, mo);
+    Engine e2(c.geometry, md_params(), 0.002);
+    jiggle(e2, 0.06, 6);
+    const BornMayer bm{50.0, 3.0};
+    auto t2 = attach_pair_term(e2, bm, 1.8, c.box, 0.25);
+    compare(e2, *t2, 1.8, bm);
+}
+
+TEST_CASE("md engine: results are bit-identical for 1 and 2 threads", "[md]") {
+    std::vector<double> x[2];
+    for (int t = 0; t < 2; ++t) {
+        Crystal c = triangular_crystal(16, 16, 1.0, true, true);
+        Engine e(c.geometry, md_params(), 0.004, t + 1);
+        thermalize(e, 0.05, 3);
+        attach_pair_term(e, LennardJones{}, kLammpsLjCutoff, c.box);
+        for (int s = 0; s < 300; ++s) e.step();
+        x[t] = e.x();
+    }
+    CHECK(x[0] == x[1]);
 }
