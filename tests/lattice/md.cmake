@@ -4,4 +4,4 @@ brittle_add_test(lattice_md_tests
           ${CMAKE_CURRENT_LIST_DIR}/md/test_integrators.cpp ${CMAKE_CURRENT_LIST_DIR}/md/test_thermo.cpp
           ${CMAKE_CURRENT_LIST_DIR}/md/test_cell.cpp ${CMAKE_CURRENT_LIST_DIR}/md/test_config_stress.cpp
   LIBS brittle::lattice
-  LABELS lattice md)
+  LABELS lattice)
