@@ -8,7 +8,7 @@
 /// test problem x'' = −ω² x with bounded solutions; the engine refuses ω_max δt beyond it
 /// unless Guards::allow_unstable).  Bounds from the amplification matrices
 /// (docs/equations/md.md §"Stability"): Verlet family 2, Beeman 2, McLachlan SB3A 2.922,
-/// Gear 5-value 1.114 (below it Gear grows weakly, |λ| − 1 ≈ (ωδt)⁶/9 for small ωδt).
+/// Gear 5-value 1.114 (below it Gear grows weakly, |λ| − 1 ≈ (ωδt)⁶/27 for small ωδt).
 ///
 /// Multistep methods (position Verlet's x_{n−1}, Beeman's a_{n−1}, Gear's higher
 /// derivatives) keep history; when the engine's positions or velocities were changed
