@@ -235,6 +235,19 @@ void load_curve(std::string_view bytes, const std::string& what, std::vector<Ten
     r.expect_done();
 }
 
+/// The newest good checkpoint of this tension realization (empty: none); refuses one of
+/// another experiment or realization.
+std::optional<CheckpointData> load_tension_checkpoint(const CheckpointPolicy& ckpt, std::uint64_t realization) {
+    auto d = load_checkpoint(ckpt);
+    if (!d) return d;
+    const std::string ex = d->meta.value("experiment", std::string());
+    const std::uint64_t rz = d->meta.value("realization", std::uint64_t{0});
+    if (ex != "tension" || rz != realization)
+        throw CheckpointError(ckpt.dir.string() + ": checkpoint of experiment '" + ex + "', realization " + std::to_string(rz) +
+                              "; expected tension realization " + std::to_string(realization));
+    return d;
+}
+
 TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, const TensionHooks& hooks) {
     TensionResult r;
     r.realization = realization;
@@ -285,12 +298,8 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
     std::uint64_t generation = 0;
     bool resumed = false, finished_before = false;
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_checkpoint(ckpt)) {
+        if (const auto d = load_tension_checkpoint(ckpt, realization)) {
             const std::string what = ckpt.dir.string();
-            if (d->meta.value("experiment", std::string()) != "tension" || d->meta.value("realization", std::uint64_t{0}) != realization)
-                throw CheckpointError(what + ": checkpoint of experiment '" + d->meta.value("experiment", std::string()) +
-                                      "', realization " + std::to_string(d->meta.value("realization", std::uint64_t{0})) +
-                                      "; expected tension realization " + std::to_string(realization));
             e.import_state(decode_engine_state(d->section("engine"), what));
             drive.load(d->section("grips"), what);
             load_curve(d->section("curve"), what, r.curve, mon);
@@ -398,14 +407,57 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
         }
     const auto t0 = std::chrono::steady_clock::now();
     Monitor mon;
-    r.curve.push_back(sample(e, s, k0, 0.0, 0.0, true));
-    mon.add(r.curve.back());
     r.stop_reason = "max_strain";
     double eps = 0.0;
-    std::int64_t iterations = 0;
+    std::int64_t iterations = 0, stepn = 0;
     const std::int64_t every = std::max<std::int64_t>(
         1, static_cast<std::int64_t>(std::llround(c.lattice.eps_cr / (c.samples_per_eps_cr * c.qs_strain_increment))));
-    for (std::int64_t stepn = 1;; ++stepn) {
+    // checkpoints at the sample points, as in run_dynamic; the load step's position is
+    // (ε, increment, FIRE iterations so far); each relaxation starts from rest (relax_fire)
+    CheckpointPolicy ckpt = hooks.checkpoint;
+    const bool checkpointing = !ckpt.dir.empty();
+    if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = tension_config_hash(c);
+    std::uint64_t generation = 0;
+    bool resumed = false, finished_before = false;
+    if (checkpointing && ckpt.resume) {
+        if (const auto d = load_tension_checkpoint(ckpt, realization)) {
+            const std::string what = ckpt.dir.string();
+            e.import_state(decode_engine_state(d->section("engine"), what));
+            load_curve(d->section("curve"), what, r.curve, mon);
+            ByteReader q(d->section("load_steps"), what + " [load_steps]");
+            eps = q.f64();
+            stepn = q.i64();
+            iterations = q.i64();
+            q.expect_done();
+            generation = d->meta.value("generation", std::uint64_t{0}) + 1;
+            finished_before = d->meta.value("finished", false);
+            r.stop_reason = d->meta.value("stop_reason", r.stop_reason);
+            resumed = true;
+        }
+    }
+    auto save = [&](bool finished) {
+        CheckpointData d;
+        d.meta = {{"experiment", "tension"}, {"method", "quasi_static"}, {"realization", realization}, {"step", stepn},
+                  {"eps_y", eps}, {"particles", e.size()}, {"links", e.links()}, {"finished", finished},
+                  {"stop_reason", r.stop_reason}, {"seed", c.seed}, {"lattice_nx", c.lattice.nx}, {"lattice_ny", c.lattice.ny},
+                  {"sections", {"curve", "engine", "load_steps"}}};
+        d.sections["engine"] = encode_engine_state(e.export_state());
+        d.sections["curve"] = save_curve(r.curve, mon);
+        ByteWriter q;
+        q.f64(eps);
+        q.i64(stepn);
+        q.i64(iterations);
+        d.sections["load_steps"] = std::move(q.bytes());
+        if (write_checkpoint(ckpt, std::move(d), generation)) ++generation;
+    };
+    if (!resumed) {
+        r.curve.push_back(sample(e, s, k0, 0.0, 0.0, true));
+        mon.add(r.curve.back());
+    }
+    auto last_ckpt = std::chrono::steady_clock::now();
+    std::int64_t last_ckpt_step = stepn;
+    while (!finished_before) {
+        ++stepn;
         const double eps_new = eps + c.qs_strain_increment;
         // affine part of the increment (T6), grips exactly on the prescribed lines (3.4)
         affine_scale(e, s.xc, s.yc, (1.0 - c.nu_eps * eps_new) / (1.0 - c.nu_eps * eps), (1.0 + eps_new) / (1.0 + eps));
@@ -425,12 +477,28 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
             r.stop_reason = "failed";
             break;
         }
-        if (eps >= c.max_strain) break;
-        if (hooks.stop_requested && hooks.stop_requested()) {
-            r.stop_reason = "interrupted";
+        if (eps >= c.max_strain) {
+            r.stop_reason = "max_strain";
             break;
         }
+        const bool stop = hooks.stop_requested && hooks.stop_requested();
+        const auto now = std::chrono::steady_clock::now();
+        const bool late = ckpt.deadline && now >= *ckpt.deadline;
+        if (stop) r.stop_reason = "interrupted";
+        else if (late) r.stop_reason = "max walltime reached";
+        if (checkpointing) {
+            // every_steps counts load increments here
+            const bool due = (ckpt.every_steps > 0 && stepn / ckpt.every_steps > last_ckpt_step / ckpt.every_steps) ||
+                             (ckpt.every_seconds > 0.0 && std::chrono::duration<double>(now - last_ckpt).count() >= ckpt.every_seconds);
+            if (stop || late || due) {
+                save(false);
+                last_ckpt = now;
+                last_ckpt_step = stepn;
+            }
+        }
+        if (stop || late) break;
     }
+    if (checkpointing && !finished_before && r.stop_reason != "interrupted" && r.stop_reason != "max walltime reached") save(true);
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.steps = iterations;
     r.dt = 0.0;

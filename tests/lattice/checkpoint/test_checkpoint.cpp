@@ -354,3 +354,37 @@ TEST_CASE("lattice checkpoint: a cavity of radius a0 in an absorbing layer, stop
     CHECK(resumed.resumed_from_step == full.steps / 4 + 7);
     CHECK(same_series(resumed, full));
 }
+
+TEST_CASE("lattice checkpoint: a quasi-static tension run stopped at a sample point resumes bit-identically",
+          "[lattice][checkpoint]") {
+    // the small quasi-static specimen of test_tension.cpp (15 x 41, FIRE equilibria)
+    TensionConfig c = quick_tension(TensionConfig{});
+    c.strain_rate_per_s = 1.0;
+    c.lattice.nx = 15;
+    c.lattice.ny = 41;
+    c.gauge_positions = {0.0};
+    c.gauge_length = 4.0;
+    c.method = TensionMethod::quasi_static;
+    c.qs_strain_increment = 2e-5;
+    const TensionResult full = run_tension(c, 0);
+    REQUIRE(full.curve.size() > 6);
+    const int at = static_cast<int>(full.curve.size()) / 2;
+    const fs::path dir = fresh_dir("quasi_static");
+    TensionHooks h;
+    h.checkpoint.dir = dir;
+    h.checkpoint.note = [](const std::string&) {};
+    int polls = 0;
+    h.stop_requested = [&polls, at] { return ++polls == at; };
+    REQUIRE(run_tension(c, 0, h).stop_reason == "interrupted");
+    TensionHooks again;
+    again.checkpoint.dir = dir;
+    again.checkpoint.resume = true;
+    const TensionResult resumed = run_tension(c, 0, again);
+    REQUIRE(resumed.curve.size() == full.curve.size());
+    bool same = resumed.stop_reason == full.stop_reason && resumed.steps == full.steps;
+    for (std::size_t k = 0; k < full.curve.size(); ++k)
+        for (auto f : {&TensionSample::eps_y, &TensionSample::eps_x, &TensionSample::sigma_y_over_E0, &TensionSample::damage,
+                       &TensionSample::potential})
+            same = same && std::memcmp(&(full.curve[k].*f), &(resumed.curve[k].*f), sizeof(double)) == 0;
+    CHECK(same);
+}
