@@ -41,7 +41,7 @@ std::filesystem::path resume_scene_path(const std::filesystem::path& dir, const 
 int run_cavity_scene(Scene& scene, const CavityRunOptions& o);
 
 /// Runs the tension test of `scene` (run_tension_scene) with checkpoints per realization
-/// (dynamic method; a quasi-static realization is run again from the start on resume).
+/// (both methods; at the curve's sample points).
 int run_tension_scene_checkpointed(Scene& scene, const CavityRunOptions& o);
 
 }  // namespace brittle::lattice

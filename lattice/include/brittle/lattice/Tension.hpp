@@ -113,8 +113,8 @@ struct TensionResult {
 struct TensionHooks {
     std::function<bool()> stop_requested;
     std::function<void(const Engine&)> on_finish;
-    /// Checkpoints of this realization, dynamic method only (issue 10,
-    /// docs/scenes/lattice_checkpoint.md); polled at the curve's sample points.  Empty dir: none.
+    /// Checkpoints of this realization (issue 10, docs/scenes/lattice_checkpoint.md), at
+    /// the curve's sample points (quasi-static: every_steps counts load increments).  Empty dir: none.
     CheckpointPolicy checkpoint;
 };
 
@@ -153,7 +153,7 @@ struct SceneRunOptions {
     int threads = 1;
     bool quick = false;
     std::function<bool()> stop_requested;
-    /// Checkpoints of realization r (issue 10; dynamic tension only); empty: none.
+    /// Checkpoints of realization r (issue 10; tension); empty: none.
     std::function<CheckpointPolicy(std::uint64_t)> checkpoint_for = {};
 };
 /// Reads the tension scene, runs it, writes DIR/strength.csv (`realization`,
