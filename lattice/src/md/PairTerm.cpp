@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <unordered_map>
 
 #include "brittle/common/Error.hpp"
 
@@ -21,66 +22,46 @@ void VerletList::shift(const Box& b, std::uint8_t code, double& sx, double& sy) 
     sy = na * b.ay + nb * b.by;
 }
 
-void VerletList::extended(const std::vector<double>& x, const std::vector<double>& y, const Box& b,
-                          std::vector<double>& xw, std::vector<double>& yw) const {
-    const std::size_t n = n_, ng = ghost_src_.size();
-    xw.resize(n + ng);
-    yw.resize(n + ng);
-    for (std::size_t i = 0; i < n; ++i) {
-        xw[i] = x[i] - (ka_[i] * b.ax + kb_[i] * b.bx);
-        yw[i] = y[i] - (ka_[i] * b.ay + kb_[i] * b.by);
-    }
-    double shx[9], shy[9];
-    for (std::uint8_t c = 0; c < 9; ++c) shift(b, c, shx[c], shy[c]);
+void VerletList::ghost_positions(const std::vector<double>& x, const std::vector<double>& y, const Box& b,
+                                 std::vector<double>& gx, std::vector<double>& gy) const {
+    const std::size_t ng = ghost_src_.size();
+    gx.resize(ng);
+    gy.resize(ng);
     for (std::size_t g = 0; g < ng; ++g) {
-        xw[n + g] = xw[ghost_src_[g]] + shx[ghost_img_[g]];
-        yw[n + g] = yw[ghost_src_[g]] + shy[ghost_img_[g]];
+        const double ma = ghost_ma_[g], mb = ghost_mb_[g];
+        gx[g] = x[ghost_src_[g]] + (ma * b.ax + mb * b.bx);
+        gy[g] = y[ghost_src_[g]] + (ma * b.ay + mb * b.by);
     }
 }
 
 bool VerletList::update(const std::vector<double>& x, const std::vector<double>& y, const Box& b,
-                        std::vector<double>& xw, std::vector<double>& yw) {
-    // one pass over the atoms: wrapped positions and the largest displacement since the build
+                        std::vector<double>& gx, std::vector<double>& gy) {
+    // the largest displacement since the build (one read-only pass), then the ghosts
     const std::size_t n = x.size();
+    bool rebuilt = false;
     if (!built_ || n != x0_.size()) {
         build(x, y, b);
-        extended(x, y, b, xw, yw);
-        return true;
-    }
-    const std::size_t ng = ghost_src_.size();
-    xw.resize(n + ng);
-    yw.resize(n + ng);
-    const double* __restrict xs = x.data();
-    const double* __restrict ys = y.data();
-    const double* __restrict x0 = x0_.data();
-    const double* __restrict y0 = y0_.data();
-    const std::int32_t* __restrict ka = ka_.data();
-    const std::int32_t* __restrict kb = kb_.data();
-    double* __restrict ox = xw.data();
-    double* __restrict oy = yw.data();
-    const double ax = b.ax, ay = b.ay, bx = b.bx, by = b.by;
-    double m2 = 0.0;
+        rebuilt = true;
+    } else {
+        const double* __restrict xs = x.data();
+        const double* __restrict ys = y.data();
+        const double* __restrict x0 = x0_.data();
+        const double* __restrict y0 = y0_.data();
+        double m2 = 0.0;
 #pragma omp simd reduction(max : m2)
-    for (std::size_t i = 0; i < n; ++i) {
-        const double dx = xs[i] - x0[i], dy = ys[i] - y0[i];
-        const double d2 = dx * dx + dy * dy;
-        m2 = d2 > m2 ? d2 : m2;
-        ox[i] = xs[i] - (ka[i] * ax + kb[i] * bx);
-        oy[i] = ys[i] - (ka[i] * ay + kb[i] * by);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double dx = xs[i] - x0[i], dy = ys[i] - y0[i];
+            const double d2 = dx * dx + dy * dy;
+            m2 = d2 > m2 ? d2 : m2;
+        }
+        const double da = std::hypot(b.ax - box0_.ax, b.ay - box0_.ay), db = std::hypot(b.bx - box0_.bx, b.by - box0_.by);
+        if (!(2.0 * std::sqrt(m2) + da + db <= skin_)) {  // also when a position is not finite
+            build(x, y, b);
+            rebuilt = true;
+        }
     }
-    const double da = std::hypot(b.ax - box0_.ax, b.ay - box0_.ay), db = std::hypot(b.bx - box0_.bx, b.by - box0_.by);
-    if (!(2.0 * std::sqrt(m2) + da + db <= skin_)) {  // also when a position is not finite
-        build(x, y, b);
-        extended(x, y, b, xw, yw);
-        return true;
-    }
-    double shx[9], shy[9];
-    for (std::uint8_t c = 0; c < 9; ++c) shift(b, c, shx[c], shy[c]);
-    for (std::size_t g = 0; g < ng; ++g) {
-        ox[n + g] = ox[ghost_src_[g]] + shx[ghost_img_[g]];
-        oy[n + g] = oy[ghost_src_[g]] + shy[ghost_img_[g]];
-    }
-    return false;
+    ghost_positions(x, y, b, gx, gy);
+    return rebuilt;
 }
 
 bool VerletList::needs_rebuild(const std::vector<double>& x, const std::vector<double>& y, const Box& b) const {
@@ -108,8 +89,7 @@ void VerletList::build(const std::vector<double>& x, const std::vector<double>& 
     x0_ = x;
     y0_ = y;
     box0_ = b;
-    ka_.assign(n, 0);
-    kb_.assign(n, 0);
+    std::vector<std::int32_t> ka(n, 0), kb(n, 0);  // wrap counts: atom i sits in the cell at s − (ka, kb)
     std::vector<double> sa(n), sb(n);
     double amin = std::numeric_limits<double>::infinity(), amax = -amin, bmin = amin, bmax = -amin;
     for (std::size_t i = 0; i < n; ++i) {
@@ -117,12 +97,12 @@ void VerletList::build(const std::vector<double>& x, const std::vector<double>& 
         if (!std::isfinite(sa[i]) || !std::isfinite(sb[i])) throw Error("md: non-finite position of atom " + std::to_string(i));
         if (b.periodic_a) {
             const double f = std::floor(sa[i]);
-            ka_[i] = static_cast<std::int32_t>(f);
+            ka[i] = static_cast<std::int32_t>(f);
             sa[i] -= f;
         }
         if (b.periodic_b) {
             const double f = std::floor(sb[i]);
-            kb_[i] = static_cast<std::int32_t>(f);
+            kb[i] = static_cast<std::int32_t>(f);
             sb[i] -= f;
         }
         amin = std::min(amin, sa[i]);
@@ -158,16 +138,18 @@ void VerletList::build(const std::vector<double>& x, const std::vector<double>& 
         std::vector<std::int64_t> fill(cst.begin(), cst.end() - 1);
         for (std::size_t i = 0; i < n; ++i) members[fill[cell[i]]++] = static_cast<std::int32_t>(i);
     }
-    std::vector<double> xw(n), yw(n);
+    std::vector<double> xw(n), yw(n);  // wrapped positions, for the search only
     for (std::size_t i = 0; i < n; ++i) {
-        xw[i] = x[i] - (ka_[i] * b.ax + kb_[i] * b.bx);
-        yw[i] = y[i] - (ka_[i] * b.ay + kb_[i] * b.by);
+        xw[i] = x[i] - (ka[i] * b.ax + kb[i] * b.bx);
+        yw[i] = y[i] - (ka[i] * b.ay + kb[i] * b.by);
     }
-    // half list per atom (partners j > i; a pair across a periodic edge is kept by its lower
-    // atom, the partner as a ghost), atoms first, ghosts after
+    // half list per atom (partners j > i), atoms first, ghosts after.  In unwrapped coordinates
+    // the separation is x_j − x_i + h m with m = n + k_i − k_j (n: the edge crossed in the
+    // search): m = 0 → the atom itself, else a ghost (j, m)
     ghost_src_.clear();
-    ghost_img_.clear();
-    std::vector<std::int32_t> ghost_of;  // (code, atom) → ghost index, −1 none
+    ghost_ma_.clear();
+    ghost_mb_.clear();
+    std::unordered_map<std::uint64_t, std::int32_t> ghost_of;  // (atom, m) → ghost index
     hs_.assign(n + 1, 0);
     hm_.assign(n, 0);
     hj_.clear();
@@ -200,18 +182,22 @@ void VerletList::build(const std::vector<double>& x, const std::vector<double>& 
                     if (static_cast<std::size_t>(j) <= i) continue;
                     const double dx = xw[j] + sx - xw[i], dy = yw[j] + sy - yw[i];
                     if (dx * dx + dy * dy >= cut2) continue;
-                    if (code == kNoImage) {
+                    const std::int32_t ma = static_cast<std::int32_t>(ia) + ka[i] - ka[j];
+                    const std::int32_t mb = static_cast<std::int32_t>(ib) + kb[i] - kb[j];
+                    if (ma == 0 && mb == 0) {
                         inner.push_back(j);
                         continue;
                     }
-                    if (ghost_of.empty()) ghost_of.assign(9 * n, -1);
-                    std::int32_t& g = ghost_of[code * n + static_cast<std::size_t>(j)];
-                    if (g < 0) {
-                        g = static_cast<std::int32_t>(ghost_src_.size());
+                    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(j)) << 32) |
+                                              (static_cast<std::uint64_t>(static_cast<std::uint16_t>(ma)) << 16) |
+                                              static_cast<std::uint64_t>(static_cast<std::uint16_t>(mb));
+                    auto [it, fresh] = ghost_of.try_emplace(key, static_cast<std::int32_t>(ghost_src_.size()));
+                    if (fresh) {
                         ghost_src_.push_back(j);
-                        ghost_img_.push_back(code);
+                        ghost_ma_.push_back(ma);
+                        ghost_mb_.push_back(mb);
                     }
-                    outer.push_back(ni + g);
+                    outer.push_back(ni + it->second);
                 }
             }
         }
@@ -230,7 +216,8 @@ namespace {
 /// Half-list forces of one potential (scalar, branch-free: the cutoff is a select).
 template <class P>
 void pair_forces(const P& pot_in, double rc2, const VerletList& L, const double* __restrict xw,
-                 const double* __restrict yw, double* __restrict fx, double* __restrict fy, std::size_t n) {
+                 const double* __restrict yw, const double* __restrict gx, const double* __restrict gy,
+                 double* __restrict fx, double* __restrict fy, std::size_t n) {
     const P pot = pot_in;  // a local copy: no aliasing with the force arrays
     const std::int64_t* __restrict hs = L.start().data();
     const std::int64_t* __restrict hm = L.mid().data();
@@ -253,8 +240,8 @@ void pair_forces(const P& pot_in, double rc2, const VerletList& L, const double*
             fy[j] += fr * dy;
         }
         for (std::int64_t k = k1; k < k2; ++k) {
-            const std::int32_t e = hj[k], j = gs[e - ni];
-            const double dx = xw[e] - xi, dy = yw[e] - yi;
+            const std::int32_t g = hj[k] - ni, j = gs[g];
+            const double dx = gx[g] - xi, dy = gy[g] - yi;
             const double r2 = dx * dx + dy * dy;
             const double f = pot.force_over_r(r2);
             const double fr = r2 < rc2 ? f : 0.0;
@@ -278,31 +265,32 @@ void PairTerm::refresh(const Engine& e) const {
 }
 
 void PairTerm::add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) {
-    list_.update(e.x(), e.y(), box_, xw_, yw_);
+    list_.update(e.x(), e.y(), box_, gx_, gy_);
     const double rc2 = rc_ * rc_;
-    std::visit([&](const auto& p) { pair_forces(p, rc2, list_, xw_.data(), yw_.data(), fx.data(), fy.data(), e.size()); },
-               pot_);
+    std::visit([&](const auto& p) {
+        pair_forces(p, rc2, list_, e.x().data(), e.y().data(), gx_.data(), gy_.data(), fx.data(), fy.data(), e.size());
+    }, pot_);
 }
 
 double PairTerm::energy(const Engine& e) const {
     refresh(e);
-    std::vector<double> xw, yw;
-    list_.extended(e.x(), e.y(), box_, xw, yw);
+    std::vector<double> gx, gy;
+    list_.ghost_positions(e.x(), e.y(), box_, gx, gy);
     double v = 0.0;
     std::visit([&](const auto& p) {
         const Shifted s(p, rc_);
-        list_.for_each_pair(xw, yw, rc_, [&](std::int32_t, std::int32_t, double, double, double r) { v += s.energy(r); });
+        list_.for_each_pair(e.x(), e.y(), gx, gy, rc_, [&](std::int32_t, std::int32_t, double, double, double r) { v += s.energy(r); });
     }, pot_);
     return v;
 }
 
 void PairTerm::visit_pairs(const Engine& e, const std::function<void(const PairView&)>& visit) const {
     refresh(e);
-    std::vector<double> xw, yw;
-    list_.extended(e.x(), e.y(), box_, xw, yw);
+    std::vector<double> gx, gy;
+    list_.ghost_positions(e.x(), e.y(), box_, gx, gy);
     std::visit([&](const auto& p) {
         const Shifted s(p, rc_);
-        list_.for_each_pair(xw, yw, rc_, [&](std::int32_t i, std::int32_t j, double dx, double dy, double r) {
+        list_.for_each_pair(e.x(), e.y(), gx, gy, rc_, [&](std::int32_t i, std::int32_t j, double dx, double dy, double r) {
             PairView pv{i, j, -1, LinkState::contact_only, r, rc_, 0.0, s.force(r), s.tangent(r), s.energy(r), dx, dy};
             visit(pv);
         });
@@ -311,11 +299,11 @@ void PairTerm::visit_pairs(const Engine& e, const std::function<void(const PairV
 
 void PairTerm::add_frequency_rows(const Engine& e, std::vector<double>& row) const {
     refresh(e);
-    std::vector<double> xw, yw;
-    list_.extended(e.x(), e.y(), box_, xw, yw);
+    std::vector<double> gx, gy;
+    list_.ghost_positions(e.x(), e.y(), box_, gx, gy);
     std::visit([&](const auto& p) {
         const Shifted s(p, rc_);
-        list_.for_each_pair(xw, yw, rc_, [&](std::int32_t i, std::int32_t j, double, double, double r) {
+        list_.for_each_pair(e.x(), e.y(), gx, gy, rc_, [&](std::int32_t i, std::int32_t j, double, double, double r) {
             const double v = std::abs(s.tangent(r)) + std::abs(s.force(r)) / r;
             row[i] += v;
             row[j] += v;
@@ -325,12 +313,12 @@ void PairTerm::add_frequency_rows(const Engine& e, std::vector<double>& row) con
 
 std::array<double, 3> PairTerm::virial(const Engine& e) const {
     refresh(e);
-    std::vector<double> xw, yw;
-    list_.extended(e.x(), e.y(), box_, xw, yw);
+    std::vector<double> gx, gy;
+    list_.ghost_positions(e.x(), e.y(), box_, gx, gy);
     std::array<double, 3> w{0, 0, 0};
     std::visit([&](const auto& p) {
         const Shifted s(p, rc_);
-        list_.for_each_pair(xw, yw, rc_, [&](std::int32_t, std::int32_t, double dx, double dy, double r) {
+        list_.for_each_pair(e.x(), e.y(), gx, gy, rc_, [&](std::int32_t, std::int32_t, double dx, double dy, double r) {
             const double fr = s.force(r) / r;
             w[0] += fr * dx * dx;
             w[1] += fr * dy * dy;

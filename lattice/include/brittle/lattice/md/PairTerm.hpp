@@ -25,11 +25,12 @@ namespace brittle::lattice::md {
 /// Image code: (n_a + 1)·3 + (n_b + 1), n ∈ {−1, 0, 1}; 4 = no image.
 inline constexpr std::uint8_t kNoImage = 4;
 /// Verlet list with skin.  Layout for the force loop: a HALF list (each unordered pair once,
-/// from its lower atom), CSR per atom, over an extended coordinate array: the atoms, then
-/// ghost copies of the atoms that neighbour across a periodic edge (ghost = atom + image
-/// shift, refreshed every call), so the loop never applies an image.  Per atom the
-/// partners that are atoms come first ([start(i), mid(i))), ghosts after ([mid(i), start(i+1)),
-/// reaction to the ghost's source atom).  The loop is scalar and branch-free: measured on
+/// from its lower atom), CSR per atom.  Coordinates are the engine's own (unwrapped) arrays;
+/// a partner whose separation needs an image shift h·m (m an integer pair: the edge crossed
+/// plus the wrap counts of the two atoms at the build) is a ghost — a copy x_j + h·m kept in
+/// a small side array refreshed every call — so the loop never applies an image and nothing
+/// copies the atoms.  Per atom the partners that are atoms come first ([start(i), mid(i))),
+/// ghosts after ([mid(i), start(i+1)), index atoms() + ghost, reaction to its source atom).  The loop is scalar and branch-free: measured on
 /// the in.lj2d crystal it beat AVX-512 gather/scatter variants (half list with scattered
 /// reactions, full list in chunked ELL form) by 1.3–2× per core (docs/results/md_integrators.md).
 class VerletList {
@@ -39,13 +40,13 @@ public:
     void build(const std::vector<double>& x, const std::vector<double>& y, const Box& box);
     /// The displacement criterion (see the file comment); true when never built.
     bool needs_rebuild(const std::vector<double>& x, const std::vector<double>& y, const Box& box) const;
-    /// The force call's one pass: extended coordinates (atoms wrapped into the cell, ghosts)
-    /// into (xw, yw), rebuilding first when the criterion says so.  Returns whether it rebuilt.
+    /// The force call's pass: the displacement check (rebuilding when it says so), then the
+    /// ghost coordinates into (gx, gy).  Returns whether it rebuilt.
     bool update(const std::vector<double>& x, const std::vector<double>& y, const Box& box,
-                std::vector<double>& xw, std::vector<double>& yw);
-    /// Extended coordinates for the current box without the rebuild check.
-    void extended(const std::vector<double>& x, const std::vector<double>& y, const Box& box,
-                  std::vector<double>& xw, std::vector<double>& yw) const;
+                std::vector<double>& gx, std::vector<double>& gy);
+    /// Ghost coordinates x_src + h·m for the current box, without the rebuild check.
+    void ghost_positions(const std::vector<double>& x, const std::vector<double>& y, const Box& box,
+                         std::vector<double>& gx, std::vector<double>& gy) const;
     /// Image shift (sx, sy) = n_a a + n_b b of an image code.
     static void shift(const Box& box, std::uint8_t code, double& sx, double& sy);
 
@@ -60,13 +61,15 @@ public:
     const std::vector<std::int64_t>& start() const { return hs_; }
     const std::vector<std::int64_t>& mid() const { return hm_; }
     const std::vector<std::int32_t>& partners() const { return hj_; }
-    /// The atom a ghost copies and its image code.
+    /// The atom a ghost copies and its image shift m (ghost = x_src + m_a a + m_b b).
     const std::vector<std::int32_t>& ghost_source() const { return ghost_src_; }
-    const std::vector<std::uint8_t>& ghost_image() const { return ghost_img_; }
+    const std::vector<std::int32_t>& ghost_shift_a() const { return ghost_ma_; }
+    const std::vector<std::int32_t>& ghost_shift_b() const { return ghost_mb_; }
     /// Calls f(i, j, dx, dy, r) once per unordered pair within `rc` (atoms i, j; d = r_j − r_i
-    /// by the stored image), from extended coordinates (xw, yw).
+    /// by the stored image), from the atoms' (x, y) and the ghosts' (gx, gy) coordinates.
     template <class F>
-    void for_each_pair(const std::vector<double>& xw, const std::vector<double>& yw, double rc, F&& f) const;
+    void for_each_pair(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& gx,
+                       const std::vector<double>& gy, double rc, F&& f) const;
 
 private:
     double rc_, skin_;
@@ -75,21 +78,21 @@ private:
     std::size_t n_ = 0;
     std::vector<std::int64_t> hs_, hm_;
     std::vector<std::int32_t> hj_;
-    std::vector<std::int32_t> ghost_src_;
-    std::vector<std::uint8_t> ghost_img_;
-    std::vector<std::int32_t> ka_, kb_;  ///< wrap counts per atom
+    std::vector<std::int32_t> ghost_src_, ghost_ma_, ghost_mb_;
     std::vector<double> x0_, y0_;        ///< positions at the build
     Box box0_;
 };
 
 template <class F>
-void VerletList::for_each_pair(const std::vector<double>& xw, const std::vector<double>& yw, double rc, F&& f) const {
+void VerletList::for_each_pair(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& gx,
+                               const std::vector<double>& gy, double rc, F&& f) const {
     const double rc2 = rc * rc;
     for (std::size_t i = 0; i < n_; ++i)
         for (std::int64_t k = hs_[i]; k < hs_[i + 1]; ++k) {
             const std::size_t e = static_cast<std::size_t>(hj_[static_cast<std::size_t>(k)]);
             const std::size_t j = e < n_ ? e : static_cast<std::size_t>(ghost_src_[e - n_]);
-            const double dx = xw[e] - xw[i], dy = yw[e] - yw[i];
+            const double xe = e < n_ ? x[e] : gx[e - n_], ye = e < n_ ? y[e] : gy[e - n_];
+            const double dx = xe - x[i], dy = ye - y[i];
             const double r2 = dx * dx + dy * dy;
             if (r2 < rc2) f(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), dx, dy, std::sqrt(r2));
         }
@@ -122,7 +125,7 @@ private:
     double rc_;
     Box box_;
     mutable VerletList list_;
-    std::vector<double> xw_, yw_;
+    std::vector<double> gx_, gy_;  ///< ghost coordinates
 };
 
 /// Adds a PairTerm to `e` and returns it (shared with the caller for set_box / list()).
