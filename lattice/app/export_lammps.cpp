@@ -33,8 +33,8 @@ CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run) {
     sub->add_option("--set", a->sets, "override a scene key: table.key=value");
     sub->add_option("--realization", a->opt.realization, "realization index (as in run --realizations)");
     sub->add_flag("--quick", a->quick, "the --quick variant of the scene");
-    sub->add_option("--r0-resolution", a->opt.r0_resolution, "relative r0 tolerance of a bond type (0: exact)")->check(CLI::Range(0.0, 1.0));
-    sub->add_option("--k-resolution", a->opt.k_resolution, "relative stiffness tolerance of a bond type (0: exact)")->check(CLI::Range(0.0, 1.0));
+    sub->add_option("--r0-resolution", a->opt.r0_resolution, "relative r0 tolerance of a bond type (default 1e-12: round-off only)")->check(CLI::Range(0.0, 1.0));
+    sub->add_option("--k-resolution", a->opt.k_resolution, "relative stiffness tolerance of a bond type (default 1e-12: round-off only)")->check(CLI::Range(0.0, 1.0));
     sub->add_option("--break-every", a->opt.break_every, "fix bond/break interval [steps]")->check(CLI::Range(1, 1000000));
     sub->add_option("--release-every", a->opt.release_every, "release-check interval of the compression bonds [steps]")->check(CLI::Range(1, 1000000));
     sub->add_option("--table-points", a->opt.table_points, "points per bond table")->check(CLI::Range(3, 100000));

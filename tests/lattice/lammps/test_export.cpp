@@ -62,6 +62,7 @@ TEST_CASE("lammps export: atom, bond and type counts match the Engine", "[lattic
     const fs::path dir = work_dir("counts");
     LammpsExportOptions opt = small_tables();
     opt.realization = 2;
+    opt.r0_resolution = opt.k_resolution = 0.0;  // one class per distinct double
     const LammpsExportSummary s = export_lammps(cfg, opt, dir);
     const Geometry g = make_disordered_lattice(cfg.lattice, cfg.seed, opt.realization);
     Engine e(g, cfg.lattice, cfg.dt);
@@ -194,6 +195,20 @@ TEST_CASE("lammps export: bond tables are monotonic, r0 on a node, F = -dE/dr", 
         }
     }
     CHECK(checked == s.classes.size());
+}
+
+TEST_CASE("lammps export: an ideal lattice is one class (round-off merged)", "[lattice][lammps]") {
+    CavityConfig cfg = tiny_cavity();
+    cfg.lattice.alpha_l = 1.0;
+    cfg.lattice.beta_l = 1.0;
+    const LammpsExportSummary s = export_lammps(cfg, small_tables(), work_dir("ideal"));
+    REQUIRE(s.classes.size() == 2);  // its tension and its compression bond type
+    CHECK(s.classes[0].kind == LammpsBondClass::Kind::tension);
+    CHECK(s.classes[1].kind == LammpsBondClass::Kind::compression);
+    CHECK(s.classes[0].r0 == Approx(1.0).epsilon(1e-14));
+    CHECK(s.classes[0].k == cfg.lattice.k_mean);
+    CHECK(s.max_prestrain < 1e-14);
+    CHECK(s.max_k_error == 0.0);
 }
 
 TEST_CASE("lammps export: coarser classes state their prestrain and stiffness error", "[lattice][lammps]") {

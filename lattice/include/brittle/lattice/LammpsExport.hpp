@@ -17,7 +17,7 @@
 /// LAMMPS (before the BPM package of 2022) keeps rest length, stiffness and breaking
 /// length per bond *type*, so the links are grouped into classes of equal (r0, k):
 /// per class two bond types, two table sections and two `fix bond/break`.  With the
-/// default resolutions (0) every distinct (r0, k) is its own class — exact, but the
+/// default resolutions (round-off) every distinct (r0, k) is its own class — exact, but the
 /// deck then has one `fix bond/break` per link, which LAMMPS evaluates one by one
 /// (cost ∝ links² per step: fine for the few-thousand-link cross-check, not for big
 /// lattices).  Coarser resolutions trade a stated prestrain / stiffness error for speed.
@@ -30,13 +30,18 @@
 
 namespace brittle::lattice {
 
+/// Relative difference treated as round-off when links are grouped into bond types [-]
+/// (a few hundred ulps: far below any physical resolution, ε_cr = 1e-3).
+inline constexpr double kRoundOffResolution = 1e-12;
+
 struct LammpsExportOptions {
     std::uint64_t realization = 0;   ///< which realization of (seed, realization) to write
     /// Relative rest-length resolution of the bond classes: links whose r0 agree to this
-    /// relative tolerance share a type [-]; 0: one class per distinct r0 (exact).
-    double r0_resolution = 0.0;
-    /// Relative stiffness resolution of the bond classes [-]; 0: exact.
-    double k_resolution = 0.0;
+    /// relative tolerance share a type [-]; the default merges only round-off (the ideal
+    /// lattice's √(1/4 + 3/4) ≠ 1 in the last bit); 0: one class per distinct double.
+    double r0_resolution = kRoundOffResolution;
+    /// Relative stiffness resolution of the bond classes [-]; default: round-off only.
+    double k_resolution = kRoundOffResolution;
     int break_every = 1;             ///< `fix bond/break` interval of the tension bonds [steps] (brittle checks every step)
     int release_every = 10;          ///< `fix bond/break` interval of the compression bonds' release [steps]
     /// A compression bond is released at r > r0 (1 + ε_cr) + this: the pair has opened
