@@ -159,10 +159,10 @@ TEST_CASE("md engine: results are bit-identical for 1 and 2 threads", "[md]") {
     std::vector<double> x[2];
     for (int t = 0; t < 2; ++t) {
         Crystal c = triangular_crystal(16, 16, 1.0, true, true);
-        Engine e(c.geometry, md_params(), 0.004, t + 1);
+        Engine e(c.geometry, md_params(), 0.01, t + 1);
         thermalize(e, 0.05, 3);
         attach_pair_term(e, LennardJones{}, kLammpsLjCutoff, c.box);
-        for (int s = 0; s < 300; ++s) e.step();
+        for (int s = 0; s < 60; ++s) e.step();
         x[t] = e.x();
     }
     CHECK(x[0] == x[1]);

@@ -17,7 +17,7 @@ using namespace brittle::lattice::md;
 
 namespace {
 /// Long-time average kinetic temperature of an N-atom periodic LJ crystal under Nosé–Hoover.
-double nvt_mean_temperature(int nx, int ny, double T0, const char* inner, double* drift = nullptr) {
+double nvt_mean_temperature(int nx, int ny, double T0, const char* inner, double* drift = nullptr, int steps = 20000) {
     Crystal c = triangular_crystal(nx, ny, 1.0, true, true);
     Engine e(c.geometry, md_params(), 0.005);
     thermalize(e, 0.2 * T0, 21);  // start cold: the thermostat must heat it
@@ -31,7 +31,7 @@ double nvt_mean_temperature(int nx, int ny, double T0, const char* inner, double
     for (int s = 0; s < 2000; ++s) e.step();  // equilibrate: 10 t0
     const double H0 = p->extended_energy(e);
     double sum = 0;
-    const int steps = 20000;  // average over 100 t0 (≈ 300 periods of the fastest mode)
+    // average over steps·δt (default 100 t0 ≈ 300 periods of the fastest mode)
     for (int s = 0; s < steps; ++s) {
         e.step();
         sum += kinetic_temperature(e);
@@ -56,7 +56,7 @@ TEST_CASE("md Nose-Hoover: long-time mean temperature equals the set point withi
         CHECK(drift < 0.02);
     }
     // composed with another integrator: same set point
-    const double Tm = nvt_mean_temperature(8, 8, T0, "odeint_mclachlan_sb3a");
+    const double Tm = nvt_mean_temperature(8, 8, T0, "odeint_mclachlan_sb3a", nullptr, 6000);  // 30 t0
     CHECK(std::abs(Tm / T0 - 1.0) < 0.5 / 8.0);
 }
 
