@@ -127,8 +127,10 @@ int main(int argc, char** argv) {
         for (const auto& n : experiment_names()) experiments.push_back(n);  // issue 5 book tests
         const std::string experiment = scene.string("experiment", "cavity", experiments);
         if (experiment != "cavity") {
-            if (experiment == "tension") return run_tension_scene_checkpointed(scene, co);  // checkpoints (issue 10)
-            if (!resume_dir.empty()) throw Error("lattice: --resume covers the cavity and tension experiments only (this run is '" + experiment + "')");
+            // checkpoints and --resume (issue 10): checkpoint/CavityRun.cpp
+            if (experiment == "tension") return run_scene_checkpointed(scene, co, experiment, run_tension_scene);
+            if (experiment == "biaxial") return run_scene_checkpointed(scene, co, experiment, run_biaxial_scene);
+            if (!resume_dir.empty()) throw Error("lattice: --resume covers the cavity, tension and biaxial experiments only (this run is '" + experiment + "')");
             StopRequest stop_test;
             const SceneRunOptions opts{out_dir, realizations, threads, quick, [&stop_test] { return stop_test.requested(); }};
             if (is_experiment(experiment)) return run_experiment_scene(experiment, scene, opts);

@@ -12,6 +12,7 @@
 
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Random.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
 
 namespace brittle::lattice {
 namespace {
@@ -153,22 +154,122 @@ BiaxialPoint run_biaxial_point(const BiaxialConfig& c, double ratio, std::uint64
     return pt;
 }
 
-std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c) {
+// ---- checkpoints (issue 10; docs/scenes/lattice_checkpoint.md) ----------------------------
+std::uint64_t biaxial_config_hash(const BiaxialConfig& c) {
+    // every value that changes the results (not threads), in a fixed order
+    ByteWriter w;
+    const LatticeParams& l = c.lattice;
+    w.str("biaxial");
+    w.i64(l.nx);
+    w.i64(l.ny);
+    for (double v : {l.k_mean, l.alpha_l, l.beta_l, l.eps_cr, l.wall_B, l.contact_skin}) w.f64(v);
+    w.u8(l.breaking);
+    w.u8(static_cast<std::uint8_t>(l.compression));
+    w.u8(l.contacts);
+    w.vec(c.ratios);
+    for (double v : {c.predamage, c.first_strain_over_eps_cr, c.tolerance, c.fire.dt_start, c.fire.dt_max, c.fire.force_tol,
+                     c.fire.f_inc, c.fire.f_dec, c.fire.alpha_start, c.fire.f_alpha})
+        w.f64(v);
+    for (std::int64_t v : {static_cast<std::int64_t>(c.pressure), static_cast<std::int64_t>(c.max_evaluations),
+                           c.fire.max_iterations, static_cast<std::int64_t>(c.fire.n_min), static_cast<std::int64_t>(c.realizations)})
+        w.i64(v);
+    w.u64(c.seed);
+    return fnv1a64(w.bytes());
+}
+
+namespace {
+/// The finished points, field by field, with their index k (ratio-major).
+std::string save_points(const std::vector<BiaxialPoint>& pts, const std::vector<std::uint8_t>& done) {
+    ByteWriter w;
+    std::uint64_t n = 0;
+    for (auto d : done) n += d;
+    w.u64(n);
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+        if (!done[k]) continue;
+        const BiaxialPoint& p = pts[k];
+        w.u64(k);
+        w.u64(p.realization);
+        w.i64(p.link);
+        w.i64(p.evaluations);
+        w.i64(p.iterations);
+        for (double v : {p.ratio, p.eps_y, p.eps_x, p.sigma_x_over_K0, p.sigma_y_over_K0, p.sigma_xy_over_K0, p.p_over_K0,
+                         p.p2d_over_K0, p.tau_over_K0, p.damage, p.link_angle_deg, p.wall_time_s})
+            w.f64(v);
+    }
+    return std::move(w.bytes());
+}
+void load_points(std::string_view bytes, const std::string& what, std::vector<BiaxialPoint>& pts, std::vector<std::uint8_t>& done) {
+    ByteReader r(bytes, what + " [points]");
+    const std::uint64_t n = r.u64();
+    for (std::uint64_t m = 0; m < n; ++m) {
+        const std::uint64_t k = r.u64();
+        if (k >= pts.size()) throw CheckpointError(what + " [points]: point " + std::to_string(k) + " is not in this test");
+        BiaxialPoint& p = pts[k];
+        p.realization = r.u64();
+        p.link = r.i64();
+        p.evaluations = static_cast<int>(r.i64());
+        p.iterations = r.i64();
+        for (double* v : {&p.ratio, &p.eps_y, &p.eps_x, &p.sigma_x_over_K0, &p.sigma_y_over_K0, &p.sigma_xy_over_K0,
+                          &p.p_over_K0, &p.p2d_over_K0, &p.tau_over_K0, &p.damage, &p.link_angle_deg, &p.wall_time_s})
+            *v = r.f64();
+        done[k] = 1;
+    }
+    r.expect_done();
+}
+}  // namespace
+
+std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c, const BiaxialHooks& hooks) {
     c.validate();
     const int nr = static_cast<int>(c.ratios.size()), nz = c.realizations, n = nr * nz;
     std::vector<BiaxialPoint> out(static_cast<std::size_t>(n));
     std::vector<std::exception_ptr> err(out.size());
+    // checkpoints: the finished points (each point is one first-rupture search of a few
+    // equilibria, the unit of work); resume runs only the others
+    std::vector<std::uint8_t> done(out.size(), 0);
+    CheckpointPolicy ckpt = hooks.checkpoint;
+    const bool checkpointing = !ckpt.dir.empty();
+    if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = biaxial_config_hash(c);
+    std::uint64_t generation = 0;
+    if (checkpointing && ckpt.resume) {
+        if (const auto d = load_checkpoint(ckpt)) {
+            const std::string ex = d->meta.value("experiment", std::string());
+            if (ex != "biaxial") throw CheckpointError(ckpt.dir.string() + ": checkpoint of experiment '" + ex + "'; expected biaxial");
+            load_points(d->section("points"), ckpt.dir.string(), out, done);
+            generation = d->meta.value("generation", std::uint64_t{0}) + 1;
+        }
+    }
 #pragma omp parallel for num_threads(c.threads) if (c.threads > 1) schedule(dynamic, 1)
     for (int k = 0; k < n; ++k) {
+        if (done[k]) continue;  // finished in an earlier session
+        if (hooks.stop_requested && hooks.stop_requested()) continue;  // not started
         try {
-            out[k] = run_biaxial_point(c, c.ratios[k / nz], static_cast<std::uint64_t>(k % nz));
+            const BiaxialPoint p = run_biaxial_point(c, c.ratios[k / nz], static_cast<std::uint64_t>(k % nz));
+#pragma omp critical(brittle_biaxial_checkpoint)
+            {
+                out[k] = p;
+                done[k] = 1;
+                if (checkpointing) {
+                    std::uint64_t count = 0;
+                    for (auto f : done) count += f;
+                    CheckpointData d;
+                    d.meta = {{"experiment", "biaxial"}, {"points_done", count}, {"points_total", n},
+                              {"finished", count == static_cast<std::uint64_t>(n)}, {"seed", c.seed},
+                              {"lattice_nx", c.lattice.nx}, {"lattice_ny", c.lattice.ny}, {"sections", {"points"}}};
+                    d.sections["points"] = save_points(out, done);
+                    if (write_checkpoint(ckpt, std::move(d), generation)) ++generation;
+                }
+            }
         } catch (...) {
             err[k] = std::current_exception();
         }
     }
     for (auto& e : err)
         if (e) std::rethrow_exception(e);
-    return out;
+    if (std::all_of(done.begin(), done.end(), [](std::uint8_t f) { return f != 0; })) return out;
+    std::vector<BiaxialPoint> finished;
+    for (std::size_t k = 0; k < out.size(); ++k)
+        if (done[k]) finished.push_back(out[k]);
+    return finished;
 }
 
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {

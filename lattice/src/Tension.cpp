@@ -548,8 +548,11 @@ std::uint64_t tension_config_hash(const TensionConfig& c) {
     w.u8(l.contacts);
     for (double v : {c.strain_rate_per_s, c.material.time_unit_s, c.nu_eps, c.dt, c.dt_cap, c.max_strain, c.stop_fraction,
                      c.gauge_length, c.gauge_width, c.qs_strain_increment, c.guards.max_energy_error, c.guards.energy_floor,
-                     c.guards.max_step_displacement})
+                     c.guards.max_step_displacement, c.fire.dt_start, c.fire.dt_max, c.fire.force_tol, c.fire.f_inc,
+                     c.fire.f_dec, c.fire.alpha_start, c.fire.f_alpha})
         w.f64(v);
+    w.i64(c.fire.max_iterations);
+    w.i64(c.fire.n_min);
     for (std::int64_t v : {static_cast<std::int64_t>(c.setup), static_cast<std::int64_t>(c.method),
                            static_cast<std::int64_t>(c.grip_rows), static_cast<std::int64_t>(c.steps_per_eps_cr),
                            static_cast<std::int64_t>(c.samples_per_eps_cr), static_cast<std::int64_t>(c.guards.check_every)})

@@ -120,7 +120,10 @@ int run_biaxial_scene(Scene& scene, const SceneRunOptions& o) {
     c.validate(&scene);
     fs::create_directories(o.out);
     scene.write_resolved(o.out / "scene.resolved.toml");
-    const std::vector<BiaxialPoint> pts = run_biaxial(c);
+    BiaxialHooks bh;  // issue 10: stop requests and checkpoints (docs/scenes/lattice_checkpoint.md)
+    bh.stop_requested = o.stop_requested;
+    if (o.checkpoint_for) bh.checkpoint = o.checkpoint_for(0);
+    const std::vector<BiaxialPoint> pts = run_biaxial(c, bh);
     CsvWriter w(o.out / "locus.csv",
                 {"ratio", "realization", "eps_y", "eps_x", "sigma_x_over_K0", "sigma_y_over_K0", "sigma_xy_over_K0",
                  "p_over_K0", "p2d_over_K0", "tau_over_K0", "damage_n_over_N", "link", "link_angle_deg", "evaluations",
@@ -160,7 +163,7 @@ int run_biaxial_scene(Scene& scene, const SceneRunOptions& o) {
     info.extra = {{"experiment", "biaxial"}, {"realizations", c.realizations}, {"threads", o.threads}, {"quick", o.quick},
                   {"lattice_nx", c.lattice.nx}, {"lattice_ny", c.lattice.ny}, {"fit", fit}};
     write_sidecar(o.out / "run.json", info);
-    return 0;
+    return o.stop_requested && o.stop_requested() ? static_cast<int>(ExitCode::interrupted) : 0;
 }
 
 }  // namespace brittle::lattice

@@ -105,6 +105,27 @@ void start_run_record(const fs::path& out, const std::string& experiment, int re
     write_file_atomic(run_record(out), rec.dump(1));
 }
 
+/// Whether the newest readable checkpoint in `dir` is marked finished.
+bool finished_checkpoint(const fs::path& dir) {
+    std::uint64_t best = 0;
+    bool found = false, finished = false;
+    for (std::uint64_t slot = 0; slot < 2; ++slot) {
+        const fs::path f = checkpoint_file(dir, slot);
+        if (!fs::exists(f)) continue;
+        try {
+            const CheckpointData d = decode_checkpoint(slurp(f), f.string());
+            const std::uint64_t g = d.meta.value("generation", std::uint64_t{0});
+            if (!found || g > best) {
+                best = g;
+                finished = d.meta.value("finished", false);
+                found = true;
+            }
+        } catch (const CheckpointError&) {
+        }
+    }
+    return found && finished;
+}
+
 std::optional<std::chrono::steady_clock::time_point> deadline_of(double max_walltime_s) {
     if (!(max_walltime_s > 0.0)) return std::nullopt;
     return std::chrono::steady_clock::now() +
@@ -113,11 +134,12 @@ std::optional<std::chrono::steady_clock::time_point> deadline_of(double max_wall
 
 }  // namespace
 
-int run_tension_scene_checkpointed(Scene& scene, const CavityRunOptions& o_in) {
+int run_scene_checkpointed(Scene& scene, const CavityRunOptions& o_in, const std::string& experiment,
+                           int (*body)(Scene&, const SceneRunOptions&)) {
     CavityRunOptions o = o_in;
     const bool resuming = !o.checkpoint.resume.empty();
-    if (resuming) take_run_record(o, "tension");
-    else start_run_record(o.out, "tension", o.realizations, o.quick, "");
+    if (resuming) take_run_record(o, experiment);
+    else start_run_record(o.out, experiment, o.realizations, o.quick, "");
     StopRequest stop;
     const auto deadline = deadline_of(o.checkpoint.max_walltime_s);
     SceneRunOptions so{o.out, o.realizations, o.threads, o.quick, [&stop, &deadline] {
@@ -126,13 +148,21 @@ int run_tension_scene_checkpointed(Scene& scene, const CavityRunOptions& o_in) {
                        }};
     so.checkpoint_for = [&](std::uint64_t r) {
         CheckpointPolicy p;
-        p.dir = realization_dir(o.out, r);
+        p.dir = experiment == "biaxial" ? checkpoint_root(o.out) / "points" : realization_dir(o.out, r);
         p.every_steps = o.checkpoint.every_steps;
         p.every_seconds = o.checkpoint.every_seconds;
         p.resume = resuming;
         return p;
     };
-    const int rc = run_tension_scene(scene, so);
+    int rc = body(scene, so);
+    if (rc == static_cast<int>(ExitCode::interrupted)) {
+        // a stop request (or the deadline) that came only after the last piece of work: the run is complete
+        bool all = true;
+        if (experiment == "biaxial") all = finished_checkpoint(checkpoint_root(o.out) / "points");
+        else
+            for (int r = 0; r < o.realizations && all; ++r) all = finished_checkpoint(realization_dir(o.out, static_cast<std::uint64_t>(r)));
+        if (all) rc = 0;
+    }
     if (rc == static_cast<int>(ExitCode::interrupted)) {
         fmt::print(stderr, "brittle-lattice: stopped ({}); checkpoints in {}; continue with: brittle-lattice run --resume {}\n",
                    stop.requested() ? "signal" : "--max-walltime", checkpoint_root(o.out).string(), o.out.string());

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "brittle/common/Scene.hpp"
+#include "brittle/lattice/Tension.hpp"
 
 namespace brittle::lattice {
 
@@ -40,8 +41,10 @@ std::filesystem::path resume_scene_path(const std::filesystem::path& dir, const 
 /// Runs the cavity experiment of `scene` (already loaded, not yet read); returns the exit code.
 int run_cavity_scene(Scene& scene, const CavityRunOptions& o);
 
-/// Runs the tension test of `scene` (run_tension_scene) with checkpoints per realization
-/// (both methods; at the curve's sample points).
-int run_tension_scene_checkpointed(Scene& scene, const CavityRunOptions& o);
+/// Runs the tension or biaxial test of `scene` through `body` (run_tension_scene,
+/// run_biaxial_scene) with checkpoints: per realization (tension, at the curve's sample
+/// points), or of the finished locus points (biaxial).
+int run_scene_checkpointed(Scene& scene, const CavityRunOptions& o, const std::string& experiment,
+                           int (*body)(Scene&, const SceneRunOptions&));
 
 }  // namespace brittle::lattice

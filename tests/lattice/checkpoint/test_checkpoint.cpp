@@ -20,6 +20,7 @@
 #include "brittle/common/Random.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
+#include "brittle/lattice/Biaxial.hpp"
 #include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Tension.hpp"
@@ -386,5 +387,35 @@ TEST_CASE("lattice checkpoint: a quasi-static tension run stopped at a sample po
         for (auto f : {&TensionSample::eps_y, &TensionSample::eps_x, &TensionSample::sigma_y_over_E0, &TensionSample::damage,
                        &TensionSample::potential})
             same = same && std::memcmp(&(full.curve[k].*f), &(resumed.curve[k].*f), sizeof(double)) == 0;
+    CHECK(same);
+}
+
+TEST_CASE("lattice checkpoint: a biaxial locus stopped after three points resumes with only the others",
+          "[lattice][checkpoint]") {
+    BiaxialConfig c = quick_biaxial(BiaxialConfig{});  // 21 x 25, the book's ratios
+    const std::vector<BiaxialPoint> full = run_biaxial(c);
+    REQUIRE(full.size() >= 5);
+    const fs::path dir = fresh_dir("biaxial");
+    BiaxialHooks h;
+    h.checkpoint.dir = dir;
+    h.checkpoint.note = [](const std::string&) {};
+    int polls = 0;
+    h.stop_requested = [&polls] { return ++polls > 3; };  // one thread: points 0, 1, 2 run, then the stop
+    const std::vector<BiaxialPoint> part = run_biaxial(c, h);
+    REQUIRE(part.size() == 3);
+    BiaxialHooks again;
+    again.checkpoint.dir = dir;
+    again.checkpoint.resume = true;
+    int started = 0;
+    again.stop_requested = [&started] { ++started; return false; };
+    const std::vector<BiaxialPoint> resumed = run_biaxial(c, again);
+    CHECK(started == static_cast<int>(full.size()) - 3);  // the finished points are not run again
+    REQUIRE(resumed.size() == full.size());
+    bool same = true;
+    for (std::size_t k = 0; k < full.size(); ++k)
+        for (auto f : {&BiaxialPoint::ratio, &BiaxialPoint::eps_y, &BiaxialPoint::sigma_x_over_K0, &BiaxialPoint::sigma_y_over_K0,
+                       &BiaxialPoint::p_over_K0, &BiaxialPoint::tau_over_K0, &BiaxialPoint::link_angle_deg})
+            same = same && std::memcmp(&(full[k].*f), &(resumed[k].*f), sizeof(double)) == 0 && full[k].link == resumed[k].link &&
+                   full[k].iterations == resumed[k].iterations;
     CHECK(same);
 }

@@ -9,9 +9,11 @@
 /// state is found quasi-statically (FIRE relaxation, QuasiStatic.hpp; T8).
 /// Equations: docs/equations/lattice_tension.md; keys: docs/scenes/lattice_tension.md.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/Engine.hpp"
 #include "brittle/lattice/QuasiStatic.hpp"
@@ -69,8 +71,17 @@ struct BiaxialPoint {
 /// ("lattice.biaxial") when no link stretches under this ratio (it is all compression)
 /// and NumericalError when the search does not converge.
 BiaxialPoint run_biaxial_point(const BiaxialConfig& c, double ratio, std::uint64_t realization);
+/// Optional hooks of run_biaxial (issue 10, docs/scenes/lattice_checkpoint.md).
+struct BiaxialHooks {
+    std::function<bool()> stop_requested;  ///< polled before each point; points under way finish
+    /// Checkpoint of the finished points (written after each), resume skips them.  Empty dir: none.
+    CheckpointPolicy checkpoint;
+};
 /// Every (ratio, realization), in parallel; order: ratio-major.  Bit-identical for any thread count.
-std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c);
+/// After a stop request only the finished points are returned (still ratio-major).
+std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c, const BiaxialHooks& hooks = {});
+/// Hash of every configuration value of a biaxial test that changes its results (not threads).
+std::uint64_t biaxial_config_hash(const BiaxialConfig& c);
 
 /// Least-squares straight line y = a + b x with standard errors (T10).
 struct LineFit {
