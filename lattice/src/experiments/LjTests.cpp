@@ -20,6 +20,7 @@
 #include "brittle/lattice/md/PairTerm.hpp"
 #include "brittle/lattice/md/Potentials.hpp"
 #include "brittle/lattice/md/System.hpp"
+#include "brittle/lattice/md/Temperature.hpp"
 #include "brittle/lattice/md/Units.hpp"
 
 namespace fs = std::filesystem;
@@ -38,6 +39,10 @@ constexpr double kPlateClearance = 0.05;
 constexpr double kGaugeFractions[6] = {0.10, 0.15, 0.475, 0.525, 0.85, 0.90};
 /// Temperature probe of Fig. 3.9: 0.2 L0 from the proximal end.
 constexpr double kProbeFraction = 0.2;
+/// Maxwell–Boltzmann test (Fig. 3.5): χ² bins of equal probability (md::maxwell_boltzmann_test
+/// needs ≥ 5 expected counts per bin) and the book's 95 % level.
+constexpr int kMbBins = 10;
+constexpr double kMbLevel = 0.95;
 /// Fewest atoms in an averaging circle for a reported field value.
 constexpr std::size_t kMinFieldAtoms = 3;
 /// Initial nearest-neighbour bonds for the damage profile: pairs closer than this [r0].
@@ -103,6 +108,10 @@ TaylorConfig read_taylor_config(Scene& s) {
     c.field_spacing = s.number("temperature.field_spacing", 2.0, Range::positive(), "r0");
     c.samples = static_cast<int>(s.integer("output.samples", 400, 2, 10000000));
     c.snapshots = static_cast<int>(s.integer("output.snapshots", 0, 0, 10000));
+    c.mb_samples = static_cast<int>(s.integer("maxwell_boltzmann.samples", 0, 0, 100000));
+    c.mb_center_over_L0 = s.number("maxwell_boltzmann.center_over_L0", 0.1, Range::left_open(0.0, 1.0), "L0");
+    c.mb_region_radius = s.number("maxwell_boltzmann.region_radius", 9.0, Range::positive(), "r0");
+    c.mb_radius = s.number("maxwell_boltzmann.radius", 3.0, Range::positive(), "r0");
     return c;
 }
 
@@ -238,8 +247,53 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
         return vm;
     };
     sample();
+    const std::int64_t mb_every = c.mb_samples > 0 ? std::max<std::int64_t>(1, nsteps / c.mb_samples) : 0;
+    auto mb_test = [&]() {
+        // Fig. 3.5: velocities of the atoms in the proximal area against the 2D Maxwell–Boltzmann law
+        TaylorResult::MbSample m;
+        m.time = e.time();
+        double vm = 0.0;
+        std::vector<double> vx, vy;
+        std::vector<std::int32_t> area;
+        for (std::size_t i = 0; i < e.size(); ++i) {
+            vm += e.vy()[i];
+            const double dx = e.x()[i] - xc, dy = e.y()[i] - c.mb_center_over_L0 * r.L0;
+            if (dx * dx + dy * dy <= c.mb_region_radius * c.mb_region_radius) area.push_back(static_cast<std::int32_t>(i));
+        }
+        // vibrational velocity: v minus the local mean (correlative motion, 2.14) over the
+        // atoms of the area within mb_radius
+        const double R2 = c.mb_radius * c.mb_radius;
+        for (auto i : area) {
+            double sx = 0.0, sy = 0.0;
+            int cnt = 0;
+            for (auto j : area) {
+                const double dx = e.x()[j] - e.x()[i], dy = e.y()[j] - e.y()[i];
+                if (dx * dx + dy * dy <= R2) sx += e.vx()[j], sy += e.vy()[j], ++cnt;
+            }
+            vx.push_back(e.vx()[i] - sx / cnt);
+            vy.push_back(e.vy()[i] - sy / cnt);
+        }
+        m.v_mean = vm / static_cast<double>(e.size());
+        m.atoms = vx.size();
+        double mx = 0.0, my = 0.0, var = 0.0;
+        for (std::size_t q = 0; q < vx.size(); ++q) mx += vx[q], my += vy[q];
+        if (!vx.empty()) mx /= static_cast<double>(vx.size()), my /= static_cast<double>(vx.size());
+        for (std::size_t q = 0; q < vx.size(); ++q) var += (vx[q] - mx) * (vx[q] - mx) + (vy[q] - my) * (vy[q] - my);
+        // untested: too few atoms for the χ² bins, or no vibration at all (the wave has not arrived)
+        if (vx.size() >= 5 * static_cast<std::size_t>(kMbBins) && var > 0.0) {
+            const md::MaxwellBoltzmannTest t = md::maxwell_boltzmann_test(vx, vy, kMbBins, kMbLevel);
+            m.tested = t.temperature > 0.0;
+            m.temperature = t.temperature;
+            m.chi2 = t.chi2;
+            m.p_value = t.p_value;
+            m.dof = t.dof;
+            m.consistent = t.consistent;
+        }
+        r.mb.push_back(m);
+    };
     for (std::int64_t k = 1; k <= nsteps; ++k) {
         e.step();
+        if (mb_every > 0 && k % mb_every == 0) mb_test();
         // gauges every step (arrival times to δt)
         if (c.gauges) {
             std::vector<double> vs;
@@ -303,6 +357,14 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
         f.commit();
         write_snapshot(snaps, e);
         snaps->finish();
+        if (!r.mb.empty()) {
+            CsvWriter mc(out / "maxwell_boltzmann.csv",
+                         {"time", "v_mean", "atoms", "tested", "temperature", "chi2", "dof", "p_value", "consistent"});
+            for (const auto& m : r.mb)
+                mc.row({m.time, m.v_mean, static_cast<std::int64_t>(m.atoms), static_cast<std::int64_t>(m.tested), m.temperature, m.chi2,
+                        static_cast<std::int64_t>(m.dof), m.p_value, static_cast<std::int64_t>(m.consistent)});
+            mc.commit();
+        }
     }
     r.steps = e.step_count();
     r.atoms = e.size();
@@ -343,6 +405,17 @@ nlohmann::json taylor_summary_json(const TaylorConfig& c, const TaylorResult& r)
                         {"c_far", r.c_far},
                         {"fit", {{"ok", fit.ok}, {"points", fit.points}, {"break_size", fit.break_size}, {"m1", fit.m1},
                                  {"m2", fit.m2}, {"rms_log", fit.rms_log}, {"rms_log_single", fit.rms_log_single}}}};
+    if (!r.mb.empty()) {
+        int tested = 0, consistent = 0;
+        double first = -1.0;
+        for (const auto& m : r.mb)
+            if (m.tested) {
+                ++tested;
+                consistent += m.consistent;
+                if (m.consistent && first < 0) first = m.time;
+            }
+        j["maxwell_boltzmann"] = {{"samples", r.mb.size()}, {"tested", tested}, {"consistent", consistent}, {"first_consistent_time", first}};
+    }
     if (c.md.tungsten) {
         j["v_m_s"] = md::kTungsten.velocity_m_s(r.v);
         j["max_field_temperature_K"] = md::kTungsten.temperature_K(r.max_temperature);

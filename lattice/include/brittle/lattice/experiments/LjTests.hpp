@@ -52,6 +52,10 @@ struct TaylorConfig {
     double field_spacing = 2.0;   ///< grid spacing of the field maps [r0]
     int samples = 400;            ///< history rows
     int snapshots = 0;            ///< extra snapshots (LAMMPS dump/VTU) besides the final one
+    int mb_samples = 0;           ///< Maxwell–Boltzmann tests of the proximal area during the run (Fig. 3.5: 20; 0: off)
+    double mb_center_over_L0 = 0.1; ///< proximal area: a disc on the axis this · L0 above the anvil [-]
+    double mb_region_radius = 9.0;  ///< its radius [r0]
+    double mb_radius = 3.0;       ///< local mean velocity removed over this radius before the test [r0]
 };
 
 struct TaylorResult {
@@ -69,6 +73,13 @@ struct TaylorResult {
     std::size_t atoms = 0;
     double max_temperature = 0;           ///< highest field value seen [ε/k_B]
     double energy_drift = 0;              ///< |E_end − E_0| / E_0 (conservative system) [-]
+    struct MbSample {
+        double time = 0, v_mean = 0, temperature = 0, chi2 = 0, p_value = 0;
+        std::size_t atoms = 0;
+        int dof = 0;
+        bool tested = false, consistent = false;
+    };
+    std::vector<MbSample> mb;             ///< Fig. 3.5: χ² tests of md::maxwell_boltzmann_test (95 %)
 };
 
 struct PlateImpactConfig {
