@@ -589,9 +589,10 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
         if (cfg.snapshot_every > 0 && (s % cfg.snapshot_every == 0 || s == nsteps)) snapshot();
         if (hooks.after_step) hooks.after_step(s);
         // a stop request is polled every step, so the checkpoint is at the step the signal came
-        const bool stop = hooks.stop_requested && hooks.stop_requested();
+        // (after the last step the realization is complete: a stop request no longer matters)
+        const bool stop = s < nsteps && hooks.stop_requested && hooks.stop_requested();
         const auto now = use_clock ? std::chrono::steady_clock::now() : loop0;
-        const bool late = ckpt.deadline && now >= *ckpt.deadline;
+        const bool late = s < nsteps && ckpt.deadline && now >= *ckpt.deadline;
         if (stop) res.stop_reason = "interrupted";
         else if (late) res.stop_reason = "max walltime reached";
         if (checkpointing && s < nsteps) {

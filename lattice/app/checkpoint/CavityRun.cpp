@@ -302,7 +302,7 @@ int run_cavity_scene(Scene& scene, const CavityRunOptions& o_in) {
                er.wall_time_s, er.wall_time_s > 0 ? psteps / er.wall_time_s : 0.0, out.string());
     if (ckpt_failed > 0)
         fmt::print(stderr, "brittle-lattice: {} checkpoint write(s) failed (the previous checkpoints were kept)\n", ckpt_failed);
-    if (stopped || stop.requested()) {
+    if (stopped) {  // a signal after every realization finished does not count
         fmt::print(stderr, "brittle-lattice: stopped ({}); {} checkpoint(s) in {}; continue with: brittle-lattice run --resume {}\n",
                    stop.requested() ? "signal" : "--max-walltime", ckpt_written, checkpoint_root(out).string(), out.string());
         return static_cast<int>(ExitCode::interrupted);

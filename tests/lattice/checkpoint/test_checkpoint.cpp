@@ -252,6 +252,15 @@ TEST_CASE("lattice checkpoint: a finished realization is not run again; another 
     CHECK_THROWS_WITH(run_cavity(other, 0, resume_hooks(dir)), Catch::Contains("another scene"));
     // and the realization it belongs to
     CHECK_THROWS_WITH(run_cavity(c, 1, resume_hooks(dir)), Catch::Contains("expected cavity realization 1"));
+    // a stop request after the last step does not make a finished realization "interrupted"
+    const fs::path late = fresh_dir("finished_late");
+    bool flag = false;
+    const CavityResult last = run_cavity(c, 0, stopping_hooks(late, first.steps, 0, &flag));
+    CHECK(last.stop_reason == first.stop_reason);
+    CHECK(last.steps == first.steps);
+    const CavityResult after = run_cavity(c, 0, resume_hooks(late));
+    CHECK(after.resumed_from_step == first.steps);
+    CHECK(after.stop_reason == first.stop_reason);
 }
 
 TEST_CASE("lattice checkpoint: an ensemble stopped by SIGTERM and at --max-walltime resumes bit-identically",
