@@ -428,3 +428,26 @@ TEST_CASE("lattice checkpoint: a biaxial locus stopped after three points resume
                    full[k].iterations == resumed[k].iterations;
     CHECK(same);
 }
+
+TEST_CASE("lattice checkpoint: a SIGTERM sent from outside mid-run, then --resume, gives bit-identical outputs",
+          "[lattice][checkpoint]") {
+    // the asynchronous path: the signal lands anywhere inside a step and is seen at the next poll
+    REQUIRE(fs::exists(exe()));
+    const fs::path d = fresh_dir("kill");
+    // a smaller time step makes the quick run long enough (about a second) to be hit
+    const std::string scene = "'" + book_scene().string() + "' --quick --set output.every=50 --set integrator.dt=0.0004";
+    REQUIRE(run_exe("run " + scene + " --out '" + (d / "full").string() + "'", d / "full.log") == 0);
+    const fs::path part = d / "part";
+    std::string cmd = "sh -c \"'";
+    cmd.append(exe().string()).append("' run ").append(scene).append(" --out '").append(part.string());
+    cmd.append("' > '").append((d / "part.log").string()).append("' 2>&1 & p=\\$!; sleep 0.2; kill -TERM \\$p; wait \\$p\"");
+    const int raw = std::system(cmd.c_str());
+    const int rc = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    if (rc == 0) WARN("the run finished before the signal (fast machine): only the outputs are compared");
+    else REQUIRE(rc == 130);
+    if (rc == 130) REQUIRE(run_exe("run --resume '" + part.string() + "'", d / "resume.log") == 0);
+    for (const char* f : {"traction.csv", "regions.csv", "fronts.csv"}) {
+        INFO(f);
+        CHECK(slurp(part / f) == slurp(d / "full" / f));
+    }
+}
