@@ -23,7 +23,7 @@ CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run) {
     struct Args {
         std::string scene, out;
         std::vector<std::string> sets;
-        bool quick = false;
+        bool quick = false, no_pair = false;
         LammpsExportOptions opt;
     };
     auto a = std::make_shared<Args>();
@@ -37,6 +37,7 @@ CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run) {
     sub->add_option("--k-resolution", a->opt.k_resolution, "relative stiffness tolerance of a bond type (default 1e-12: round-off only)")->check(CLI::Range(0.0, 1.0));
     sub->add_option("--break-every", a->opt.break_every, "fix bond/break interval [steps]")->check(CLI::Range(1, 1000000));
     sub->add_option("--release-every", a->opt.release_every, "release-check interval of the compression bonds [steps]")->check(CLI::Range(1, 1000000));
+    sub->add_flag("--no-pair-contacts", a->no_pair, "leave out the never-linked contacts even when the scene has them");
     sub->add_option("--table-points", a->opt.table_points, "points per bond table")->check(CLI::Range(3, 100000));
     sub->add_option("--dump-every", a->opt.dump_every, "default dump interval of the deck (0: none)")->check(CLI::Range(0, 100000000));
     run = [a]() -> int {
@@ -57,7 +58,9 @@ CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run) {
         if (a->quick) cl += " --quick";
         cl += fmt::format(" --realization {} --r0-resolution {} --k-resolution {} --break-every {}", a->opt.realization,
                           a->opt.r0_resolution, a->opt.k_resolution, a->opt.break_every);
+        if (a->no_pair) cl += " --no-pair-contacts";
         a->opt.command_line = cl;
+        a->opt.pair_contacts = !a->no_pair;
         const LammpsExportSummary s = export_lammps(cfg, a->opt, out);
         scene.write_resolved(out / "scene.resolved.toml");
         RunInfo info;
@@ -71,7 +74,7 @@ CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run) {
         info.extra = {{"atoms", s.atoms}, {"removed", s.removed}, {"perimeter", s.perimeter},
                       {"links", s.links}, {"contact_only", s.contact_only}, {"bonds", s.bonds()},
                       {"bond_types", s.classes.size()}, {"tension_types", tension_types},
-                      {"never_linked_contacts_exported", false}, {"scene_contacts", cfg.lattice.contacts},
+                      {"never_linked_contacts_exported", cfg.lattice.contacts && a->opt.pair_contacts}, {"scene_contacts", cfg.lattice.contacts},
                       {"max_prestrain", s.max_prestrain}, {"rms_prestrain", s.rms_prestrain},
                       {"max_k_error", s.max_k_error}, {"rms_k_error", s.rms_k_error},
                       {"r0_resolution", a->opt.r0_resolution}, {"k_resolution", a->opt.k_resolution},
@@ -85,8 +88,8 @@ CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run) {
                    "(max prestrain {:.3g}, max stiffness error {:.3g}), {} steps -> {}\n",
                    s.atoms, s.bonds(), s.links, s.contact_only, s.classes.size(), s.max_prestrain, s.max_k_error, s.steps,
                    (out / "in.lammps").string());
-        if (cfg.lattice.contacts)
-            fmt::print("  note: contacts between never-linked particles are not exported (docs/scenes/lattice_lammps.md); "
+        if (cfg.lattice.contacts && !a->opt.pair_contacts)
+            fmt::print("  note: contacts between never-linked particles are not exported (--no-pair-contacts); "
                        "compare with a brittle run at --set lattice.contacts=false\n");
         return 0;
     };

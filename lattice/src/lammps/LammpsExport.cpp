@@ -32,6 +32,14 @@ constexpr double kBoxMargin = 1.0;
 /// Table sections per table file: `bond_coeff` scans its file from the top, so
 /// T sections in one file cost O(T²) lines read; files of this many keep it linear.
 constexpr int kSectionsPerFile = 16;
+/// Atom types encode the lattice site modulo (kTypeColumns, kTypeRows): type − 1 =
+/// (c mod 7) + 7 (r mod 6).  A type pair then names the index offset (dc, dr) of the two
+/// sites modulo (7, 6), unique for |dc| ≤ 3, −2 ≤ dr ≤ 3 (and the row parity, 6 being even),
+/// so `pair_coeff` can switch the contact off for the type pairs of linked neighbours and on
+/// for all others.  Two particles whose sites are 7 columns or 6 rows apart alias to a
+/// nearer offset; they would have to travel ~6 l_c towards each other to meet (not in a cavity run).
+constexpr int kTypeColumns = 7;
+constexpr int kTypeRows = 6;
 /// Half-thickness of the 2D slab (LAMMPS needs a periodic z extent) [l_c].
 constexpr double kSlabHalf = 0.5;
 
@@ -42,6 +50,26 @@ double inscribed_radius(int nx, int ny) {
 }
 
 std::string num(double x) { return fmt::format("{:.17g}", x); }
+
+int atom_type(int index, int nx) {
+    const int r = index / nx, c = index % nx;
+    return 1 + c % kTypeColumns + kTypeColumns * (r % kTypeRows);
+}
+
+/// Whether sites of atom types a and b can be linked neighbours of the triangular lattice
+/// (Geometry.cpp: (r, c)–(r, c ± 1); row r to r + 1 at columns c − 1, c for even r, c, c + 1 for odd r).
+bool link_type_pair(int a, int b) {
+    const int ca = (a - 1) % kTypeColumns, ra = (a - 1) / kTypeColumns;
+    const int cb = (b - 1) % kTypeColumns, rb = (b - 1) / kTypeColumns;
+    int dc = ((cb - ca) % kTypeColumns + kTypeColumns) % kTypeColumns, dr = ((rb - ra) % kTypeRows + kTypeRows) % kTypeRows;
+    if (dc > kTypeColumns / 2) dc -= kTypeColumns;
+    if (dr > kTypeRows / 2) dr -= kTypeRows;
+    // row r ± 1: the neighbours sit at columns c − 1, c (even r) or c, c + 1 (odd r) both ways
+    const bool even = ra % 2 == 0;
+    if (dr == 0) return dc == 1 || dc == -1;
+    if (dr == 1 || dr == -1) return even ? (dc == -1 || dc == 0) : (dc == 0 || dc == 1);
+    return false;
+}
 
 /// Groups `idx` (sorted by value) into classes whose values lie within a relative
 /// `res` of the class's first value (res = 0: equal values).  Returns class ranges.
@@ -110,6 +138,17 @@ std::vector<LammpsTableRow> lammps_bond_table(const LammpsBondClass& c, const La
     return rows;
 }
 
+std::vector<LammpsTableRow> lammps_pair_table(const LatticeParams& p, double r_lo, int n) {
+    if (n < 3) throw Error("lattice: LAMMPS tables need at least 3 points");
+    const Compression comp{p.compression, p.wall_B};
+    std::vector<LammpsTableRow> rows(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        const double r = i + 1 == n ? kContactDistance : r_lo + (kContactDistance - r_lo) * i / (n - 1);
+        rows[static_cast<std::size_t>(i)] = {r, comp.energy(r, kContactDistance, p.k_mean), comp.force(r, kContactDistance, p.k_mean)};
+    }
+    return rows;
+}
+
 LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExportOptions& opt, const fs::path& dir) {
     if (config_in.boundary == BoundaryMode::absorbing)
         throw ValidityError("lattice LAMMPS export",
@@ -125,6 +164,7 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
     config_in.validate();
     const CavityConfig cfg = config_in.resolved();
     const LatticeParams& lp = cfg.lattice;
+    const bool pair_contacts = lp.contacts && opt.pair_contacts;
     const ReducedConstants k0 = cfg.constants();
     const double rate = cfg.rate_over_CL * k0.C_L;
     const Geometry g = make_disordered_lattice(lp, cfg.seed, opt.realization);
@@ -256,6 +296,8 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
         // unbreakable link)
         const bool release = gr.contact_only || lp.breaking;
         c.r_break = release ? gr.r0 * (1.0 + lp.eps_cr) + opt.release_margin : 0.0;
+        // a contact_only pair is handed to the pair contact (at λ̄) only where that is zero
+        if (gr.contact_only && pair_contacts) c.r_break = std::max(c.r_break, kContactDistance);
         table_range(c, gr.r0 * lo_frac, release ? c.r_break + opt.tension_margin : gr.r0 * (1.0 + opt.compression_range),
                     opt.table_points);
         sum.classes.push_back(c);
@@ -271,7 +313,8 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
         AtomicFile f(dir / "data.lammps");
         auto& o = f.stream();
         o << "LAMMPS data file (atom_style bond): " << header << "\n\n";
-        o << sum.atoms << " atoms\n" << sum.bonds() << " bonds\n1 atom types\n"
+        const int ntypes = pair_contacts ? kTypeColumns * kTypeRows : 1;
+        o << sum.atoms << " atoms\n" << sum.bonds() << " bonds\n" << ntypes << " atom types\n"
           << std::max<std::size_t>(sum.classes.size(), 1) << " bond types\n\n";
         double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300;
         for (std::size_t i = 0; i < n; ++i)
@@ -284,12 +327,17 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
         o << num(xlo - kBoxMargin) << ' ' << num(xhi + kBoxMargin) << " xlo xhi\n"
           << num(ylo - kBoxMargin) << ' ' << num(yhi + kBoxMargin) << " ylo yhi\n"
           << num(-kSlabHalf) << ' ' << num(kSlabHalf) << " zlo zhi\n\n";
-        o << "Masses\n\n1 " << num(kParticleMass) << "\n\n";
+        o << "Masses\n\n";
+        for (int t = 1; t <= ntypes; ++t) o << t << ' ' << num(kParticleMass) << '\n';
+        o << '\n';
         o << "Atoms # bond\n\n";
         // columns: atom-ID molecule-ID atom-type x y z; molecule 1 marks the rim's
-        // perimeter particles (driven from t = 0), 0 the others
+        // perimeter particles (driven from t = 0), 0 the others; the type encodes the
+        // lattice site (kTypeColumns, kTypeRows) when never-linked contacts are exported
         for (std::size_t i = 0; i < n; ++i)
-            if (!gone[i]) o << id[i] << ' ' << (perim[i] ? 1 : 0) << " 1 " << num(g.x[i]) << ' ' << num(g.y[i]) << " 0\n";
+            if (!gone[i])
+                o << id[i] << ' ' << (perim[i] ? 1 : 0) << ' ' << (pair_contacts ? atom_type(static_cast<int>(i), lp.nx) : 1) << ' '
+                  << num(g.x[i]) << ' ' << num(g.y[i]) << " 0\n";
         o << "\nVelocities\n\n";
         for (std::size_t i = 0; i < n; ++i) {
             if (gone[i]) continue;
@@ -356,6 +404,25 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
         f.commit();
         record("breaks.lammps");
     }
+    if (pair_contacts) {
+        AtomicFile f(dir / "contact.table");
+        f.stream() << "# LAMMPS pair table: contact of never-linked pairs, the compression law at lambda = "
+                   << num(kContactDistance) << " with k_mean = " << num(lp.k_mean) << "; " << header << "\n\n";
+        write_table_section(f.stream(), "CONTACT",
+                            lammps_pair_table(lp, kContactDistance * (1.0 - opt.compression_range), opt.pair_table_points));
+        f.commit();
+        record("contact.table");
+        AtomicFile pc(dir / "pair_coeffs.lammps");
+        pc.stream() << "# never-linked contacts: the pair contact for type pairs whose sites are not lattice neighbours;\n"
+                       "# none between (possible) neighbours: their broken links keep their compression bond\n";
+        for (int a = 1; a <= kTypeColumns * kTypeRows; ++a)
+            for (int b = a; b <= kTypeColumns * kTypeRows; ++b) {
+                if (link_type_pair(a, b)) pc.stream() << "pair_coeff " << a << ' ' << b << " none\n";
+                else pc.stream() << "pair_coeff " << a << ' ' << b << " table contact.table CONTACT " << num(kContactDistance) << '\n';
+            }
+        pc.commit();
+        record("pair_coeffs.lammps");
+    }
     {
         // LAMMPS warns below 1.5 × the longest rest length (its bond-length estimate)
         double max_r0 = 0.0;
@@ -372,7 +439,7 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
             "# {} atoms, {} links (a tension + a compression bond each) + {} contact_only pairs in {} bond types; "
             "max prestrain {:.3g}, max stiffness error {:.3g}\n",
             sum.atoms, links.size(), contact.size(), sum.classes.size(), sum.max_prestrain, sum.max_k_error);
-        if (lp.contacts)
+        if (lp.contacts && !pair_contacts)
             o << "# NOT exported: contacts between never-linked particles (lattice.contacts = true in the scene)\n";
         o << "variable nsteps index " << sum.steps << "      # brittle's run: until the wave reaches the edge / the requested expansion\n"
           << "variable out_every index " << cfg.output_every << "    # output.every: traction averaged over this many steps\n"
@@ -381,9 +448,14 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
           << "variable dump_every index " << opt.dump_every << "     # > 0: dump custom (atoms) and dump local (bonds)\n";
         o << "units lj\ndimension 2\natom_style bond\nboundary s s p\n";
         o << "bond_style table linear " << opt.table_points << "\n";
-        o << "pair_style none   # contacts of never-linked pairs are not exported\n";
+        if (pair_contacts) o << "pair_style hybrid table linear " << opt.pair_table_points << "   # never-linked contacts\n";
+        else o << "pair_style none   # no never-linked contacts (lattice.contacts = false)\n";
         o << "read_data data.lammps\n";
         o << "include bond_coeffs.lammps\n";
+        if (pair_contacts)
+            o << "include pair_coeffs.lammps\n"
+                 "# linked pairs (and contact_only pairs) have their own bonds: no pair term while bonded\n"
+                 "special_bonds lj/coul 0.0 1.0 1.0\n";
         o << "neighbor " << num(kNeighborSkin) << " bin\nneigh_modify every 1 delay 0 check yes\n";
         o << "comm_modify cutoff " << num(comm_cut) << "   # >= the longest bond table + skin (bonds across ranks)\n";
         o << "timestep " << num(cfg.dt) << "\n";

@@ -91,7 +91,7 @@ TEST_CASE("lammps export: atom, bond and type counts match the Engine", "[lattic
     // exact mode: one class per distinct (r0, k), two types per link class
     CHECK(d.bond_types == static_cast<std::int64_t>(2 * distinct_links.size() + distinct_contacts.size()));
     CHECK(s.classes.size() == static_cast<std::size_t>(d.bond_types));
-    CHECK(d.atom_types == 1);
+    CHECK(d.atom_types == (cfg.lattice.contacts ? 42 : 1));  // lattice-site types for the pair contact
     CHECK(s.max_prestrain == 0.0);
     CHECK(s.max_k_error == 0.0);
     // one fix bond/break per tension type (breaking) and per compression type (release)
@@ -209,6 +209,52 @@ TEST_CASE("lammps export: an ideal lattice is one class (round-off merged)", "[l
     CHECK(s.classes[0].k == cfg.lattice.k_mean);
     CHECK(s.max_prestrain < 1e-14);
     CHECK(s.max_k_error == 0.0);
+}
+
+TEST_CASE("lammps export: the pair contact is off exactly between lattice neighbours", "[lattice][lammps]") {
+    CavityConfig cfg = tiny_cavity();
+    cfg.lattice.nx = 17;  // wider than the type period (7 columns, 6 rows)
+    cfg.lattice.ny = 15;
+    const fs::path dir = work_dir("pairs");
+    (void)export_lammps(cfg, small_tables(), dir);
+    const DataFile d = read_data_file(dir / "data.lammps");
+    REQUIRE(d.atom_types == 42);
+    // pair_coeffs.lammps: "pair_coeff a b none" or "pair_coeff a b table ..."
+    std::map<std::pair<long, long>, bool> on;
+    const std::string pc = slurp(dir / "pair_coeffs.lammps");
+    const std::regex line("pair_coeff (\\d+) (\\d+) (\\S+)");
+    for (auto it = std::sregex_iterator(pc.begin(), pc.end(), line); it != std::sregex_iterator(); ++it)
+        on[{std::stol((*it)[1].str()), std::stol((*it)[2].str())}] = (*it)[3].str() == "table";
+    CHECK(on.size() == 42u * 43u / 2u);
+    auto contact = [&](long a, long b) { return on.at({std::min(a, b), std::max(a, b)}); };
+    // the site of every particle from the ideal lattice, linked pairs from the Geometry
+    const Geometry g = make_disordered_lattice(cfg.lattice, cfg.seed, 0);
+    const std::size_t gone = central_particle(g);
+    std::vector<std::size_t> index_of_id(1, 0);
+    for (std::size_t i = 0; i < g.size(); ++i)
+        if (i != gone) index_of_id.push_back(i);
+    std::map<std::size_t, long> type_of;
+    for (const auto& a : d.atom) type_of[index_of_id.at(static_cast<std::size_t>(a.id))] = a.type;
+    std::set<std::pair<std::size_t, std::size_t>> linked;
+    for (std::size_t l = 0; l < g.links(); ++l)
+        if (g.link_state[l] == LinkState::intact) linked.insert({g.link_i[l], g.link_j[l]});  // not contact_only
+    std::size_t n_linked = 0, n_other = 0;
+    const int nx = cfg.lattice.nx;
+    for (const auto& [i, ti] : type_of)
+        for (const auto& [j, tj] : type_of) {
+            if (j <= i) continue;
+            const int dr = static_cast<int>(j) / nx - static_cast<int>(i) / nx, dc = static_cast<int>(j) % nx - static_cast<int>(i) % nx;
+            if (dr > 2 || dc < -3 || dc > 3) continue;  // the neighbourhood the type period resolves
+            if (linked.count({i, j})) {
+                ++n_linked;
+                CHECK_FALSE(contact(ti, tj));
+            } else {
+                ++n_other;
+                CHECK(contact(ti, tj));
+            }
+        }
+    CHECK(n_linked > 300);
+    CHECK(n_other > 1000);
 }
 
 TEST_CASE("lammps export: coarser classes state their prestrain and stiffness error", "[lattice][lammps]") {

@@ -53,13 +53,12 @@ int run_lmp(const std::string& prefix, const std::string& lmp, const fs::path& d
     return std::system(cmd.c_str());
 }
 
-/// The book's lattice and law (α_l = 0.01, β_l = 0.6, B = 5, ε_cr = 0.1 %) on 11 × 13 particles,
-/// without never-linked contacts (the export has none: docs/scenes/lattice_lammps.md).
+/// The book's lattice and law (α_l = 0.01, β_l = 0.6, B = 5, ε_cr = 0.1 %, never-linked
+/// contacts on: the deck's hybrid pair table) on 11 × 13 particles.
 CavityConfig tiny_cavity() {
     CavityConfig c;
     c.lattice.nx = 11;
     c.lattice.ny = 13;
-    c.lattice.contacts = false;
     c.region_count = 2;
     c.seed = 3;
     return c;

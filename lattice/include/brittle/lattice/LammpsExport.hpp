@@ -11,8 +11,10 @@
 /// its compressive contact at its own rest length (Fig. 2.6a) — LAMMPS would otherwise
 /// hand a broken pair to the pair style, whose one contact distance λ̄ is far from the
 /// r0 of a disordered lattice (α_l = 0.01: r0 ∈ [0.3, 1.7]).  The compression bond is
-/// released (deleted) once the pair has separated by `release_margin`.  There is no pair
-/// term: contacts between never-linked particles are not exported.
+/// released (deleted) once the pair has separated by `release_margin`.  Contacts between
+/// never-linked particles are a pair table at λ̄; the atom type encodes the lattice site
+/// modulo (7, 6), so that the pair term is off between lattice neighbours — a broken link,
+/// which LAMMPS takes off the special list, keeps only its compression bond.
 ///
 /// LAMMPS (before the BPM package of 2022) keeps rest length, stiffness and breaking
 /// length per bond *type*, so the links are grouped into classes of equal (r0, k):
@@ -48,6 +50,10 @@ struct LammpsExportOptions {
     /// by ~100 ε_cr and its contact is given up (brittle keeps it for ever) [l_c].
     double release_margin = 0.1;
     int table_points = 1001;         ///< points of every bond table (one N for all: `bond_style table linear N`)
+    /// Contacts between never-linked particles as a pair table at λ̄ (when the scene has
+    /// lattice.contacts), switched off by atom type between lattice neighbours.
+    bool pair_contacts = true;
+    int pair_table_points = 1001;    ///< points of the contact pair table
     /// Lower end of the tables as a fraction of the contact distance: r ≥ (1 − this) r0
     /// (a pair compressed further stops LAMMPS with "Bond length < table inner cutoff") [-].
     double compression_range = 0.5;
@@ -110,5 +116,7 @@ struct LammpsTableRow {
 /// node (the law's only kink), so that linear interpolation is exact for the Hookean
 /// branch; tension: Hookean above r0, zero below; compression: the scene's law below r0.
 std::vector<LammpsTableRow> lammps_bond_table(const LammpsBondClass& c, const LatticeParams& p, int n);
+/// The contact pair table: the compression law at λ̄ with k̄, n points over [r_lo, λ̄].
+std::vector<LammpsTableRow> lammps_pair_table(const LatticeParams& p, double r_lo, int n);
 
 }  // namespace brittle::lattice
