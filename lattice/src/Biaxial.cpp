@@ -160,12 +160,7 @@ std::uint64_t biaxial_config_hash(const BiaxialConfig& c) {
     ByteWriter w;
     const LatticeParams& l = c.lattice;
     w.str("biaxial");
-    w.i64(l.nx);
-    w.i64(l.ny);
-    for (double v : {l.k_mean, l.alpha_l, l.beta_l, l.eps_cr, l.wall_B, l.contact_skin}) w.f64(v);
-    w.u8(l.breaking);
-    w.u8(static_cast<std::uint8_t>(l.compression));
-    w.u8(l.contacts);
+    hash_lattice_params(w, l);
     w.vec(c.ratios);
     for (double v : {c.predamage, c.first_strain_over_eps_cr, c.tolerance, c.fire.dt_start, c.fire.dt_max, c.fire.force_tol,
                      c.fire.f_inc, c.fire.f_dec, c.fire.alpha_start, c.fire.f_alpha})

@@ -397,12 +397,7 @@ std::uint64_t cavity_config_hash(const CavityConfig& c) {
     ByteWriter w;
     const LatticeParams& l = c.lattice;
     w.str("cavity");
-    w.i64(l.nx);
-    w.i64(l.ny);
-    for (double v : {l.k_mean, l.alpha_l, l.beta_l, l.eps_cr, l.wall_B, l.contact_skin}) w.f64(v);
-    w.u8(l.breaking);
-    w.u8(static_cast<std::uint8_t>(l.compression));
-    w.u8(l.contacts);
+    hash_lattice_params(w, l);
     w.f64(c.dt);
     for (double v : {c.guards.max_energy_error, c.guards.energy_floor, c.guards.max_step_displacement}) w.f64(v);
     w.i64(c.guards.check_every);

@@ -3,31 +3,21 @@
 
 #include "brittle/common/Scene.hpp"
 #include "brittle/lattice/Cavity.hpp"
+#include "brittle/lattice/Tension.hpp"  // read_lattice_table, read_guards: the keys both experiments share
 
 namespace brittle::lattice {
+namespace {
+/// Book cavity specimen of §3.4: 101 × 117 particles.
+constexpr int kBookCavityNx = 101, kBookCavityNy = 117;
+}  // namespace
 
 CavityConfig read_cavity_config(Scene& s) {
     CavityConfig c;
-    const double inf = std::numeric_limits<double>::infinity();
     // [lattice]
-    c.lattice.nx = static_cast<int>(s.integer("lattice.nx", 101, 3, 20000));
-    c.lattice.ny = static_cast<int>(s.integer("lattice.ny", 117, 3, 20000));
-    c.lattice.k_mean = s.number("lattice.k_mean", kBookMeanStiffness, Range::positive(), "force/length (reduced)");
-    c.lattice.alpha_l = s.number("lattice.alpha_l", 0.01, Range::left_open(0.0, 1.0), "-");
-    c.lattice.beta_l = s.number("lattice.beta_l", 0.6, Range::closed(0.0, 1.0), "-");
-    c.lattice.eps_cr = s.number("lattice.eps_cr", 0.001, Range::positive(), "-");
-    c.lattice.breaking = s.boolean("lattice.breaking", true);
-    const std::string law = s.string("lattice.compression", "born_mayer", {"born_mayer", "hooke"});
-    c.lattice.compression = law == "hooke" ? CompressionKind::hooke : CompressionKind::born_mayer;
-    c.lattice.wall_B = s.number("lattice.wall_B", 5.0, Range::positive(), "-");
-    c.lattice.contacts = s.boolean("lattice.contacts", true);
-    c.lattice.contact_skin = s.number("lattice.contact_skin", 0.3, Range::left_open(0.0, 2.0), "l_c");
+    c.lattice = read_lattice_table(s, kBookCavityNx, kBookCavityNy);
     // [integrator]
-    s.string("integrator.scheme", "velocity_verlet", {"velocity_verlet"});
+    c.guards = read_guards(s);
     c.dt = s.number("integrator.dt", 0.001, Range::positive(), "reduced time");
-    c.guards.max_energy_error = s.number("integrator.max_energy_error", 0.02, Range::positive(), "-");
-    c.guards.check_every = static_cast<int>(s.integer("integrator.check_every", 100, 1, 1000000000));
-    c.guards.max_step_displacement = s.number("integrator.max_step_displacement", 0.1, Range::left_open(0.0, 1.0), "l_c");
     // [cavity]
     c.rate_over_CL = s.number("cavity.rate_over_CL", 0.135, Range::left_open(0.0, 1.0), "-");
     c.a0_over_lc = s.number("cavity.a0_over_lc", 0.0, Range::non_negative(), "l_c");
@@ -45,7 +35,6 @@ CavityConfig read_cavity_config(Scene& s) {
     // [output]
     c.output_every = static_cast<int>(s.integer("output.every", 100, 1, 1000000000));
     c.snapshot_every = static_cast<int>(s.integer("output.snapshot_every", 0, 0, 1000000000));
-    (void)inf;
     c.validate(&s);
     return c;
 }

@@ -50,23 +50,10 @@ struct Laws {
 }  // namespace
 
 // ----------------------------------------------------------------------------------------
-Engine::Engine(const Geometry& g, const LatticeParams& p, double dt, int threads)
-    : p_(p), dt_(dt), threads_(threads < 1 ? 1 : threads), integrator_(std::make_unique<VelocityVerlet>()) {
-    if (!(dt > 0.0) || !std::isfinite(dt)) throw Error("lattice: time step must be positive, got " + std::to_string(dt));
-    const std::size_t n = g.size();
-    x_ = g.x;
-    y_ = g.y;
-    vx_.assign(n, 0.0);
-    vy_.assign(n, 0.0);
-    fx_.assign(n, 0.0);
-    fy_.assign(n, 0.0);
-    inv_m_.assign(n, 1.0 / kParticleMass);
-    removed_.assign(n, 0);
-    link_i_ = g.link_i;
-    link_j_ = g.link_j;
-    link_r0_ = g.link_r0;
-    link_k_ = g.link_k;
-    link_state_ = g.link_state;
+// Per-particle link slots (CSR) from the link arrays, in link order; each link gets a
+// slot at both ends.  Used by the constructor and by import_state (the same layout).
+void Engine::build_slots() {
+    const std::size_t n = x_.size();
     const std::size_t nl = link_i_.size();
     slot_start_.assign(n + 1, 0);
     for (std::size_t l = 0; l < nl; ++l) {
@@ -95,6 +82,26 @@ Engine::Engine(const Geometry& g, const LatticeParams& p, double dt, int threads
         link_slot_a_[l] = sa;
         link_slot_b_[l] = sb;
     }
+}
+
+Engine::Engine(const Geometry& g, const LatticeParams& p, double dt, int threads)
+    : p_(p), dt_(dt), threads_(threads < 1 ? 1 : threads), integrator_(std::make_unique<VelocityVerlet>()) {
+    if (!(dt > 0.0) || !std::isfinite(dt)) throw Error("lattice: time step must be positive, got " + std::to_string(dt));
+    const std::size_t n = g.size();
+    x_ = g.x;
+    y_ = g.y;
+    vx_.assign(n, 0.0);
+    vy_.assign(n, 0.0);
+    fx_.assign(n, 0.0);
+    fy_.assign(n, 0.0);
+    inv_m_.assign(n, 1.0 / kParticleMass);
+    removed_.assign(n, 0);
+    link_i_ = g.link_i;
+    link_j_ = g.link_j;
+    link_r0_ = g.link_r0;
+    link_k_ = g.link_k;
+    link_state_ = g.link_state;
+    build_slots();
     nx_ = g.nx;
     ny_ = g.ny;
     build_ell();
@@ -951,33 +958,7 @@ void Engine::import_state(const State& s) {
     // derived arrays: the per-particle slots in the constructor's order, with the states
     // of the links; compact_slots then drops the removed links' slots and builds the ELL
     // block, build_stencil the stencil — the layouts the interrupted run had
-    slot_start_.assign(n + 1, 0);
-    for (std::size_t l = 0; l < nl; ++l) {
-        ++slot_start_[link_i_[l] + 1];
-        ++slot_start_[link_j_[l] + 1];
-    }
-    for (std::size_t i = 0; i < n; ++i) slot_start_[i + 1] += slot_start_[i];
-    const std::size_t ns = static_cast<std::size_t>(slot_start_[n]);
-    slot_j_.resize(ns);
-    slot_link_.resize(ns);
-    slot_r0_.resize(ns);
-    slot_k_.resize(ns);
-    slot_state_.resize(ns);
-    link_slot_a_.resize(nl);
-    link_slot_b_.resize(nl);
-    std::vector<std::int64_t> fill(slot_start_.begin(), slot_start_.end() - 1);
-    for (std::size_t l = 0; l < nl; ++l) {
-        const std::int32_t a = link_i_[l], b = link_j_[l];
-        const std::int64_t sa = fill[a]++, sb = fill[b]++;
-        slot_j_[sa] = b;
-        slot_j_[sb] = a;
-        slot_link_[sa] = slot_link_[sb] = static_cast<std::int32_t>(l);
-        slot_r0_[sa] = slot_r0_[sb] = link_r0_[l];
-        slot_k_[sa] = slot_k_[sb] = link_k_[l];
-        slot_state_[sa] = slot_state_[sb] = static_cast<std::uint8_t>(link_state_[l]);
-        link_slot_a_[l] = sa;
-        link_slot_b_[l] = sb;
-    }
+    build_slots();
     compact_slots();
     build_stencil();
     stencil_ = s.stencil && stencil_ok_;

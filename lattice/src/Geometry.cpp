@@ -19,6 +19,9 @@ constexpr double kRowSpacing = 0.5 * kSqrt3;
 /// admissible half-range (1 − α_l)/2 (docs/equations/lattice.md "Disorder", D1): 1/3,
 /// so the truncation at |δ| ≤ (1 − α_l)/2 sits at 3 sd per component.
 constexpr double kDisplacementSdFraction = 1.0 / 3.0;
+/// D1c (`node_normal_wide`): s = (√2/3)(1 − α)/2, so that the link-length sd is (1 − α)/3
+/// before truncation (the range [α, 2 − α] λ̄ as ±3 sd; docs/equations/lattice.md).
+const double kWideDisplacementSdFraction = std::sqrt(2.0) / 3.0;
 /// Entity offset separating link streams from node streams in RandomStream.
 constexpr std::uint64_t kLinkStreamOffset = std::uint64_t{1} << 31;
 /// Maximum passes that redraw nodes of inverted triangles before giving up.
@@ -117,7 +120,20 @@ Geometry make_disordered_lattice(const LatticeParams& p, std::uint64_t seed, std
         for (std::size_t i = 0; i < n; ++i) streams.emplace_back(seed, realization, i);
         const std::vector<double> x0 = g.x, y0 = g.y;
         auto draw = [&](std::size_t i) {
-            const double s = kDisplacementSdFraction * half_range;
+            if (p.disorder_model == DisorderModel::node_disk) {  // D1b: uniform in the disk (rejection)
+                for (;;) {
+                    const double dx = streams[i].uniform(-half_range, half_range);
+                    const double dy = streams[i].uniform(-half_range, half_range);
+                    if (dx * dx + dy * dy <= half_range * half_range) {
+                        g.x[i] = x0[i] + dx;
+                        g.y[i] = y0[i] + dy;
+                        return;
+                    }
+                }
+            }
+            const double s = (p.disorder_model == DisorderModel::node_normal_wide ? kWideDisplacementSdFraction
+                                                                                  : kDisplacementSdFraction) *
+                             half_range;
             for (;;) {
                 const double dx = streams[i].normal(0.0, s), dy = streams[i].normal(0.0, s);
                 if (dx * dx + dy * dy <= half_range * half_range) {
@@ -158,7 +174,7 @@ Geometry make_disordered_lattice(const LatticeParams& p, std::uint64_t seed, std
             partners[g.link_j[l]].push_back(g.link_i[l]);
         }
         const int nx = p.nx;
-        for (int i = 0; i < static_cast<int>(n); ++i) {
+        for (int i = 0; p.stress_free_overlaps && i < static_cast<int>(n); ++i) {
             const int r = i / nx, c = i % nx;
             for (int dr = 0; dr <= 2; ++dr)
                 for (int dc = -3; dc <= 3; ++dc) {

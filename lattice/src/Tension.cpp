@@ -540,12 +540,7 @@ std::uint64_t tension_config_hash(const TensionConfig& c) {
     ByteWriter w;
     const LatticeParams& l = c.lattice;
     w.str("tension");
-    w.i64(l.nx);
-    w.i64(l.ny);
-    for (double v : {l.k_mean, l.alpha_l, l.beta_l, l.eps_cr, l.wall_B, l.contact_skin}) w.f64(v);
-    w.u8(l.breaking);
-    w.u8(static_cast<std::uint8_t>(l.compression));
-    w.u8(l.contacts);
+    hash_lattice_params(w, l);
     for (double v : {c.strain_rate_per_s, c.material.time_unit_s, c.nu_eps, c.dt, c.dt_cap, c.max_strain, c.stop_fraction,
                      c.gauge_length, c.gauge_width, c.qs_strain_increment, c.guards.max_energy_error, c.guards.energy_floor,
                      c.guards.max_step_displacement, c.fire.dt_start, c.fire.dt_max, c.fire.force_tol, c.fire.f_inc,

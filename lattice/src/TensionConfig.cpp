@@ -34,6 +34,11 @@ LatticeParams read_lattice_table(Scene& s, int nx_default, int ny_default) {
     p.wall_B = s.number("lattice.wall_B", 5.0, Range::positive(), "-");
     p.contacts = s.boolean("lattice.contacts", true);
     p.contact_skin = s.number("lattice.contact_skin", 0.3, Range::left_open(0.0, 2.0), "l_c");
+    const std::string dm = s.string("lattice.disorder_model", "node_normal", {"node_normal", "node_disk", "node_normal_wide"});
+    p.disorder_model = dm == "node_disk"          ? DisorderModel::node_disk
+                       : dm == "node_normal_wide" ? DisorderModel::node_normal_wide
+                                                  : DisorderModel::node_normal;
+    p.stress_free_overlaps = s.string("lattice.initial_overlaps", "stress_free", {"stress_free", "printed"}) == "stress_free";
     return p;
 }
 

@@ -63,6 +63,10 @@ private:
     std::string bytes_;
 };
 
+/// Appends every LatticeParams field that changes a run's results, in a fixed order (the
+/// lattice part of the cavity, tension and biaxial scene hashes).  A new field goes here.
+void hash_lattice_params(ByteWriter& w, const LatticeParams& l);
+
 /// Reads what ByteWriter wrote; throws CheckpointError("… truncated") past the end.
 class ByteReader {
 public:

@@ -21,6 +21,14 @@ namespace brittle::lattice {
 /// Which compression branch the links and contacts use (§2.2, Fig. 2.3, Fig. 3.38a).
 enum class CompressionKind { born_mayer, hooke };
 
+/// How the geometric disorder is drawn (docs/equations/lattice.md: D1, D1b, D1c;
+/// the study that compares them: docs/results/lattice_tension_disorder.md).
+enum class DisorderModel {
+    node_normal,       ///< D1 (default): node displacement N(0, (1 − α_l)/6), truncated to |δ| ≤ (1 − α_l)/2
+    node_disk,         ///< D1b: node displacement uniform in the disk |δ| ≤ (1 − α_l)/2
+    node_normal_wide,  ///< D1c: as D1 with s = (√2/3)(1 − α_l)/2
+};
+
 /// Everything that defines one lattice (§2.2, §3.3): geometry, disorder and link law.
 struct LatticeParams {
     int nx = 101;                 ///< particles per row [-]
@@ -34,6 +42,10 @@ struct LatticeParams {
     double wall_B = 5.0;          ///< repulsive-wall parameter B of (2.16) [-]
     bool contacts = true;         ///< mechanical contacts between non-linked pairs (Fig. 2.6b)
     double contact_skin = 0.3;    ///< cell/Verlet-list skin [l_c]
+    DisorderModel disorder_model = DisorderModel::node_normal;  ///< geometric-disorder generator (D1 default)
+    /// Never-linked pairs closer than λ̄ at t = 0 get a contact at their initial distance
+    /// (stress-free start, default); false: they repel below λ̄ as Fig. 2.6b reads (pre-stressed).
+    bool stress_free_overlaps = true;
 };
 
 /// State of one link.
@@ -288,6 +300,7 @@ public:
 private:
     std::vector<std::shared_ptr<ForceTerm>> terms_;  ///< md (issue 5): evaluated after links and contacts
     template <class Law> void compute_forces_impl(const Law& intact);
+    void build_slots();   ///< per-particle CSR link slots from the link arrays
     void rebuild_contacts();
     void compact_slots();
     template <class F> void for_pairs(F&& visit) const;   ///< visit_pairs without std::function
