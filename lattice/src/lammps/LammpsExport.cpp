@@ -433,7 +433,7 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
         o << "# " << header << "\n";
         if (!opt.command_line.empty()) o << "# written by: " << opt.command_line << "\n";
         o << "# Run from this folder: lmp -in in.lammps   (MPI: mpirun -np 2 lmp -in in.lammps)\n"
-             "# Override with -var: nsteps, out_every, brk_every, dump_every.  Mapping and what is not exact:\n"
+             "# Override with -var: nsteps, out_every, brk_every, rel_every, dump_every.  Mapping and what is not exact:\n"
              "# docs/scenes/lattice_lammps.md.  Units: lj = the lattice's reduced units (l_c = 1, m = 1).\n";
         o << fmt::format(
             "# {} atoms, {} links (a tension + a compression bond each) + {} contact_only pairs in {} bond types; "
