@@ -47,9 +47,10 @@ fs::path work_dir(const std::string& name) {
 }
 
 /// Runs `prefix lmp -in in.lammps ...` in `dir`; returns the exit status.
-int run_lmp(const std::string& prefix, const std::string& lmp, const fs::path& dir, int nsteps, const std::string& log) {
+int run_lmp(const std::string& prefix, const std::string& lmp, const fs::path& dir, int nsteps, const std::string& log,
+            const std::string& extra = {}) {
     const std::string cmd = "cd '" + dir.string() + "' && " + prefix + "'" + lmp + "' -in in.lammps -var nsteps " +
-                            std::to_string(nsteps) + " -log " + log + " -screen none -nocite > lmp.out 2>&1";
+                            std::to_string(nsteps) + extra + " -log " + log + " -screen none -nocite > lmp.out 2>&1";
     return std::system(cmd.c_str());
 }
 
@@ -75,7 +76,7 @@ TEST_CASE("lammps: lmp runs the exported deck for a few hundred steps") {
     const int steps = 300;
     REQUIRE(steps < s.steps);
     INFO(slurp(dir / "lmp.out"));
-    REQUIRE(run_lmp("", lmp, dir, steps, "log.lammps") == 0);
+    REQUIRE(run_lmp("", lmp, dir, steps, "log.lammps", " -var dump_every 100") == 0);
     const std::string log = slurp(dir / "log.lammps");
     CHECK(log.find("ERROR") == std::string::npos);
     CHECK(log.find("Loop time") != std::string::npos);
@@ -86,6 +87,10 @@ TEST_CASE("lammps: lmp runs the exported deck for a few hundred steps") {
         CHECK(r[1] > 0.0);       // the expanding rim is pushed back: compressive traction
         CHECK(r[3] >= static_cast<double>(s.perimeter));  // the rim only grows
     }
+    // dump custom (atoms) and dump local (every bond) at steps 0, 100, 200, 300
+    const std::string atoms = slurp(dir / "dump.atoms"), bonds = slurp(dir / "dump.bonds");
+    CHECK(atoms.find("ITEM: NUMBER OF ATOMS\n" + std::to_string(s.atoms)) != std::string::npos);
+    CHECK(bonds.find("ITEM: NUMBER OF ENTRIES\n" + std::to_string(s.bonds())) != std::string::npos);  // step 0: all bonds
 }
 
 TEST_CASE("lammps: the deck reproduces brittle's rim traction on 1 and 2 MPI ranks (tiny cavity)") {
