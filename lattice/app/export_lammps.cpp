@@ -38,6 +38,7 @@ CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run) {
     sub->add_option("--break-every", a->opt.break_every, "fix bond/break interval [steps]")->check(CLI::Range(1, 1000000));
     sub->add_option("--release-every", a->opt.release_every, "release-check interval of the compression bonds [steps]")->check(CLI::Range(1, 1000000));
     sub->add_flag("--no-pair-contacts", a->no_pair, "leave out the never-linked contacts even when the scene has them");
+    sub->add_option("--max-types", a->opt.max_types, "refuse more bond types than this (each needs a fix bond/break)");
     sub->add_option("--table-points", a->opt.table_points, "points per bond table")->check(CLI::Range(3, 100000));
     sub->add_option("--dump-every", a->opt.dump_every, "default dump interval of the deck (0: none)")->check(CLI::Range(0, 100000000));
     run = [a]() -> int {
@@ -50,8 +51,7 @@ CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run) {
         scene.finish();
         if (a->quick) cfg = quick_variant(cfg);
         cfg.validate(&scene);
-        const fs::path out(a->out);
-        fs::create_directories(out);
+        const fs::path out(a->out);  // created by export_lammps once the export is known to be possible
         a->opt.scene_name = fs::path(a->scene).filename().string();
         std::string cl = "brittle-lattice export-lammps " + a->opt.scene_name;
         for (const auto& s : a->sets) cl += " --set " + s;

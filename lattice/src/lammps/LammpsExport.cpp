@@ -303,6 +303,13 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
         sum.classes.push_back(c);
     }
     for (const auto& c : sum.classes) max_hi = std::max(max_hi, c.r_hi);
+    if (sum.classes.size() > opt.max_types)
+        throw ValidityError("lattice LAMMPS export",
+                            fmt::format("{} bond types ({} links, {} contact_only pairs) exceed the limit of {}: Debian 12's LAMMPS "
+                                        "needs one fix bond/break per type and its cost per step grows as types x bonds; "
+                                        "coarsen with --r0-resolution / --k-resolution (stated prestrain / stiffness error) or "
+                                        "raise --max-types",
+                                        sum.classes.size(), links.size(), contact.size(), opt.max_types));
 
     // ---- files ------------------------------------------------------------------------------------
     fs::create_directories(dir / "tables");

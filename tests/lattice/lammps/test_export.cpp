@@ -291,6 +291,9 @@ TEST_CASE("lammps export: what LAMMPS cannot express is refused by name", "[latt
     cfg.boundary = BoundaryMode::absorbing;
     cfg.absorbing_width = 2.0;
     CHECK_THROWS_AS(export_lammps(cfg, small_tables(), work_dir("absorbing")), ValidityError);
+    LammpsExportOptions few = small_tables();
+    few.max_types = 10;  // the tiny lattice has ~1000
+    CHECK_THROWS_AS(export_lammps(tiny_cavity(), few, work_dir("types")), ValidityError);
     LammpsExportOptions bad;
     bad.break_every = 0;
     CHECK_THROWS_AS(export_lammps(tiny_cavity(), bad, work_dir("bad")), Error);

@@ -62,6 +62,9 @@ struct LammpsExportOptions {
     /// with "Bond length > table outer cutoff") [l_c].
     double tension_margin = 0.05;
     int dump_every = 0;              ///< default of the deck's `dump_every` variable (0: no dumps)
+    /// More bond types than this is refused (ValidityError): each needs its own `fix bond/break`,
+    /// and LAMMPS's cost per step grows as types × bonds (docs/scenes/lattice_lammps.md, "Cost").
+    std::size_t max_types = 20000;
     std::string scene_name;          ///< recorded in the files' headers
     std::string command_line;        ///< recorded in the deck's header
 };
@@ -103,7 +106,8 @@ struct LammpsExportSummary {
 /// Writes DIR/data.lammps, DIR/in.lammps, DIR/bond_coeffs.lammps, DIR/breaks.lammps and
 /// DIR/tables/*.table for realization
 /// `opt.realization` of `config` (a cavity scene; `config.resolved()` is taken).
-/// Throws ValidityError for what the export cannot express (the absorbing layer),
+/// Throws ValidityError for what the export cannot express (the absorbing layer) or
+/// for more than `opt.max_types` bond types,
 /// Error for bad options.
 LammpsExportSummary export_lammps(const CavityConfig& config, const LammpsExportOptions& opt,
                                   const std::filesystem::path& dir);
