@@ -245,9 +245,13 @@ Report run(const Table& table, const Options& o) {
                 note_finished();
                 continue;
             }
+            // a row stopped by an earlier sweep (no marker) may continue where it stopped
+            std::optional<std::vector<std::string>> launch;
+            if (o.resume && !fs::exists(dir / kDoneMarker) && !fs::exists(dir / kFailedMarker))
+                launch = o.resume(row, row_dir(out_abs, row.index));
             fs::remove(dir / kDoneMarker);
             fs::remove(dir / kFailedMarker);
-            const pid_t pid = spawn_row(o.executable, args, dir);
+            const pid_t pid = spawn_row(o.executable, launch ? *launch : args, dir);
             if (pid < 0) {
                 res.exit_code = kSpawnFailedExit;
                 res.message = fmt::format("cannot start {}: {}", o.executable.string(), std::strerror(errno));

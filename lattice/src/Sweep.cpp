@@ -19,6 +19,8 @@ namespace {
 
 /// Program name in the markers ("brittle-lattice sweep row").
 constexpr const char* kProgram = "brittle-lattice";
+/// The checkpoint folder inside a run folder (docs/scenes/lattice_checkpoint.md).
+constexpr const char* kCheckpointFolder = "checkpoint";
 
 /// The scene key that holds the seed of the scene's experiment.
 std::string seed_key(const SweepRow& r) {
@@ -106,6 +108,19 @@ std::vector<std::string> sweep_row_arguments(const SweepRow& r, const SweepOptio
     return a;
 }
 
+std::optional<std::vector<std::string>> sweep_resume_arguments(const fs::path& row_dir, const SweepOptions& o) {
+    // a row stopped mid-run left checkpoints (docs/scenes/lattice_checkpoint.md):
+    // DIR/checkpoint/run.json and at least one DIR/checkpoint/realization_NNN/checkpoint.G.bin
+    const fs::path ck = row_dir / kCheckpointFolder;
+    std::error_code ec;
+    if (!fs::is_regular_file(ck / "run.json", ec)) return std::nullopt;
+    bool any = false;
+    for (fs::recursive_directory_iterator it(ck, ec), end; !ec && it != end; it.increment(ec))
+        if (it->is_regular_file() && it->path().extension() == ".bin") any = true;
+    if (!any) return std::nullopt;
+    return std::vector<std::string>{"run", "--resume", row_dir.string(), "--threads", std::to_string(o.threads)};
+}
+
 SweepReport run_sweep(const SweepTable& table, const SweepOptions& o) {
     sweep::Options so;
     so.program = kProgram;
@@ -116,6 +131,7 @@ SweepReport run_sweep(const SweepTable& table, const SweepOptions& o) {
     so.progress = o.progress;
     so.stop_requested = o.stop_requested;
     so.arguments = [&o](const SweepRow& r, const fs::path&) { return sweep_row_arguments(r, o); };
+    so.resume = [&o](const SweepRow&, const fs::path& dir) { return sweep_resume_arguments(dir, o); };
     return sweep::run(table, so);
 }
 

@@ -5,7 +5,7 @@ brittle_add_test(lattice_tests
 # Sweeps (issue 10): the rows run the brittle-lattice binary, so build it first.
 brittle_add_test(lattice_sweep_tests
   SOURCES test_sweep.cpp
-  LIBS brittle::lattice nlohmann_json::nlohmann_json
+  LIBS brittle::lattice nlohmann_json::nlohmann_json fmt::fmt
   LABELS lattice)
 add_dependencies(lattice_sweep_tests brittle-lattice)
 # Areas add their own test/bench targets in <area>.cmake beside this file.

@@ -3,11 +3,14 @@
 // Rows run the real brittle-lattice binary with --quick (under a second each).
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "brittle/common/Error.hpp"
@@ -171,4 +174,45 @@ TEST_CASE("lattice: sweep --row K runs only row K, an out-of-range K is refused"
     CHECK(s.find("\n0,pending") != std::string::npos);
     o.row = 3;
     CHECK_THROWS_AS(run_sweep(t, o), ConfigError);
+}
+
+// A row that an earlier sweep stopped (SIGTERM → checkpoint, exit 130, no marker) is
+// continued with `run --resume` by the next sweep, not rerun from the start, and its
+// outputs equal those of the same row run without interruption (checkpoint guarantee,
+// docs/scenes/lattice_checkpoint.md); the done marker keeps the row's own arguments, so a
+// third sweep skips it.
+TEST_CASE("lattice: sweep: a row stopped by an earlier sweep resumes from its checkpoint", "[lattice][sweep]") {
+    const fs::path d = fresh_dir("resume");
+    const auto table = read_sweep_table(write_table(d, "cavity.rate_over_CL,seed,realizations,description\n0.135,1,1,book rate\n"),
+                                        book_scene());
+    // the reference: the same row, uninterrupted
+    const fs::path ref = d / "reference";
+    SweepOptions ro = options(ref);
+    REQUIRE(run_sweep(table, ro).ran == 1);
+    // an interrupted row: its own command line, stopped by the test hook at step 900
+    const fs::path out = d / "sweep";
+    SweepOptions o = options(out);
+    const fs::path row0 = fs::absolute(out) / "row_0000";
+    fs::create_directories(row0);
+    // (quoted with fmt: GCC 12 warns -Wrestrict falsely on "'" + std::string)
+    std::string cmd = fmt::format("'{}'", exe().string());
+    for (const auto& a : sweep_row_arguments(table.rows[0], o)) cmd += fmt::format(" '{}'", a);
+    cmd += fmt::format(" --checkpoint-every-steps 300 --test-sigterm-at-step 900 > '{}' 2>&1", (row0 / "first.txt").string());
+    const int rc = std::system(cmd.c_str());
+    REQUIRE(WIFEXITED(rc));
+    REQUIRE(WEXITSTATUS(rc) == static_cast<int>(ExitCode::interrupted));
+    REQUIRE(sweep_resume_arguments(row0, o).has_value());
+    // the sweep continues it
+    const SweepReport rep = run_sweep(table, o);
+    REQUIRE(rep.ran == 1);
+    REQUIRE(rep.failed == 0);
+    const auto done = nlohmann::json::parse(slurp(row0 / "done.json"));
+    CHECK(done.at("args") == nlohmann::json(sweep_row_arguments(table.rows[0], o)));
+    const auto run = nlohmann::json::parse(slurp(row0 / "run.json"));
+    CHECK(run.dump().find("\"resumed\":true") != std::string::npos);
+    for (const char* f : {"traction.csv", "regions.csv", "fronts.csv"})
+        CHECK(slurp(row0 / f) == slurp(fs::absolute(ref) / "row_0000" / f));
+    // finished: nothing left to resume, and a third sweep skips the row
+    CHECK_FALSE(sweep_resume_arguments(row0, o).has_value());
+    CHECK(run_sweep(table, o).skipped == 1);
 }

@@ -85,6 +85,11 @@ struct Options {
     /// `row_dir` (absolute).  May throw (a row whose scene cannot be read): the row then
     /// fails with that error (exit status 2 for a ConfigError) and the others go on.
     std::function<std::vector<std::string>(const Row&, const std::filesystem::path& row_dir)> arguments;
+    /// Optional: the command line that continues a row which an earlier sweep stopped
+    /// (no done/failed marker) and which left something to resume from in `row_dir`
+    /// (e.g. a checkpoint); empty: run `arguments` from the start.  The markers keep
+    /// `arguments` (the row's identity), so a resumed row that finishes is "done" for it.
+    std::function<std::optional<std::vector<std::string>>(const Row&, const std::filesystem::path& row_dir)> resume;
 };
 
 /// Outcome of one row in this invocation.

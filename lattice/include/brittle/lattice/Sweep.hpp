@@ -48,6 +48,10 @@ struct SweepOptions {
     std::function<bool()> stop_requested;  ///< polled: launch no new rows once true
 };
 
+/// The command line that continues a row stopped by an earlier sweep, when its folder
+/// holds checkpoints (`run --resume DIR --threads T`); nullopt: run it from the start.
+std::optional<std::vector<std::string>> sweep_resume_arguments(const std::filesystem::path& row_dir, const SweepOptions& o);
+
 /// The command line (after the program name) that runs row `r`.
 std::vector<std::string> sweep_row_arguments(const SweepRow& r, const SweepOptions& o);
 
