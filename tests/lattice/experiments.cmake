@@ -3,5 +3,6 @@ brittle_add_test(lattice_experiments_tests
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/experiments/test_elastic_transition.cpp
           ${CMAKE_CURRENT_LIST_DIR}/experiments/test_concrete.cpp
           ${CMAKE_CURRENT_LIST_DIR}/experiments/test_lj_tests.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/experiments/test_defects.cpp
   LIBS brittle::lattice
   LABELS lattice experiments)

@@ -5,4 +5,5 @@ target_sources(brittle_lattice PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ConcreteImpact.cpp)
 target_sources(brittle_lattice PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/MdTools.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/LjTests.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/LjTests.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Defects.cpp)
