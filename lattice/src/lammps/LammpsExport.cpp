@@ -114,95 +114,18 @@ void write_table_section(std::ostream& o, const std::string& key, const std::vec
     o << '\n';
 }
 
-}  // namespace
-
-std::vector<LammpsTableRow> lammps_bond_table(const LammpsBondClass& c, const LatticeParams& p, int n) {
-    if (n < 3) throw Error("lattice: LAMMPS tables need at least 3 points");
-    const Compression comp{p.compression, p.wall_B};
-    const double d = (c.r_hi - c.r_lo) / (n - 1);
-    const auto nc = static_cast<int>(std::lround((c.r0 - c.r_lo) / d));
-    std::vector<LammpsTableRow> rows(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-        // r0 exactly on node nc, so the kink of the law sits on the grid
-        const double r = i == nc ? c.r0 : c.r0 + (i - nc) * d;
-        LammpsTableRow& row = rows[static_cast<std::size_t>(i)];
-        row = {r, 0.0, 0.0};
-        if (c.kind == LammpsBondClass::Kind::tension && r > c.r0) {
-            row.e = 0.5 * c.k * (r - c.r0) * (r - c.r0);  // Hookean tension, E = k (r − r0)²/2
-            row.f = -c.k * (r - c.r0);
-        } else if (c.kind == LammpsBondClass::Kind::compression && r < c.r0) {
-            row.e = comp.energy(r, c.r0, c.k);
-            row.f = comp.force(r, c.r0, c.k);
-        }
-    }
-    return rows;
-}
-
-std::vector<LammpsTableRow> lammps_pair_table(const LatticeParams& p, double r_lo, int n) {
-    if (n < 3) throw Error("lattice: LAMMPS tables need at least 3 points");
-    const Compression comp{p.compression, p.wall_B};
-    std::vector<LammpsTableRow> rows(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-        const double r = i + 1 == n ? kContactDistance : r_lo + (kContactDistance - r_lo) * i / (n - 1);
-        rows[static_cast<std::size_t>(i)] = {r, comp.energy(r, kContactDistance, p.k_mean), comp.force(r, kContactDistance, p.k_mean)};
-    }
-    return rows;
-}
-
-LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExportOptions& opt, const fs::path& dir) {
-    if (config_in.boundary == BoundaryMode::absorbing)
-        throw ValidityError("lattice LAMMPS export",
-                            "boundary.mode = \"absorbing\": the graded viscous layer (v ← v exp(−γ(s) δt)) has no "
-                            "Debian-12 LAMMPS form; export with \"stop_at_wave\" or \"enlarge\"");
-    if (opt.break_every < 1) throw Error("lattice: LAMMPS export: break_every must be >= 1");
-    if (opt.release_every < 1) throw Error("lattice: LAMMPS export: release_every must be >= 1");
-    if (opt.table_points < 3) throw Error("lattice: LAMMPS export: tables need >= 3 points");
-    if (!(opt.compression_range > 0.0 && opt.compression_range < 1.0))
-        throw Error("lattice: LAMMPS export: compression_range must lie in (0, 1)");
-    if (!(opt.r0_resolution >= 0.0) || !(opt.k_resolution >= 0.0) || !(opt.tension_margin > 0.0) || !(opt.release_margin > 0.0))
-        throw Error("lattice: LAMMPS export: resolutions must be >= 0 and the tension margin > 0");
-    config_in.validate();
-    const CavityConfig cfg = config_in.resolved();
-    const LatticeParams& lp = cfg.lattice;
-    const bool pair_contacts = lp.contacts && opt.pair_contacts;
-    const ReducedConstants k0 = cfg.constants();
-    const double rate = cfg.rate_over_CL * k0.C_L;
-    const Geometry g = make_disordered_lattice(lp, cfg.seed, opt.realization);
+/// The lattice part of an export, shared by the cavity and the tension deck: atom ids
+/// (the live particles in index order), the bond classes, DIR/data.lammps (molecule
+/// `mol[i]`, velocity (vx[i], vy[i])), the tables, DIR/bond_coeffs.lammps,
+/// DIR/breaks.lammps and the never-linked contact files.  Fills `sum` (atoms, removed,
+/// links, classes, errors, files); returns the outer end of the longest table [l_c].
+double write_lattice(const Geometry& g, const LatticeParams& lp, const std::vector<std::uint8_t>& gone,
+                     const std::vector<int>& mol, const std::vector<double>& vx_in, const std::vector<double>& vy_in,
+                     bool pair_contacts, const std::string& header, const LammpsExportOptions& opt, const fs::path& dir,
+                     LammpsExportSummary& sum) {
     const std::size_t n = g.size();
-
-    LammpsExportSummary sum;
-    // ---- the cavity and its rim, as Cavity.cpp's Rim builds them ------------------------------
-    const double cx = 0.5 * (g.xmin + g.xmax), cy = 0.5 * (g.ymin + g.ymax);
-    std::vector<double> r(n);
-    for (std::size_t i = 0; i < n; ++i) r[i] = std::hypot(g.x[i] - cx, g.y[i] - cy);
-    std::vector<std::uint8_t> gone(n, 0), perim(n, 0);
-    if (cfg.a0_over_lc <= 0.0) gone[static_cast<std::size_t>(std::min_element(r.begin(), r.end()) - r.begin())] = 1;
-    else
-        for (std::size_t i = 0; i < n; ++i) gone[i] = r[i] < cfg.a0_over_lc;
-    for (std::size_t l = 0; l < g.links(); ++l) {
-        if (g.link_state[l] != LinkState::intact) continue;
-        const auto a = static_cast<std::size_t>(g.link_i[l]), b = static_cast<std::size_t>(g.link_j[l]);
-        if (gone[a] && !gone[b]) perim[b] = 1;
-        if (gone[b] && !gone[a]) perim[a] = 1;
-    }
-    double rsum = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-        if (perim[i]) {
-            rsum += r[i];
-            ++sum.perimeter;
-        }
-    if (sum.perimeter == 0) throw Error("lattice: the cavity has no perimeter particles");
-    const double R0 = rsum / static_cast<double>(sum.perimeter);
-    double t_end = cfg.end_time();
-    if (cfg.boundary == BoundaryMode::stop_at_wave && !cfg.delta_a_over_lc)
-        t_end = (inscribed_radius(lp.nx, lp.ny) - R0) / k0.C_L;
-    sum.steps = static_cast<std::int64_t>(std::floor(t_end / cfg.dt + 1e-9));
-    sum.center_x = cx;
-    sum.center_y = cy;
-    sum.rim_radius0 = R0;
-    sum.rim_speed = rate;
-    sum.K0 = k0.K0;
-
+    const auto& vx = vx_in;
+    const auto& vy = vy_in;
     // ---- atom ids: live particles in index order ----------------------------------------------
     std::vector<std::int64_t> id(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -313,8 +236,6 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
 
     // ---- files ------------------------------------------------------------------------------------
     fs::create_directories(dir / "tables");
-    const std::string header = fmt::format("brittle-lattice export-lammps: scene {}, seed {}, realization {}", opt.scene_name,
-                                           cfg.seed, opt.realization);
     auto record = [&](const fs::path& rel) { sum.files.push_back(rel); };
     {
         AtomicFile f(dir / "data.lammps");
@@ -338,22 +259,17 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
         for (int t = 1; t <= ntypes; ++t) o << t << ' ' << num(kParticleMass) << '\n';
         o << '\n';
         o << "Atoms # bond\n\n";
-        // columns: atom-ID molecule-ID atom-type x y z; molecule 1 marks the rim's
-        // perimeter particles (driven from t = 0), 0 the others; the type encodes the
+        // columns: atom-ID molecule-ID atom-type x y z; the molecule marks the driven / observed
+        // particles (cavity: 1 the rim's perimeter; tension: 1, 2 the grips, 3, 4 the width columns); the type encodes the
         // lattice site (kTypeColumns, kTypeRows) when never-linked contacts are exported
         for (std::size_t i = 0; i < n; ++i)
             if (!gone[i])
-                o << id[i] << ' ' << (perim[i] ? 1 : 0) << ' ' << (pair_contacts ? atom_type(static_cast<int>(i), lp.nx) : 1) << ' '
+                o << id[i] << ' ' << mol[i] << ' ' << (pair_contacts ? atom_type(static_cast<int>(i), lp.nx) : 1) << ' '
                   << num(g.x[i]) << ' ' << num(g.y[i]) << " 0\n";
         o << "\nVelocities\n\n";
         for (std::size_t i = 0; i < n; ++i) {
             if (gone[i]) continue;
-            double vx = 0.0, vy = 0.0;
-            if (perim[i] && r[i] > 0.0) {
-                vx = rate * (g.x[i] - cx) / r[i];
-                vy = rate * (g.y[i] - cy) / r[i];
-            }
-            o << id[i] << ' ' << num(vx) << ' ' << num(vy) << " 0\n";
+            o << id[i] << ' ' << num(vx[i]) << ' ' << num(vy[i]) << " 0\n";
         }
         if (sum.bonds() > 0) {
             // columns: bond-ID type atom1 atom2; a link's tension bond, then its compression bond
@@ -430,11 +346,141 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
         pc.commit();
         record("pair_coeffs.lammps");
     }
+    return max_hi;
+}
+
+void check_options(const LammpsExportOptions& opt) {
+    if (opt.break_every < 1) throw Error("lattice: LAMMPS export: break_every must be >= 1");
+    if (opt.release_every < 1) throw Error("lattice: LAMMPS export: release_every must be >= 1");
+    if (opt.table_points < 3) throw Error("lattice: LAMMPS export: tables need >= 3 points");
+    if (!(opt.compression_range > 0.0 && opt.compression_range < 1.0))
+        throw Error("lattice: LAMMPS export: compression_range must lie in (0, 1)");
+    if (!(opt.r0_resolution >= 0.0) || !(opt.k_resolution >= 0.0) || !(opt.tension_margin > 0.0) || !(opt.release_margin > 0.0))
+        throw Error("lattice: LAMMPS export: resolutions must be >= 0 and the tension margin > 0");
+}
+
+/// The deck from `units` to `timestep`: styles, read_data, coefficients, neighbours.
+void write_deck_prelude(std::ostream& o, const LammpsExportOptions& opt, bool pair_contacts, double comm_cut, double dt) {
+    o << "units lj\ndimension 2\natom_style bond\nboundary s s p\n";
+    o << "bond_style table linear " << opt.table_points << "\n";
+    if (pair_contacts) o << "pair_style hybrid table linear " << opt.pair_table_points << "   # never-linked contacts\n";
+    else o << "pair_style none   # no never-linked contacts (lattice.contacts = false)\n";
+    o << "read_data data.lammps\n";
+    o << "include bond_coeffs.lammps\n";
+    if (pair_contacts)
+        o << "include pair_coeffs.lammps\n"
+             "# linked pairs (and contact_only pairs) have their own bonds: no pair term while bonded\n"
+             "special_bonds lj/coul 0.0 1.0 1.0\n";
+    o << "neighbor " << num(kNeighborSkin) << " bin\nneigh_modify every 1 delay 0 check yes\n";
+    o << "comm_modify cutoff " << num(comm_cut) << "   # >= the longest bond table + skin (bonds across ranks)\n";
+    o << "timestep " << num(dt) << "\n";
+}
+
+/// The deck's communication cutoff: LAMMPS warns below 1.5 × the longest rest length
+/// (its bond-length estimate); at least the longest table, plus the skin [l_c].
+double comm_cutoff(const LammpsExportSummary& sum, double max_hi) {
+    double max_r0 = 0.0;
+    for (const auto& c : sum.classes) max_r0 = std::max(max_r0, c.r0);
+    return std::max(max_hi, kCommBondFactor * max_r0) + kNeighborSkin;
+}
+
+}  // namespace
+
+std::vector<LammpsTableRow> lammps_bond_table(const LammpsBondClass& c, const LatticeParams& p, int n) {
+    if (n < 3) throw Error("lattice: LAMMPS tables need at least 3 points");
+    const Compression comp{p.compression, p.wall_B};
+    const double d = (c.r_hi - c.r_lo) / (n - 1);
+    const auto nc = static_cast<int>(std::lround((c.r0 - c.r_lo) / d));
+    std::vector<LammpsTableRow> rows(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        // r0 exactly on node nc, so the kink of the law sits on the grid
+        const double r = i == nc ? c.r0 : c.r0 + (i - nc) * d;
+        LammpsTableRow& row = rows[static_cast<std::size_t>(i)];
+        row = {r, 0.0, 0.0};
+        if (c.kind == LammpsBondClass::Kind::tension && r > c.r0) {
+            row.e = 0.5 * c.k * (r - c.r0) * (r - c.r0);  // Hookean tension, E = k (r − r0)²/2
+            row.f = -c.k * (r - c.r0);
+        } else if (c.kind == LammpsBondClass::Kind::compression && r < c.r0) {
+            row.e = comp.energy(r, c.r0, c.k);
+            row.f = comp.force(r, c.r0, c.k);
+        }
+    }
+    return rows;
+}
+
+std::vector<LammpsTableRow> lammps_pair_table(const LatticeParams& p, double r_lo, int n) {
+    if (n < 3) throw Error("lattice: LAMMPS tables need at least 3 points");
+    const Compression comp{p.compression, p.wall_B};
+    std::vector<LammpsTableRow> rows(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        const double r = i + 1 == n ? kContactDistance : r_lo + (kContactDistance - r_lo) * i / (n - 1);
+        rows[static_cast<std::size_t>(i)] = {r, comp.energy(r, kContactDistance, p.k_mean), comp.force(r, kContactDistance, p.k_mean)};
+    }
+    return rows;
+}
+
+LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExportOptions& opt, const fs::path& dir) {
+    if (config_in.boundary == BoundaryMode::absorbing)
+        throw ValidityError("lattice LAMMPS export",
+                            "boundary.mode = \"absorbing\": the graded viscous layer (v ← v exp(−γ(s) δt)) has no "
+                            "Debian-12 LAMMPS form; export with \"stop_at_wave\" or \"enlarge\"");
+    check_options(opt);
+    config_in.validate();
+    const CavityConfig cfg = config_in.resolved();
+    const LatticeParams& lp = cfg.lattice;
+    const bool pair_contacts = lp.contacts && opt.pair_contacts;
+    const ReducedConstants k0 = cfg.constants();
+    const double rate = cfg.rate_over_CL * k0.C_L;
+    const Geometry g = make_disordered_lattice(lp, cfg.seed, opt.realization);
+    const std::size_t n = g.size();
+
+    LammpsExportSummary sum;
+    // ---- the cavity and its rim, as Cavity.cpp's Rim builds them ------------------------------
+    const double cx = 0.5 * (g.xmin + g.xmax), cy = 0.5 * (g.ymin + g.ymax);
+    std::vector<double> r(n);
+    for (std::size_t i = 0; i < n; ++i) r[i] = std::hypot(g.x[i] - cx, g.y[i] - cy);
+    std::vector<std::uint8_t> gone(n, 0), perim(n, 0);
+    if (cfg.a0_over_lc <= 0.0) gone[static_cast<std::size_t>(std::min_element(r.begin(), r.end()) - r.begin())] = 1;
+    else
+        for (std::size_t i = 0; i < n; ++i) gone[i] = r[i] < cfg.a0_over_lc;
+    for (std::size_t l = 0; l < g.links(); ++l) {
+        if (g.link_state[l] != LinkState::intact) continue;
+        const auto a = static_cast<std::size_t>(g.link_i[l]), b = static_cast<std::size_t>(g.link_j[l]);
+        if (gone[a] && !gone[b]) perim[b] = 1;
+        if (gone[b] && !gone[a]) perim[a] = 1;
+    }
+    double rsum = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (perim[i]) {
+            rsum += r[i];
+            ++sum.perimeter;
+        }
+    if (sum.perimeter == 0) throw Error("lattice: the cavity has no perimeter particles");
+    const double R0 = rsum / static_cast<double>(sum.perimeter);
+    double t_end = cfg.end_time();
+    if (cfg.boundary == BoundaryMode::stop_at_wave && !cfg.delta_a_over_lc)
+        t_end = (inscribed_radius(lp.nx, lp.ny) - R0) / k0.C_L;
+    sum.steps = static_cast<std::int64_t>(std::floor(t_end / cfg.dt + 1e-9));
+    sum.center_x = cx;
+    sum.center_y = cy;
+    sum.rim_radius0 = R0;
+    sum.rim_speed = rate;
+    sum.K0 = k0.K0;
+
+    std::vector<int> mol(n, 0);
+    std::vector<double> vx(n, 0.0), vy(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        mol[i] = perim[i] ? 1 : 0;
+        if (perim[i] && r[i] > 0.0) {
+            vx[i] = rate * (g.x[i] - cx) / r[i];
+            vy[i] = rate * (g.y[i] - cy) / r[i];
+        }
+    }
+    const std::string header = fmt::format("brittle-lattice export-lammps: scene {}, seed {}, realization {}", opt.scene_name,
+                                           cfg.seed, opt.realization);
+    const double max_hi = write_lattice(g, lp, gone, mol, vx, vy, pair_contacts, header, opt, dir, sum);
     {
-        // LAMMPS warns below 1.5 × the longest rest length (its bond-length estimate)
-        double max_r0 = 0.0;
-        for (const auto& c : sum.classes) max_r0 = std::max(max_r0, c.r0);
-        const double comm_cut = std::max(max_hi, kCommBondFactor * max_r0) + kNeighborSkin;
+        const double comm_cut = comm_cutoff(sum, max_hi);
         AtomicFile f(dir / "in.lammps");
         auto& o = f.stream();
         o << "# " << header << "\n";
@@ -445,7 +491,7 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
         o << fmt::format(
             "# {} atoms, {} links (a tension + a compression bond each) + {} contact_only pairs in {} bond types; "
             "max prestrain {:.3g}, max stiffness error {:.3g}\n",
-            sum.atoms, links.size(), contact.size(), sum.classes.size(), sum.max_prestrain, sum.max_k_error);
+            sum.atoms, sum.links, sum.contact_only, sum.classes.size(), sum.max_prestrain, sum.max_k_error);
         if (lp.contacts && !pair_contacts)
             o << "# NOT exported: contacts between never-linked particles (lattice.contacts = true in the scene)\n";
         o << "variable nsteps index " << sum.steps << "      # brittle's run: until the wave reaches the edge / the requested expansion\n"
@@ -453,19 +499,7 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
           << "variable brk_every index " << opt.break_every << "      # fix bond/break interval of tension bonds (brittle: every step)\n"
           << "variable rel_every index " << opt.release_every << "     # release check of compression bonds\n"
           << "variable dump_every index " << opt.dump_every << "     # > 0: dump custom (atoms) and dump local (bonds)\n";
-        o << "units lj\ndimension 2\natom_style bond\nboundary s s p\n";
-        o << "bond_style table linear " << opt.table_points << "\n";
-        if (pair_contacts) o << "pair_style hybrid table linear " << opt.pair_table_points << "   # never-linked contacts\n";
-        else o << "pair_style none   # no never-linked contacts (lattice.contacts = false)\n";
-        o << "read_data data.lammps\n";
-        o << "include bond_coeffs.lammps\n";
-        if (pair_contacts)
-            o << "include pair_coeffs.lammps\n"
-                 "# linked pairs (and contact_only pairs) have their own bonds: no pair term while bonded\n"
-                 "special_bonds lj/coul 0.0 1.0 1.0\n";
-        o << "neighbor " << num(kNeighborSkin) << " bin\nneigh_modify every 1 delay 0 check yes\n";
-        o << "comm_modify cutoff " << num(comm_cut) << "   # >= the longest bond table + skin (bonds across ranks)\n";
-        o << "timestep " << num(cfg.dt) << "\n";
+        write_deck_prelude(o, opt, pair_contacts, comm_cut, cfg.dt);
         o << "# ---- the cavity rim (lattice/src/Cavity.cpp): R(t) = R0 + adot t; a particle inside R joins the rim\n"
              "# for good and moves radially at adot (fix setforce makes its next half-kicks land on that velocity)\n";
         o << "variable cx equal " << num(cx) << "\nvariable cy equal " << num(cy) << "\n";
@@ -499,7 +533,7 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
         o << "thermo ${out_every}\n";
         o << "run ${nsteps}\n";
         f.commit();
-        record("in.lammps");
+        sum.files.push_back("in.lammps");
     }
     return sum;
 }
