@@ -1,4 +1,4 @@
-// Defect detector of the triangular LJ crystal (Fig. 3.8; docs/equations/md_experiments.md M10).
+// Defect detector of the triangular LJ crystal (Fig. 3.8; docs/equations/md_experiments.md M11).
 #include "brittle/lattice/experiments/Defects.hpp"
 
 #include <algorithm>

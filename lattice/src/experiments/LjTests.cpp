@@ -16,6 +16,7 @@
 #include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/Output.hpp"
+#include "brittle/lattice/experiments/Defects.hpp"
 #include "brittle/lattice/experiments/MdTools.hpp"
 #include "brittle/lattice/md/PairTerm.hpp"
 #include "brittle/lattice/md/Potentials.hpp"
@@ -112,6 +113,8 @@ TaylorConfig read_taylor_config(Scene& s) {
     c.mb_center_over_L0 = s.number("maxwell_boltzmann.center_over_L0", 0.1, Range::left_open(0.0, 1.0), "L0");
     c.mb_region_radius = s.number("maxwell_boltzmann.region_radius", 9.0, Range::positive(), "r0");
     c.mb_radius = s.number("maxwell_boltzmann.radius", 3.0, Range::positive(), "r0");
+    c.defect_frames = static_cast<int>(s.integer("defects.frames", 0, 0, 100000));
+    c.defect_cutoff = s.number("defects.cutoff", 1.3, Range::open(1.0, 1.7), "r0");
     return c;
 }
 
@@ -291,9 +294,42 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
         }
         r.mb.push_back(m);
     };
+    // Fig. 3.8: defect atoms (interior atoms with coordination ≠ 6, Defects.hpp, M11)
+    const std::int64_t defect_every = c.defect_frames > 0 ? std::max<std::int64_t>(1, nsteps / c.defect_frames) : 0;
+    std::unique_ptr<CsvWriter> dcsv, dncsv;
+    if (!out.empty() && defect_every > 0) {
+        std::vector<std::string> cols{"frame", "time"};
+        if (c.md.tungsten) cols.push_back("time_ps");
+        auto cols_n = cols;
+        cols.insert(cols.end(), {"atom", "x", "y", "coordination"});
+        cols_n.push_back("defects");
+        dcsv = std::make_unique<CsvWriter>(out / "defects.csv", cols);
+        dncsv = std::make_unique<CsvWriter>(out / "defect_counts.csv", cols_n);
+    }
+    auto defect_frame = [&]() {
+        DefectCriteria dc;
+        dc.cutoff = c.defect_cutoff;
+        const auto d = find_defects(e.x(), e.y(), dc);
+        const auto frame = static_cast<std::int64_t>(r.defect_times.size());
+        r.defect_times.push_back(e.time());
+        r.defect_counts.push_back(static_cast<std::int64_t>(d.size()));
+        if (!dcsv) return;
+        std::vector<CsvCell> head{frame, e.time()};
+        if (c.md.tungsten) head.emplace_back(md::kTungsten.time_s(e.time()) * 1e12);
+        auto row_n = head;
+        row_n.emplace_back(static_cast<std::int64_t>(d.size()));
+        dncsv->row(row_n);
+        for (const auto& a : d) {
+            auto row = head;
+            row.insert(row.end(), {CsvCell{static_cast<std::int64_t>(a.index)}, CsvCell{e.x()[a.index]}, CsvCell{e.y()[a.index]},
+                                   CsvCell{static_cast<std::int64_t>(a.coordination)}});
+            dcsv->row(row);
+        }
+    };
     for (std::int64_t k = 1; k <= nsteps; ++k) {
         e.step();
         if (mb_every > 0 && k % mb_every == 0) mb_test();
+        if (defect_every > 0 && k % defect_every == 0) defect_frame();
         // gauges every step (arrival times to δt)
         if (c.gauges) {
             std::vector<double> vs;
@@ -350,6 +386,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
         if (hist) hist->commit();
         if (gcsv) gcsv->commit();
         if (tcsv) tcsv->commit();
+        if (dcsv) dcsv->commit(), dncsv->commit();
         std::vector<double> m, n;
         cumulative_distribution(r.fragment_sizes, m, n);
         CsvWriter f(out / "fragments.csv", {"size", "cumulative_count"});
@@ -415,6 +452,11 @@ nlohmann::json taylor_summary_json(const TaylorConfig& c, const TaylorResult& r)
                 if (m.consistent && first < 0) first = m.time;
             }
         j["maxwell_boltzmann"] = {{"samples", r.mb.size()}, {"tested", tested}, {"consistent", consistent}, {"first_consistent_time", first}};
+    }
+    if (!r.defect_counts.empty()) {
+        const auto most = std::max_element(r.defect_counts.begin(), r.defect_counts.end()) - r.defect_counts.begin();
+        j["defects"] = {{"frames", r.defect_counts.size()}, {"cutoff", c.defect_cutoff}, {"times", r.defect_times},
+                        {"counts", r.defect_counts}, {"max_count", r.defect_counts[most]}, {"time_of_max", r.defect_times[most]}};
     }
     if (c.md.tungsten) {
         j["v_m_s"] = md::kTungsten.velocity_m_s(r.v);

@@ -1,4 +1,4 @@
-// The defect detector of Fig. 3.8 (lattice/experiments/Defects.hpp; docs/equations/md_experiments.md M10):
+// The defect detector of Fig. 3.8 (lattice/experiments/Defects.hpp; docs/equations/md_experiments.md M11):
 // no defect atoms in a perfect triangular crystal (its surface atoms are not interior), the six
 // 5-fold neighbours of a vacancy, the neighbours of a vacancy pair, and the 5–7 core of an edge
 // dislocation built from the isotropic Volterra displacement field (Hirth & Lothe, eq. 3-45).
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "brittle/lattice/experiments/Defects.hpp"
+#include "brittle/lattice/experiments/LjTests.hpp"
 
 using namespace brittle::lattice;
 
@@ -105,4 +106,18 @@ TEST_CASE("defects: an edge dislocation shows its core and nothing else", "[latt
     CHECK(core >= 2);
     CHECK(core <= 4);
     CHECK(five >= 2);
+}
+
+TEST_CASE("defects: the Taylor run records defect frames; a slow elastic impact makes none", "[lattice][experiments][defects]") {
+    // 9 × 41 at 0.01 C_L for 0.5 L0/C_L: the strain v/C_L = 1 % stays elastic, no dislocation
+    TaylorConfig c;
+    c.nx = 9, c.ny = 41, c.v_over_CL = 0.01, c.t_end_over_transit = 0.5;
+    c.gauges = false;
+    c.samples = 10;
+    c.defect_frames = 4;
+    const TaylorResult r = run_taylor(c);
+    REQUIRE(r.defect_counts.size() == 4);
+    REQUIRE(r.defect_times.size() == 4);
+    for (auto n : r.defect_counts) CHECK(n == 0);
+    CHECK(r.defect_times.back() == Approx(0.5 * r.L0 / kLjCL).margin(2 * c.md.dt));
 }

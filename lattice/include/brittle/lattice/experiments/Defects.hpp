@@ -2,7 +2,7 @@
 /// \file Defects.hpp
 /// Lattice-defect detector for the 2D triangular crystal of the LJ tests (§3.1, Fig. 3.8:
 /// the dislocation pairs emitted from the nose corners of the Taylor projectile).
-/// Rule (docs/equations/md_experiments.md M10): an atom is a defect atom when it is an
+/// Rule (docs/equations/md_experiments.md M11): an atom is a defect atom when it is an
 /// interior atom — the largest angular gap between the directions to the atoms within
 /// `surface_radius` is below `surface_gap` (a free surface leaves ≥ 120°, the perfect crystal
 /// and a vacancy's neighbours ≤ 30°, the vacancy being backed by the atom 2 r0 beyond it) —

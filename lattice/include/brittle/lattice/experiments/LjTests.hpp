@@ -56,6 +56,8 @@ struct TaylorConfig {
     double mb_center_over_L0 = 0.1; ///< proximal area: a disc on the axis this · L0 above the anvil [-]
     double mb_region_radius = 9.0;  ///< its radius [r0]
     double mb_radius = 3.0;       ///< local mean velocity removed over this radius before the test [r0]
+    int defect_frames = 0;        ///< Fig. 3.8: defect atoms (Defects.hpp) written at this many instants, evenly over the run (0: off)
+    double defect_cutoff = 1.3;   ///< coordination cutoff of the defect detector [r0] (Defects.hpp)
 };
 
 struct TaylorResult {
@@ -80,6 +82,8 @@ struct TaylorResult {
         bool tested = false, consistent = false;
     };
     std::vector<MbSample> mb;             ///< Fig. 3.5: χ² tests of md::maxwell_boltzmann_test (95 %)
+    std::vector<double> defect_times;     ///< Fig. 3.8: instants of the defect frames [t0]
+    std::vector<std::int64_t> defect_counts;  ///< defect atoms at each frame [-]
 };
 
 struct PlateImpactConfig {
@@ -115,7 +119,7 @@ TaylorConfig quick_taylor(TaylorConfig c);
 PlateImpactConfig quick_plate_impact(PlateImpactConfig c);
 
 /// Runs the test and writes its files into `out` (if not empty): history.csv, gauges.csv,
-/// fragments.csv, temperature.csv, field_K.csv, snapshots/ (Taylor); stress.csv,
+/// fragments.csv, temperature.csv, field_K.csv, defects.csv, defect_counts.csv, snapshots/ (Taylor); stress.csv,
 /// damage_profile.csv, snapshots/ (plate impact).
 TaylorResult run_taylor(const TaylorConfig& c, const std::filesystem::path& out = {});
 PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const std::filesystem::path& out = {});
