@@ -12,6 +12,7 @@
 #include "brittle/common/Writers.hpp"
 #include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/LammpsExport.hpp"
+#include "brittle/lattice/Tension.hpp"
 
 namespace fs = std::filesystem;
 
@@ -19,16 +20,66 @@ namespace brittle::lattice {
 
 /// Adds the `export-lammps` subcommand to `app`; `run` is set to what main calls
 /// when the subcommand was parsed.  Returns the subcommand.
+namespace {
+struct Args {
+    std::string scene, out;
+    std::vector<std::string> sets;
+    bool quick = false, no_pair = false;
+    LammpsExportOptions opt;
+};
+
+std::string command_line(const Args& a) {
+    std::string cl = "brittle-lattice export-lammps " + a.opt.scene_name;
+    for (const auto& s : a.sets) cl += " --set " + s;
+    if (a.quick) cl += " --quick";
+    cl += fmt::format(" --realization {} --r0-resolution {} --k-resolution {} --break-every {}", a.opt.realization,
+                      a.opt.r0_resolution, a.opt.k_resolution, a.opt.break_every);
+    if (a.no_pair) cl += " --no-pair-contacts";
+    return cl;
+}
+
+/// `experiment = "tension"`: the dynamic test (docs/scenes/lattice_lammps.md, "Tension").
+int export_tension(Scene& scene, Args& a) {
+    TensionConfig cfg = read_tension_config(scene);
+    scene.finish();
+    if (a.quick) cfg = quick_tension(cfg);
+    cfg.validate(&scene);
+    const fs::path out(a.out);
+    a.opt.scene_name = fs::path(a.scene).filename().string();
+    a.opt.command_line = command_line(a);
+    a.opt.pair_contacts = !a.no_pair;
+    const LammpsTensionSummary t = export_lammps(cfg, a.opt, out);
+    const LammpsExportSummary& s = t.lattice;
+    scene.write_resolved(out / "scene.resolved.toml");
+    RunInfo info;
+    info.program = "brittle-lattice export-lammps";
+    info.scene_name = a.opt.scene_name;
+    info.scene_toml = scene.resolved();
+    info.seed = cfg.seed;
+    info.realization = static_cast<std::int64_t>(a.opt.realization);
+    info.extra = {{"experiment", "tension"}, {"atoms", s.atoms}, {"links", s.links}, {"contact_only", s.contact_only},
+                  {"bonds", s.bonds()}, {"bond_types", s.classes.size()}, {"material_links", t.material_links},
+                  {"grips_bottom", t.grips_bottom}, {"grips_top", t.grips_top},
+                  {"never_linked_contacts_exported", cfg.lattice.contacts && a.opt.pair_contacts},
+                  {"max_prestrain", s.max_prestrain}, {"rms_prestrain", s.rms_prestrain},
+                  {"max_k_error", s.max_k_error}, {"rms_k_error", s.rms_k_error},
+                  {"r0_resolution", a.opt.r0_resolution}, {"k_resolution", a.opt.k_resolution},
+                  {"break_every", a.opt.break_every}, {"table_points", a.opt.table_points},
+                  {"rate_reduced", t.rate}, {"dt", t.dt}, {"E0", t.E0}, {"A0", t.A0}, {"L0", t.L0}, {"W0", t.W0},
+                  {"center", {t.xc, t.yc}}, {"output_every", t.every}, {"steps", t.steps}};
+    write_sidecar(out / "export.json", info);
+    fmt::print("brittle-lattice export-lammps: tension, {} atoms, {} bonds ({} links x 2 + {} contact_only) in {} bond types "
+               "(max prestrain {:.3g}, max stiffness error {:.3g}), {} steps to eps_y = {} -> {}\n",
+               s.atoms, s.bonds(), s.links, s.contact_only, s.classes.size(), s.max_prestrain, s.max_k_error, t.steps,
+               cfg.max_strain, (out / "in.lammps").string());
+    return 0;
+}
+}  // namespace
+
 CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run) {
-    struct Args {
-        std::string scene, out;
-        std::vector<std::string> sets;
-        bool quick = false, no_pair = false;
-        LammpsExportOptions opt;
-    };
     auto a = std::make_shared<Args>();
-    auto* sub = app.add_subcommand("export-lammps", "write one realization of a cavity scene as a LAMMPS data file + input deck");
-    sub->add_option("scene", a->scene, "scene file (TOML; experiment = cavity)")->required();
+    auto* sub = app.add_subcommand("export-lammps", "write one realization of a cavity or dynamic tension scene as a LAMMPS data file + input deck");
+    sub->add_option("scene", a->scene, "scene file (TOML; experiment = cavity or tension)")->required();
     sub->add_option("--out", a->out, "output folder (data.lammps, in.lammps, tables)")->required();
     sub->add_option("--set", a->sets, "override a scene key: table.key=value");
     sub->add_option("--realization", a->opt.realization, "realization index (as in run --realizations)");
@@ -44,22 +95,18 @@ CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run) {
     run = [a]() -> int {
         Scene scene = Scene::load(a->scene, a->sets);
         const std::string experiment = scene.string("experiment", "cavity");
+        if (experiment == "tension") return export_tension(scene, *a);
         if (experiment != "cavity")
-            throw ValidityError("lattice LAMMPS export",
-                                "experiment = \"" + experiment + "\": only the cavity expansion is exported (docs/scenes/lattice_lammps.md)");
+            throw ValidityError("lattice LAMMPS export", "experiment = \"" + experiment +
+                                                             "\": only the cavity expansion and the dynamic tension test are "
+                                                             "exported (docs/scenes/lattice_lammps.md)");
         CavityConfig cfg = read_cavity_config(scene);
         scene.finish();
         if (a->quick) cfg = quick_variant(cfg);
         cfg.validate(&scene);
         const fs::path out(a->out);  // created by export_lammps once the export is known to be possible
         a->opt.scene_name = fs::path(a->scene).filename().string();
-        std::string cl = "brittle-lattice export-lammps " + a->opt.scene_name;
-        for (const auto& s : a->sets) cl += " --set " + s;
-        if (a->quick) cl += " --quick";
-        cl += fmt::format(" --realization {} --r0-resolution {} --k-resolution {} --break-every {}", a->opt.realization,
-                          a->opt.r0_resolution, a->opt.k_resolution, a->opt.break_every);
-        if (a->no_pair) cl += " --no-pair-contacts";
-        a->opt.command_line = cl;
+        a->opt.command_line = command_line(*a);
         a->opt.pair_contacts = !a->no_pair;
         const LammpsExportSummary s = export_lammps(cfg, a->opt, out);
         scene.write_resolved(out / "scene.resolved.toml");

@@ -539,3 +539,137 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
 }
 
 }  // namespace brittle::lattice
+
+// ---- the dynamic uniaxial tension test (§3.3) ---------------------------------------------------
+namespace brittle::lattice {
+namespace {
+/// Columns at each lateral edge whose mean x measures the width, and the half height of their
+/// mid-height band [-, l_c]: the values of Tension.cpp (kEdgeColumns, kWidthBandHalf), T3.
+constexpr int kTensionEdgeColumns = 2;
+constexpr double kTensionWidthBandHalf = 5.0;
+/// Molecule ids of the tension data file: the bottom / top grip rows (3.4), the left / right
+/// mid-height edge columns of ε_x (T3); 0 the others.
+constexpr int kMolBottom = 1, kMolTop = 2, kMolLeft = 3, kMolRight = 4;
+}  // namespace
+
+LammpsTensionSummary export_lammps(const TensionConfig& c, const LammpsExportOptions& opt, const fs::path& dir) {
+    if (c.method == TensionMethod::quasi_static)
+        throw ValidityError("lattice LAMMPS export",
+                            "tension.method = \"quasi_static\": brittle relaxes every load step with FIRE (affine "
+                            "step + relax_fire); a LAMMPS deck of displace_atoms + minimize per increment could "
+                            "approximate it but is not exported; export method = \"dynamic\"");
+    check_options(opt);
+    c.validate();
+    const LatticeParams& lp = c.lattice;
+    const bool pair_contacts = lp.contacts && opt.pair_contacts;
+    const ReducedConstants k0 = c.constants();
+    const Geometry g = make_disordered_lattice(lp, c.seed, opt.realization);
+    const std::size_t n = g.size();
+    LammpsTensionSummary ts;
+    ts.rate = c.rate_reduced();
+    ts.dt = c.dt_used();
+    ts.E0 = k0.E0;
+    // ---- the specimen as Tension.cpp describe() sees it -------------------------------------------
+    ts.xc = 0.5 * (g.xmin + g.xmax);
+    ts.yc = 0.5 * (g.ymin + g.ymax);
+    std::vector<int> mol(n, 0);
+    double yb = 0.0, yt = 0.0, xl = 0.0, xr = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const int row = static_cast<int>(i) / g.nx, col = static_cast<int>(i) % g.nx;
+        if (row < c.grip_rows) mol[i] = kMolBottom, yb += g.y[i], ++ts.grips_bottom;
+        if (row >= g.ny - c.grip_rows) mol[i] = kMolTop, yt += g.y[i], ++ts.grips_top;
+        if (mol[i] == 0 && std::abs(g.y[i] - ts.yc) < kTensionWidthBandHalf) {
+            if (col < kTensionEdgeColumns) mol[i] = kMolLeft, xl += g.x[i], ++ts.width_left;
+            if (col >= g.nx - kTensionEdgeColumns) mol[i] = kMolRight, xr += g.x[i], ++ts.width_right;
+        }
+    }
+    if (ts.grips_bottom == 0 || ts.grips_top == 0 || ts.width_left == 0 || ts.width_right == 0)
+        throw Error("lattice: LAMMPS export: the tension specimen has no grip rows or width columns");
+    ts.L0 = yt / static_cast<double>(ts.grips_top) - yb / static_cast<double>(ts.grips_bottom);
+    ts.W0 = xr / static_cast<double>(ts.width_right) - xl / static_cast<double>(ts.width_left);
+    for (std::size_t l = 0; l < g.links(); ++l)
+        ts.material_links += g.link_state[l] == LinkState::intact || g.link_state[l] == LinkState::broken;
+    ts.A0 = static_cast<double>(ts.material_links) * area_per_link();  // (T2) at ε = 0
+    // initial velocity field (3.3): every particle (homogeneous) or the grips only (natural)
+    std::vector<double> vx(n, 0.0), vy(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+        if (c.setup == TensionSetup::homogeneous || mol[i] == kMolBottom || mol[i] == kMolTop) {
+            vx[i] = -c.nu_eps * ts.rate * (g.x[i] - ts.xc);
+            vy[i] = ts.rate * (g.y[i] - ts.yc);
+        }
+    // brittle's sampling (Tension.cpp run_dynamic): a row every `every` steps, up to max_strain
+    const double strain_per_step = ts.rate * ts.dt;
+    ts.every = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::llround(lp.eps_cr / (c.samples_per_eps_cr * strain_per_step))));
+    const auto rows = static_cast<std::int64_t>(std::ceil(c.max_strain / (strain_per_step * static_cast<double>(ts.every)) - 1e-9));
+    ts.steps = std::max<std::int64_t>(1, rows) * ts.every;
+    ts.lattice.steps = ts.steps;
+
+    const std::string header = fmt::format("brittle-lattice export-lammps: tension scene {}, seed {}, realization {}",
+                                           opt.scene_name, c.seed, opt.realization);
+    const std::vector<std::uint8_t> gone(n, 0);
+    LammpsExportSummary& sum = ts.lattice;
+    const double max_hi = write_lattice(g, lp, gone, mol, vx, vy, pair_contacts, header, opt, dir, sum);
+    const double comm_cut = comm_cutoff(sum, max_hi);
+    AtomicFile f(dir / "in.lammps");
+    auto& o = f.stream();
+    o << "# " << header << "\n";
+    if (!opt.command_line.empty()) o << "# written by: " << opt.command_line << "\n";
+    o << "# Run from this folder: lmp -in in.lammps   (MPI: mpirun -np 2 lmp -in in.lammps)\n"
+         "# Override with -var: nsteps, out_every, brk_every, rel_every, dump_every.  Mapping and what is not exact:\n"
+         "# docs/scenes/lattice_lammps.md (\"Tension\").  Units: lj = the lattice's reduced units (l_c = 1, m = 1).\n";
+    o << fmt::format("# dynamic uniaxial tension (§3.3), {} set-up: {} atoms, {} links (a tension + a compression bond each) + "
+                     "{} contact_only pairs in {} bond types; max prestrain {:.3g}, max stiffness error {:.3g}\n",
+                     c.setup == TensionSetup::homogeneous ? "homogeneous" : "natural", sum.atoms, sum.links, sum.contact_only,
+                     sum.classes.size(), sum.max_prestrain, sum.max_k_error);
+    o << fmt::format("# strain rate {} /s x {} s (material preset {}) = {} per reduced time unit\n", c.strain_rate_per_s,
+                     c.material.time_unit_s, c.material.name, num(ts.rate));
+    if (lp.contacts && !pair_contacts)
+        o << "# NOT exported: contacts between never-linked particles (lattice.contacts = true in the scene)\n";
+    o << "variable nsteps index " << ts.steps << "      # brittle's run to tension.max_strain = " << num(c.max_strain) << "\n"
+      << "variable out_every index " << ts.every << "    # brittle's curve sampling (samples_per_eps_cr)\n"
+      << "variable brk_every index " << opt.break_every << "      # fix bond/break interval of tension bonds (brittle: every step)\n"
+      << "variable rel_every index " << opt.release_every << "     # release check of compression bonds\n"
+      << "variable dump_every index " << opt.dump_every << "     # > 0: dump custom (atoms) and dump local (bonds)\n";
+    write_deck_prelude(o, opt, pair_contacts, comm_cut, ts.dt);
+    o << "# ---- the grips (3.4): rows at both ends move for ever at the velocity of the initial field (3.3)\n"
+         "# (x and y: they contract laterally with nu_eps); fix setforce 0 keeps nve from changing it\n";
+    o << "variable rate equal " << num(ts.rate) << "   # strain rate [1/reduced time]\n";
+    o << "variable E0 equal " << num(k0.E0) << "   # pristine Young's modulus: stress unit\n";
+    o << "variable A0 equal " << num(ts.A0) << "   # (T2) N_links sqrt(3)/6 at zero strain\n";
+    o << "variable W0 equal " << num(ts.W0) << "   # mid-height width between the edge columns (T3)\n";
+    o << "group bottom molecule " << kMolBottom << "\ngroup top molecule " << kMolTop << "\n";
+    o << "group grips molecule " << kMolBottom << ' ' << kMolTop << "\n";
+    o << "group left molecule " << kMolLeft << "\ngroup right molecule " << kMolRight << "\n";
+    o << "include breaks.lammps\n";
+    o << "fix integrate all nve\n";
+    o << "fix gripforce all store/force   # the lattice's forces on the grips, before fix grip zeroes them\n";
+    o << "fix grip grips setforce 0.0 0.0 0.0\n";
+    o << "fix plane all enforce2d\n";
+    o << "# ---- output (docs/equations/lattice_tension.md): eps_y = rate t (T3), eps_x from the edge columns,\n"
+         "# sigma = -(1/A) sum (f/r) dx dx over bonds and contacts (T1: compute stress/atom, virial only), A (T2),\n"
+         "# sigma_y^grip = (-sum_top f_y + sum_bottom f_y)/(2 W)\n";
+    o << "compute sa all stress/atom NULL pair bond\n";
+    o << "compute ssum all reduce sum c_sa[1] c_sa[2]\n";
+    o << "compute ftop top reduce sum f_gripforce[2]\ncompute fbot bottom reduce sum f_gripforce[2]\n";
+    o << "variable epsy equal v_rate*time\n";
+    o << "variable epsx equal (xcm(right,x)-xcm(left,x))/v_W0-1\n";
+    o << "variable area equal v_A0*(1+v_epsx)*(1+v_epsy)\n";
+    o << "variable sy equal c_ssum[2]/v_area/v_E0\nvariable sx equal c_ssum[1]/v_area/v_E0\n";
+    o << "variable sgrip equal 0.5*(c_fbot-c_ftop)/(v_W0*(1+v_epsx))/v_E0\n";
+    o << "variable nbonds equal bonds\n";
+    o << "fix curve all ave/time 1 1 ${out_every} v_epsy v_epsx v_sy v_sx v_sgrip v_nbonds file curve.lammps.txt "
+         "format \" %.12g\"\n";
+    o << "if \"${dump_every} > 0\" then &\n"
+         "  \"dump atoms all custom ${dump_every} dump.atoms id mol x y vx vy\" &\n"
+         "  \"compute bonds all property/local batom1 batom2 btype\" &\n"
+         "  \"compute blen all bond/local dist engpot\" &\n"
+         "  \"dump bonds all local ${dump_every} dump.bonds index c_bonds[1] c_bonds[2] c_bonds[3] c_blen[1] c_blen[2]\"\n";
+    o << "thermo_style custom step time v_epsy v_sy v_sgrip bonds ke pe\n";
+    o << "thermo ${out_every}\n";
+    o << "run ${nsteps}\n";
+    f.commit();
+    sum.files.push_back("in.lammps");
+    return ts;
+}
+
+}  // namespace brittle::lattice

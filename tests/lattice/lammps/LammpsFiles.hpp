@@ -102,6 +102,21 @@ inline std::vector<std::array<double, 4>> read_traction(const std::filesystem::p
     return out;
 }
 
+/// Rows of the tension deck's `fix ave/time ... file curve.lammps.txt`: step, eps_y, eps_x,
+/// sigma_y/E0, sigma_x/E0, sigma_y^grip/E0, bonds.
+inline std::vector<std::array<double, 7>> read_tension_curve(const std::filesystem::path& p) {
+    std::vector<std::array<double, 7>> out;
+    std::ifstream in(p);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream s(line);
+        std::array<double, 7> row{};
+        if (s >> row[0] >> row[1] >> row[2] >> row[3] >> row[4] >> row[5] >> row[6]) out.push_back(row);
+    }
+    return out;
+}
+
 inline std::string slurp(const std::filesystem::path& p) {
     std::ifstream in(p);
     std::stringstream s;

@@ -316,3 +316,91 @@ TEST_CASE("lammps export: the deck names only files the export wrote", "[lattice
     CHECK(n == s.classes.size());
     for (const auto& f : s.files) CHECK(fs::exists(dir / f));
 }
+
+// ---- the dynamic tension test (docs/scenes/lattice_lammps.md, "Tension") ----------------------
+
+namespace {
+/// The --quick tension specimen (21 × 61, the book's lattice and law), to a small strain
+/// so that the brittle run that counts its links takes a few samples only.
+TensionConfig quick_tension_case(TensionSetup setup) {
+    TensionConfig c = quick_tension(TensionConfig{});
+    c.setup = setup;
+    c.max_strain = 1e-5;
+    return c;
+}
+}  // namespace
+
+TEST_CASE("lammps export: the tension deck's counts and velocities are brittle's initial state", "[lattice][lammps]") {
+    for (const TensionSetup setup : {TensionSetup::homogeneous, TensionSetup::natural}) {
+        const TensionConfig c = quick_tension_case(setup);
+        const bool homogeneous = setup == TensionSetup::homogeneous;
+        INFO("set-up: " << (homogeneous ? "homogeneous" : "natural"));
+        const fs::path dir = work_dir(homogeneous ? "tension_h" : "tension_n");
+        LammpsExportOptions opt;
+        opt.table_points = 11;  // table shape is tested above; keep the files small
+        const LammpsTensionSummary t = export_lammps(c, opt, dir);
+        const Geometry g = make_disordered_lattice(c.lattice, c.seed, 0);
+        const DataFile d = read_data_file(dir / "data.lammps");
+        // every particle is exported (no cavity), every intact link as two bonds
+        REQUIRE(d.atoms == static_cast<std::int64_t>(g.size()));
+        REQUIRE(d.atom.size() == g.size());
+        std::size_t intact = 0;
+        for (std::size_t l = 0; l < g.links(); ++l) intact += g.link_state[l] == LinkState::intact;
+        CHECK(t.lattice.links == intact);
+        CHECK(d.bonds == static_cast<std::int64_t>(2 * intact + t.lattice.contact_only));
+        // brittle's own count of material links (the area T2) and of driven particles
+        const TensionResult r = run_tension(c, 0);
+        CHECK(t.material_links == static_cast<std::int64_t>(r.links));
+        CHECK(t.grips_bottom == static_cast<std::size_t>(c.lattice.nx * c.grip_rows));
+        CHECK(t.grips_top == static_cast<std::size_t>(c.lattice.nx * c.grip_rows));
+        // the rate from the material preset: 1e7 /s × 1e-8 s (alumina_book) = 0.1
+        CHECK(t.rate == Approx(0.1).epsilon(1e-14));
+        CHECK(t.dt == c.dt_used());
+        // velocities (3.3) about the centre; the natural set-up gives them to the grips only
+        const double xc = 0.5 * (g.xmin + g.xmax), yc = 0.5 * (g.ymin + g.ymax);
+        std::size_t moving = 0, grips = 0;
+        for (const auto& a : d.atom) {
+            const auto i = static_cast<std::size_t>(a.id - 1);  // no particle removed: id = index + 1
+            REQUIRE(a.x == g.x[i]);
+            REQUIRE(a.y == g.y[i]);
+            const bool grip = a.mol == 1 || a.mol == 2;
+            grips += grip;
+            const std::array<double, 3> v = d.velocity.at(a.id);
+            const double vx = homogeneous || grip ? -c.nu_eps * t.rate * (g.x[i] - xc) : 0.0;
+            const double vy = homogeneous || grip ? t.rate * (g.y[i] - yc) : 0.0;
+            // written with 17 significant digits: exact to the last bit after the round trip
+            CHECK(v[0] == vx);
+            CHECK(v[1] == vy);
+            CHECK(v[2] == 0.0);
+            moving += v[0] != 0.0 || v[1] != 0.0;
+        }
+        CHECK(grips == t.grips_bottom + t.grips_top);
+        if (homogeneous) CHECK(moving + 1 >= g.size());  // all but a particle exactly at the centre
+        else CHECK(moving == grips);
+        // the grips' speed is ±ε̇ L/2 (3.4): the mean v_y of the top row minus the bottom row = ε̇ L0
+        double vt = 0.0, vb = 0.0;
+        for (const auto& a : d.atom) {
+            if (a.mol == 1) vb += d.velocity.at(a.id)[1];
+            if (a.mol == 2) vt += d.velocity.at(a.id)[1];
+        }
+        CHECK(vt / static_cast<double>(t.grips_top) - vb / static_cast<double>(t.grips_bottom) == Approx(t.rate * t.L0).epsilon(1e-12));
+        const std::string deck = slurp(dir / "in.lammps");
+        CHECK(deck.find("fix grip grips setforce 0.0 0.0 0.0") != std::string::npos);
+        CHECK(deck.find("variable nsteps index " + std::to_string(t.steps)) != std::string::npos);
+        CHECK(t.steps % t.every == 0);
+    }
+}
+
+TEST_CASE("lammps export: quasi-static tension is refused by name", "[lattice][lammps]") {
+    TensionConfig c = quick_tension_case(TensionSetup::homogeneous);
+    c.method = TensionMethod::quasi_static;
+    const fs::path dir = work_dir("tension_qs");
+    try {
+        (void)export_lammps(c, LammpsExportOptions{}, dir);
+        FAIL("no ValidityError");
+    } catch (const ValidityError& e) {
+        CHECK(std::string(e.what()).find("quasi_static") != std::string::npos);
+        CHECK(std::string(e.what()).find("FIRE") != std::string::npos);
+    }
+    CHECK(!fs::exists(dir));  // nothing written
+}

@@ -1,6 +1,6 @@
 #pragma once
 /// \file LammpsExport.hpp
-/// The hand-off to LAMMPS (issue 10): one realization of a cavity scene written as a
+/// The hand-off to LAMMPS (issue 10): one realization of a cavity or dynamic tension scene written as a
 /// LAMMPS `read_data` file and an input deck that Debian 12's LAMMPS (29 Sep 2021)
 /// runs as `lmp -in in.lammps` from the output folder.  What maps to what, and what
 /// the export cannot express exactly: docs/scenes/lattice_lammps.md.
@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "brittle/lattice/Cavity.hpp"
+#include "brittle/lattice/Tension.hpp"
 
 namespace brittle::lattice {
 
@@ -111,6 +112,31 @@ struct LammpsExportSummary {
 /// Error for bad options.
 LammpsExportSummary export_lammps(const CavityConfig& config, const LammpsExportOptions& opt,
                                   const std::filesystem::path& dir);
+
+/// What the tension export wrote (the lattice part in `lattice`; cavity fields unused).
+struct LammpsTensionSummary {
+    LammpsExportSummary lattice;
+    std::size_t grips_bottom = 0, grips_top = 0;  ///< driven particles (molecules 1, 2)
+    std::size_t width_left = 0, width_right = 0;  ///< the mid-height edge columns of ε_x (molecules 3, 4)
+    std::int64_t material_links = 0;  ///< intact + broken links: the area A0 of (T2)
+    double rate = 0;                  ///< ε̇* [1/reduced time]
+    double dt = 0;                    ///< the brittle run's time step
+    double E0 = 0;                    ///< pristine Young's modulus (stress unit)
+    double A0 = 0, L0 = 0, W0 = 0;    ///< (T2) area, grip distance, mid-height width [l_c², l_c]
+    double xc = 0, yc = 0;            ///< specimen centre of the initial field (3.3)
+    std::int64_t every = 1;           ///< steps between curve rows (brittle's sampling)
+    std::int64_t steps = 0;           ///< steps to tension.max_strain (a multiple of `every`)
+};
+
+/// The dynamic uniaxial tension test (§3.3; homogeneous or natural set-up) of realization
+/// `opt.realization` of `config`: the same lattice files as the cavity export, molecules
+/// 1 / 2 the bottom / top grip rows (3.4) and 3 / 4 the mid-height edge columns of ε_x, the
+/// initial velocity field (3.3) in `Velocities`, and a deck that moves the grips at that
+/// velocity (`fix setforce 0 0 0`) and writes `curve.lammps.txt` (ε_y, ε_x, σ_y/E0 (T1),
+/// σ_x/E0, σ_y^grip/E0, bonds).  Throws ValidityError for method = quasi_static (FIRE load
+/// stepping has no deck form here), as for the cavity export otherwise.
+LammpsTensionSummary export_lammps(const TensionConfig& config, const LammpsExportOptions& opt,
+                                   const std::filesystem::path& dir);
 
 /// One row of a LAMMPS bond/pair table: distance, energy, force = −dE/dr (positive repulsive).
 struct LammpsTableRow {
