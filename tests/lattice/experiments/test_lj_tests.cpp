@@ -85,3 +85,23 @@ TEST_CASE("experiments: planar impact peak stress obeys the Rankine-Hugoniot jum
     CHECK(r.shock_velocity > kLjCL);
     CHECK(md::kTungsten.velocity_m_s(r.shock_velocity) < 8000.0);
 }
+
+TEST_CASE("experiments: planar impact spalls only when the plates are wide enough", "[experiments][md]") {
+    // docs/results/md.md (§3.2 spall study): at 700 m/s the 51-wide plates of the book's sizes show
+    // no spall plane, 151 and wider do.  Half size here: flyer 11 rows onto a 21-row target
+    // (h_f = 8.66 r0): 51 wide no row loses 25 % of its bonds; 101 wide a row at 10.8 r0 from the
+    // free surface (1.25 h_f) does.  Tolerance: the plane within [1, 1.5] h_f.
+    PlateImpactConfig c;
+    c.flyer_ny = 11, c.target_ny = 21;
+    c.gauge_radius = 1.2;  // five disjoint gauges in the thinner target
+    c.samples = 100;
+    c.flyer_nx = c.target_nx = 51;
+    const PlateImpactResult narrow = run_plate_impact(c);
+    CHECK(narrow.spall_depth < 0.0);
+    c.flyer_nx = c.target_nx = 101;
+    const PlateImpactResult wide = run_plate_impact(c);
+    REQUIRE(wide.spall_depth > 0.0);
+    CHECK(wide.spall_damage >= 0.25);
+    CHECK(wide.spall_depth >= wide.flyer_thickness);
+    CHECK(wide.spall_depth <= 1.5 * wide.flyer_thickness);
+}
