@@ -10,6 +10,7 @@
 #include "LammpsFiles.hpp"
 #include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/LammpsExport.hpp"
+#include "brittle/lattice/Tension.hpp"
 
 namespace fs = std::filesystem;
 using namespace brittle::lattice;
@@ -22,6 +23,16 @@ constexpr int kSkipExitCode = 77;
 /// Points per bond table in these tests (the default 1001 only makes the files larger:
 /// the tension branch is exact at any N, the Born–Mayer branch to (h²/8) f'').
 constexpr int kTestTablePoints = 201;
+
+/// Tension comparison (the small specimen below, same realization, up to brittle's peak).
+/// Observed (Debian 12 lmp, 201-point tables): max |Δσ_y| = 6.3e-8 E0 = 5e-5 of the peak
+/// (1.19e-3 E0); the elastic slope σ_y/ε_y differs by 5.7e-5 (relative) already before any
+/// link breaks — most likely the lateral contraction putting near-horizontal links on the
+/// Born–Mayer branch, which the tables interpolate linearly (error (h²/8) f''; the Hookean
+/// branch is exact).  Tolerances: 20× the observed differences; ε_x (positions only) 1e-9.
+constexpr double kTensionSigmaTolerance = 1e-3;   // [fraction of brittle's peak]
+constexpr double kTensionSlopeTolerance = 1e-3;   // [-]
+constexpr double kTensionEpsXTolerance = 1e-9;    // [-]
 
 std::string find_program(const char* env, const char* name) {
     if (const char* e = std::getenv(env)) return fs::exists(e) ? std::string(e) : std::string();
@@ -128,4 +139,58 @@ TEST_CASE("lammps: the deck reproduces brittle's rim traction on 1 and 2 MPI ran
             CHECK(std::abs(rows[k][1] - b.traction[k].sigma_r_over_K0) < kTolerance);
         }
     }
+}
+
+namespace {
+/// A small dynamic tension specimen (13 × 37: the book's lattice and law, homogeneous
+/// set-up at 1e7 /s) with 200 steps per ε_cr of strain (dt = 5e-5) and a curve row every
+/// 10 steps, so that the peak (ε_y ≈ 1.1 ε_cr) comes after ~230 steps.
+TensionConfig small_tension() {
+    TensionConfig c = quick_tension(TensionConfig{});
+    c.lattice.nx = 13;
+    c.lattice.ny = 37;
+    c.steps_per_eps_cr = 200;
+    c.samples_per_eps_cr = 20;
+    c.max_strain = 3e-3;
+    c.gauge_positions = {0.6, 0.3, 0.0};  // inside the shorter specimen (the gauges do not enter the comparison)
+    return c;
+}
+}  // namespace
+
+TEST_CASE("lammps: the tension deck reproduces brittle's sigma_y(eps_y) up to the peak (small specimen)") {
+    const std::string lmp = lmp_or_skip();
+    const TensionConfig cfg = small_tension();
+    const TensionResult b = run_tension(cfg, 0);
+    REQUIRE(b.stop_reason == "failed");  // the specimen broke: the curve has a peak and a fall
+    const fs::path dir = work_dir("tension");
+    LammpsExportOptions opt;
+    opt.table_points = kTestTablePoints;
+    const LammpsTensionSummary t = export_lammps(cfg, opt, dir);
+    // brittle's rows k = 0, 1, … are at step k·every; LAMMPS writes the same steps (step 0 too)
+    std::size_t k_peak = 0;
+    for (std::size_t k = 0; k < b.curve.size(); ++k)
+        if (b.curve[k].sigma_y_over_E0 == b.sigma_m_over_E0) k_peak = k;
+    const auto steps = static_cast<int>(static_cast<std::int64_t>(k_peak + 2) * t.every);
+    INFO(slurp(dir / "lmp.out"));
+    REQUIRE(run_lmp("", lmp, dir, steps, "log.lammps") == 0);
+    const auto rows = read_tension_curve(dir / "curve.lammps.txt");
+    REQUIRE(rows.size() == k_peak + 3);
+    double peak = 0.0, max_diff = 0.0;
+    for (std::size_t k = 0; k <= k_peak; ++k) {
+        const TensionSample& s = b.curve[k];
+        INFO("row " << k << ": eps_y " << s.eps_y << ", sigma_y/E0 LAMMPS " << rows[k][3] << ", brittle " << s.sigma_y_over_E0
+                    << "; grip " << rows[k][5] << " vs " << s.sigma_y_grip_over_E0);
+        CHECK(rows[k][0] == Approx(static_cast<double>(k) * static_cast<double>(t.every)));
+        CHECK(rows[k][1] == Approx(s.eps_y).margin(1e-15));
+        CHECK(rows[k][2] == Approx(s.eps_x).margin(kTensionEpsXTolerance));
+        max_diff = std::max(max_diff, std::abs(rows[k][3] - s.sigma_y_over_E0));
+        CHECK(std::abs(rows[k][3] - s.sigma_y_over_E0) < kTensionSigmaTolerance * b.sigma_m_over_E0);
+        CHECK(std::abs(rows[k][5] - s.sigma_y_grip_over_E0) < kTensionSigmaTolerance * b.sigma_m_over_E0);
+        peak = std::max(peak, rows[k][3]);
+    }
+    WARN("sigma_y/E0 up to the peak: max |LAMMPS - brittle| = " << max_diff << " (peak " << b.sigma_m_over_E0 << ")");
+    // the elastic slope (3.5): the first rows, before any link breaks
+    const double slope_b = b.curve[2].sigma_y_over_E0 / b.curve[2].eps_y, slope_l = rows[2][3] / rows[2][1];
+    CHECK(slope_l == Approx(slope_b).epsilon(kTensionSlopeTolerance));
+    CHECK(peak == Approx(b.sigma_m_over_E0).epsilon(kTensionSigmaTolerance));
 }
