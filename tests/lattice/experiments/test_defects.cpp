@@ -40,7 +40,7 @@ double dist(const Crystal& c, int i, double px, double py) { return std::hypot(c
 
 }  // namespace
 
-TEST_CASE("defects: a perfect triangular crystal has none; its surface atoms are not interior", "[lattice][experiments][defects]") {
+TEST_CASE("defects: a perfect triangular crystal has none and its surface atoms are not interior", "[lattice][experiments][defects]") {
     const Crystal c = crystal(21, 21);
     CHECK(find_defects(c.x, c.y).empty());
     const auto n = coordination_numbers(c.x, c.y, DefectCriteria{}.cutoff);
@@ -108,7 +108,7 @@ TEST_CASE("defects: an edge dislocation shows its core and nothing else", "[latt
     CHECK(five >= 2);
 }
 
-TEST_CASE("defects: the Taylor run records defect frames; a slow elastic impact makes none", "[lattice][experiments][defects]") {
+TEST_CASE("defects: the Taylor run records defect frames and a slow elastic impact makes none", "[lattice][experiments][defects]") {
     // 9 × 41 at 0.01 C_L for 0.5 L0/C_L: the strain v/C_L = 1 % stays elastic, no dislocation
     TaylorConfig c;
     c.nx = 9, c.ny = 41, c.v_over_CL = 0.01, c.t_end_over_transit = 0.5;
