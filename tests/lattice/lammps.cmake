@@ -14,7 +14,7 @@ target_link_libraries(test_lattice_lmp PRIVATE brittle::lattice brittle_test_mai
 target_include_directories(test_lattice_lmp PRIVATE ${CMAKE_CURRENT_LIST_DIR}/lammps)
 foreach(_name "lammps: lmp runs the exported deck for a few hundred steps"
               "lammps: the deck reproduces brittle's rim traction on 1 and 2 MPI ranks (tiny cavity)"
-              "lammps: the tension deck reproduces brittle's sigma_y(eps_y) up to the peak (small specimen)")
+              "lammps: the tension deck reproduces brittle's sigma_y(eps_y) through the peak and the failure (small specimen)")
   add_test(NAME "${_name}" COMMAND test_lattice_lmp "${_name}" WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties("${_name}" PROPERTIES SKIP_RETURN_CODE 77 LABELS "lattice;lammps" TIMEOUT 300
                        ENVIRONMENT "BRITTLE_BUILD=${CMAKE_BINARY_DIR}")

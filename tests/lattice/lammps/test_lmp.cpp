@@ -24,15 +24,19 @@ constexpr int kSkipExitCode = 77;
 /// the tension branch is exact at any N, the Born–Mayer branch to (h²/8) f'').
 constexpr int kTestTablePoints = 201;
 
-/// Tension comparison (the small specimen below, same realization, up to brittle's peak).
-/// Observed (Debian 12 lmp, 201-point tables): max |Δσ_y| = 6.3e-8 E0 = 5e-5 of the peak
-/// (1.19e-3 E0); the elastic slope σ_y/ε_y differs by 5.7e-5 (relative) already before any
-/// link breaks — most likely the lateral contraction putting near-horizontal links on the
-/// Born–Mayer branch, which the tables interpolate linearly (error (h²/8) f''; the Hookean
-/// branch is exact).  Tolerances: 20× the observed differences; ε_x (positions only) 1e-9.
+/// Tension comparison (the small specimen below, same realization, every brittle row through
+/// the peak and the failure).  Observed (Debian 12 lmp, 201-point tables): max |Δσ_y| ≈ 1e-4
+/// of the peak (1.19e-3 E0), growing with strain; the elastic slope σ_y/ε_y differs by 5.7e-5
+/// (relative) before any link breaks: the table interpolation (1e-5 with 1001-point bond
+/// tables — the lateral contraction puts near-horizontal links on the Born–Mayer branch,
+/// which the tables interpolate linearly; the Hookean branch is exact).  Tolerances: ~10×
+/// the observed differences; ε_x (positions only) 1e-9.
 constexpr double kTensionSigmaTolerance = 1e-3;   // [fraction of brittle's peak]
 constexpr double kTensionSlopeTolerance = 1e-3;   // [-]
 constexpr double kTensionEpsXTolerance = 1e-9;    // [-]
+/// Damage n/N through the failure (to ~40 %): observed equal broken-link counts row by row;
+/// allowed 1 % (a link breaking one step earlier or later moves a count by one).
+constexpr double kTensionDamageTolerance = 1e-2;  // [-]
 
 std::string find_program(const char* env, const char* name) {
     if (const char* e = std::getenv(env)) return fs::exists(e) ? std::string(e) : std::string();
@@ -157,7 +161,7 @@ TensionConfig small_tension() {
 }
 }  // namespace
 
-TEST_CASE("lammps: the tension deck reproduces brittle's sigma_y(eps_y) up to the peak (small specimen)") {
+TEST_CASE("lammps: the tension deck reproduces brittle's sigma_y(eps_y) through the peak and the failure (small specimen)") {
     const std::string lmp = lmp_or_skip();
     const TensionConfig cfg = small_tension();
     const TensionResult b = run_tension(cfg, 0);
@@ -166,29 +170,43 @@ TEST_CASE("lammps: the tension deck reproduces brittle's sigma_y(eps_y) up to th
     LammpsExportOptions opt;
     opt.table_points = kTestTablePoints;
     const LammpsTensionSummary t = export_lammps(cfg, opt, dir);
-    // brittle's rows k = 0, 1, … are at step k·every; LAMMPS writes the same steps (step 0 too)
+    // brittle's rows k = 0, 1, … are at step k·every; LAMMPS writes the same steps (step 0 too).
+    // Compared: every brittle row, to its stop (σ_y < stop_fraction × peak, ~40 % damage)
     std::size_t k_peak = 0;
     for (std::size_t k = 0; k < b.curve.size(); ++k)
         if (b.curve[k].sigma_y_over_E0 == b.sigma_m_over_E0) k_peak = k;
-    const auto steps = static_cast<int>(static_cast<std::int64_t>(k_peak + 2) * t.every);
+    REQUIRE(k_peak + 1 < b.curve.size());
+    const auto steps = static_cast<int>(static_cast<std::int64_t>(b.curve.size() - 1) * t.every);
     INFO(slurp(dir / "lmp.out"));
     REQUIRE(run_lmp("", lmp, dir, steps, "log.lammps") == 0);
     const auto rows = read_tension_curve(dir / "curve.lammps.txt");
-    REQUIRE(rows.size() == k_peak + 3);
-    double peak = 0.0, max_diff = 0.0;
-    for (std::size_t k = 0; k <= k_peak; ++k) {
+    REQUIRE(rows.size() == b.curve.size());
+    const double bonds0 = rows[0][6];
+    REQUIRE(bonds0 == static_cast<double>(t.lattice.bonds()));
+    double peak = 0.0, max_diff = 0.0, max_damage_diff = 0.0;
+    for (std::size_t k = 0; k < b.curve.size(); ++k) {
         const TensionSample& s = b.curve[k];
+        // broken tension bonds / material links (no compression bond is released at these openings)
+        const double damage_l = (bonds0 - rows[k][6]) / static_cast<double>(t.material_links);
         INFO("row " << k << ": eps_y " << s.eps_y << ", sigma_y/E0 LAMMPS " << rows[k][3] << ", brittle " << s.sigma_y_over_E0
-                    << "; grip " << rows[k][5] << " vs " << s.sigma_y_grip_over_E0);
+                    << "; grip " << rows[k][5] << " vs " << s.sigma_y_grip_over_E0 << "; damage " << damage_l << " vs " << s.damage);
         CHECK(rows[k][0] == Approx(static_cast<double>(k) * static_cast<double>(t.every)));
         CHECK(rows[k][1] == Approx(s.eps_y).margin(1e-15));
         CHECK(rows[k][2] == Approx(s.eps_x).margin(kTensionEpsXTolerance));
         max_diff = std::max(max_diff, std::abs(rows[k][3] - s.sigma_y_over_E0));
+        max_damage_diff = std::max(max_damage_diff, std::abs(damage_l - s.damage));
         CHECK(std::abs(rows[k][3] - s.sigma_y_over_E0) < kTensionSigmaTolerance * b.sigma_m_over_E0);
-        CHECK(std::abs(rows[k][5] - s.sigma_y_grip_over_E0) < kTensionSigmaTolerance * b.sigma_m_over_E0);
+        // σ_y^grip only up to the peak: past it brittle's grip force still holds the links that
+        // break in that step (the engine's force loop runs before its breaking check; the
+        // virial σ_y is recomputed after it), LAMMPS's does not (fix bond/break acts before
+        // the forces) — observed up to 1.1e-4 E0 after the peak, about one link force
+        // k̄ ε_cr λ̄ = 0.05 over the width's E0 W = 650
+        if (k <= k_peak) CHECK(std::abs(rows[k][5] - s.sigma_y_grip_over_E0) < kTensionSigmaTolerance * b.sigma_m_over_E0);
+        CHECK(std::abs(damage_l - s.damage) < kTensionDamageTolerance);
         peak = std::max(peak, rows[k][3]);
     }
-    WARN("sigma_y/E0 up to the peak: max |LAMMPS - brittle| = " << max_diff << " (peak " << b.sigma_m_over_E0 << ")");
+    WARN("tension: max |LAMMPS - brittle| sigma_y/E0 = " << max_diff << " (peak " << b.sigma_m_over_E0 << "), damage "
+                                                         << max_damage_diff << ", " << b.curve.size() << " rows");
     // the elastic slope (3.5): the first rows, before any link breaks
     const double slope_b = b.curve[2].sigma_y_over_E0 / b.curve[2].eps_y, slope_l = rows[2][3] / rows[2][1];
     CHECK(slope_l == Approx(slope_b).epsilon(kTensionSlopeTolerance));
