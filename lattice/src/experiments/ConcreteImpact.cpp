@@ -8,10 +8,13 @@
 #include <limits>
 #include <numeric>
 
+#include <fmt/format.h>
+
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Random.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/QuasiStatic.hpp"
 #include "brittle/lattice/Tension.hpp"
@@ -56,7 +59,47 @@ private:
     std::vector<double> x0_;
 };
 
+// ---- checkpoints (issue 10; docs/scenes/lattice_checkpoint.md) ----------------------------
+/// The history so far, field by field (the loop position is the engine's step count).
+std::string save_history(const std::vector<ConcreteImpactSample>& h) {
+    ByteWriter w;
+    w.u64(h.size());
+    for (const auto& s : h) {
+        for (double v : {s.time, s.kinetic, s.potential, s.broken_energy}) w.f64(v);
+        for (std::int64_t v : {s.broken_links, s.broken_target, s.broken_flyer}) w.i64(v);
+        for (double v : {s.momentum_y, s.v_flyer, s.v_target}) w.f64(v);
+    }
+    return std::move(w.bytes());
+}
+std::vector<ConcreteImpactSample> load_history(std::string_view bytes, const std::string& what) {
+    ByteReader r(bytes, what + " [history]");
+    std::vector<ConcreteImpactSample> h(r.u64());
+    for (auto& s : h) {
+        for (double* v : {&s.time, &s.kinetic, &s.potential, &s.broken_energy}) *v = r.f64();
+        for (std::int64_t* v : {&s.broken_links, &s.broken_target, &s.broken_flyer}) *v = r.i64();
+        for (double* v : {&s.momentum_y, &s.v_flyer, &s.v_target}) *v = r.f64();
+    }
+    r.expect_done();
+    return h;
+}
+
 }  // namespace
+
+std::uint64_t concrete_config_hash(const ConcreteImpactConfig& c) {
+    ByteWriter w;
+    w.str("concrete_impact");
+    hash_lattice_params(w, c.lattice);
+    w.u64(static_cast<std::uint64_t>(c.ny_flyer));
+    w.u64(static_cast<std::uint64_t>(c.ny_target));
+    for (double v : {c.v_over_CL, c.gap, c.aggregate_fraction, c.aggregate_ratio, c.aggregate_r_min, c.aggregate_r_max,
+                     c.t_end_over_transit, c.courant})
+        w.f64(v);
+    w.u8(c.rollers);
+    w.u64(static_cast<std::uint64_t>(c.samples));
+    w.u64(static_cast<std::uint64_t>(c.profile_bins));
+    w.u64(c.seed);
+    return fnv1a64(w.bytes());
+}
 
 ConcreteImpactConfig read_concrete_impact_config(Scene& s) {
     ConcreteImpactConfig c;
@@ -65,9 +108,12 @@ ConcreteImpactConfig read_concrete_impact_config(Scene& s) {
     if (!s.has("lattice.beta_l")) c.lattice.beta_l = kBookBeta;
     if (!s.has("lattice.eps_cr")) c.lattice.eps_cr = kBookEpsCr;
     if (!s.has("lattice.compression")) c.lattice.compression = CompressionKind::hooke;  // §3.2: "completely linear"
-    if (s.has("lattice.ny")) throw s.error("lattice.ny", "no value: the rows are impact.flyer_rows + impact.target_rows");
     c.ny_flyer = static_cast<int>(s.integer("impact.flyer_rows", kBookFlyerRows, 3, 20000));
     c.ny_target = static_cast<int>(s.integer("impact.target_rows", kBookTargetRows, 3, 20000));
+    // the rows are flyer + target; a resolved scene (scene.resolved.toml, read again by
+    // --resume) records that sum as lattice.ny, any other value is an error
+    if (s.has("lattice.ny") && c.lattice.ny != c.ny_flyer + c.ny_target)
+        throw s.error("lattice.ny", fmt::format("no value, or impact.flyer_rows + impact.target_rows = {}", c.ny_flyer + c.ny_target));
     c.lattice.ny = c.ny_flyer + c.ny_target;
     c.v_over_CL = s.number("impact.v_over_CL", 0.04, Range::open(0.0, 1.0), "C_L");
     c.gap = s.number("impact.gap", 0.02, Range::left_open(0.0, 10.0), "l_c");
@@ -156,7 +202,7 @@ ConcreteGeometry make_concrete_geometry(const ConcreteImpactConfig& c, std::uint
     return cg;
 }
 
-ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const fs::path& out) {
+ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const fs::path& out, const TensionHooks& hooks) {
     const auto wall0 = std::chrono::steady_clock::now();
     ConcreteImpactResult r;
     const ConcreteGeometry cg = make_concrete_geometry(c);
@@ -207,15 +253,78 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const fs
         s.v_target = pt / mt;
         r.history.push_back(s);
     };
-    e.compute_forces();
-    record();
+    // checkpoints, as in the tension test (Tension.cpp): resume from the newest good one;
+    // write at sample points every N steps / T seconds, on a stop request, at the deadline
+    // and at the end.  The rollers hold no state; the loop position is e.step_count().
+    CheckpointPolicy ckpt = hooks.checkpoint;
+    const bool checkpointing = !ckpt.dir.empty();
+    if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = concrete_config_hash(c);
+    std::uint64_t generation = 0;
+    bool resumed = false, finished_before = false;
+    if (checkpointing && ckpt.resume) {
+        if (const auto d = load_checkpoint(ckpt)) {
+            const std::string what = ckpt.dir.string();
+            const std::string ex = d->meta.value("experiment", std::string());
+            if (ex != "concrete_impact")
+                throw CheckpointError(what + ": checkpoint of experiment '" + ex + "'; expected concrete_impact");
+            e.import_state(decode_engine_state(d->section("engine"), what));
+            r.history = load_history(d->section("history"), what);
+            if (r.history.empty()) throw CheckpointError(what + " [history]: empty");
+            generation = d->meta.value("generation", std::uint64_t{0}) + 1;
+            finished_before = d->meta.value("finished", false);
+            resumed = true;
+            r.resumed_from_step = e.step_count();
+        }
+    }
+    auto save = [&](bool finished) {
+        CheckpointData d;
+        d.meta = {{"experiment", "concrete_impact"}, {"realization", 0}, {"step", e.step_count()}, {"time", e.time()},
+                  {"particles", e.size()}, {"links", e.links()}, {"finished", finished}, {"stop_reason", r.stop_reason},
+                  {"seed", c.seed}, {"lattice_nx", c.lattice.nx}, {"lattice_ny", c.lattice.ny},
+                  {"sections", {"engine", "history"}}};
+        d.sections["engine"] = encode_engine_state(e.export_state());
+        d.sections["history"] = save_history(r.history);
+        if (write_checkpoint(ckpt, std::move(d), generation)) ++generation;
+    };
+    if (!resumed) {
+        e.compute_forces();
+        record();
+    }
     r.kinetic0 = r.history.front().kinetic;
-    for (std::int64_t k = 1; k <= nsteps; ++k) {
+    auto last_ckpt = std::chrono::steady_clock::now();
+    std::int64_t last_ckpt_step = e.step_count();
+    bool stopped = false;
+    for (std::int64_t k = e.step_count() + 1; !finished_before && k <= nsteps; ++k) {
         e.step(&drive);
-        if (k % every == 0 || k == nsteps) record();
+        if (k % every != 0 && k != nsteps) continue;
+        record();
+        if (k == nsteps) break;
+        const bool stop = hooks.stop_requested && hooks.stop_requested();
+        const auto now = std::chrono::steady_clock::now();
+        const bool late = ckpt.deadline && now >= *ckpt.deadline;
+        if (stop) r.stop_reason = "interrupted";
+        else if (late) r.stop_reason = "max walltime reached";
+        if (checkpointing) {
+            const bool due = (ckpt.every_steps > 0 && e.step_count() / ckpt.every_steps > last_ckpt_step / ckpt.every_steps) ||
+                             (ckpt.every_seconds > 0.0 && std::chrono::duration<double>(now - last_ckpt).count() >= ckpt.every_seconds);
+            if (stop || late || due) {
+                save(false);
+                last_ckpt = now;
+                last_ckpt_step = e.step_count();
+            }
+        }
+        if (stop || late) {
+            stopped = true;
+            break;
+        }
     }
     r.steps = e.step_count();
     r.particles = n;
+    if (stopped) {  // no outputs: the run continues from the checkpoint
+        r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        return r;
+    }
+    if (checkpointing && !finished_before) save(true);
     r.broken_links = static_cast<std::int64_t>(e.broken_links().size());
     r.damage = material > 0 ? static_cast<double>(r.broken_links) / static_cast<double>(material) : 0.0;
     r.momentum_y = r.history.back().momentum_y;

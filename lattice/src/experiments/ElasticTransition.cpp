@@ -9,6 +9,7 @@
 
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/QuasiStatic.hpp"
 #include "brittle/lattice/Tension.hpp"
@@ -44,6 +45,22 @@ public:
         have_ = true;
     }
 
+    /// The work-rate accumulator for a checkpoint (the rest follows from the lattice).
+    std::string save() const {
+        ByteWriter w;
+        w.u64(idx_.size());
+        w.f64(last_);
+        w.u8(have_);
+        return std::move(w.bytes());
+    }
+    void load(std::string_view bytes, const std::string& what) {
+        ByteReader r(bytes, what + " [grips]");
+        if (r.u64() != idx_.size()) throw CheckpointError(what + " [grips]: another number of driven particles");
+        last_ = r.f64();
+        have_ = r.u8() != 0;
+        r.expect_done();
+    }
+
 private:
     std::vector<std::int32_t> idx_;
     std::vector<double> x0_, y0_, vx_, vy_;
@@ -57,7 +74,37 @@ double mean_of(const std::vector<double>& v, const std::vector<std::int32_t>& id
     return idx.empty() ? 0.0 : s / static_cast<double>(idx.size());
 }
 
+// ---- checkpoints (issue 10; docs/scenes/lattice_checkpoint.md) ----------------------------
+/// The history so far, field by field (the loop position is the engine's step count).
+std::string save_history(const std::vector<ElasticTransitionSample>& h) {
+    ByteWriter w;
+    w.u64(h.size());
+    for (const auto& s : h)
+        for (double v : {s.time, s.eps_y, s.eps_x, s.sigma_y, s.sigma_x, s.nu}) w.f64(v);
+    return std::move(w.bytes());
+}
+std::vector<ElasticTransitionSample> load_history(std::string_view bytes, const std::string& what) {
+    ByteReader r(bytes, what + " [history]");
+    std::vector<ElasticTransitionSample> h(r.u64());
+    for (auto& s : h)
+        for (double* v : {&s.time, &s.eps_y, &s.eps_x, &s.sigma_y, &s.sigma_x, &s.nu}) *v = r.f64();
+    r.expect_done();
+    return h;
+}
+
 }  // namespace
+
+std::uint64_t elastic_transition_config_hash(const ElasticTransitionConfig& c) {
+    ByteWriter w;
+    w.str("elastic_transition");
+    hash_lattice_params(w, c.lattice);
+    for (double v : {c.rate, c.nu_grip, c.dt, c.t_end_over_t0, c.short_fit_over_t0, c.long_fit_from_over_t0}) w.f64(v);
+    w.u64(static_cast<std::uint64_t>(c.grip_rows));
+    w.u64(static_cast<std::uint64_t>(c.sample_every));
+    w.u64(c.seed);
+    w.u64(c.realization);
+    return fnv1a64(w.bytes());
+}
 
 double fit_slope(const std::vector<double>& x, const std::vector<double>& y, double a, double b) {
     double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -97,7 +144,7 @@ ElasticTransitionConfig read_elastic_transition_config(Scene& s) {
     return c;
 }
 
-ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c) {
+ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c, const TensionHooks& hooks) {
     const auto wall0 = std::chrono::steady_clock::now();
     ElasticTransitionResult r;
     const Geometry g = make_disordered_lattice(c.lattice, c.seed, c.realization);
@@ -144,13 +191,79 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c)
         s.nu = s.eps_y > 0.0 ? -s.eps_x / s.eps_y : 0.0;
         r.history.push_back(s);
     };
-    e.compute_forces();
-    record();
-    const std::int64_t nsteps = static_cast<std::int64_t>(std::ceil(c.t_end_over_t0 * r.t0 / c.dt));
-    for (std::int64_t k = 1; k <= nsteps; ++k) {
-        e.step(&drive);
-        if (k % c.sample_every == 0 || k == nsteps) record();
+    // checkpoints, as in the tension test (Tension.cpp): resume from the newest good one
+    // (L0, W0 and area0 above are of the initial lattice); write at sample points every N
+    // steps / T seconds, on a stop request, at the deadline and at the end
+    CheckpointPolicy ckpt = hooks.checkpoint;
+    const bool checkpointing = !ckpt.dir.empty();
+    if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = elastic_transition_config_hash(c);
+    std::uint64_t generation = 0;
+    bool resumed = false, finished_before = false;
+    if (checkpointing && ckpt.resume) {
+        if (const auto d = load_checkpoint(ckpt)) {
+            const std::string what = ckpt.dir.string();
+            const std::string ex = d->meta.value("experiment", std::string());
+            if (ex != "elastic_transition")
+                throw CheckpointError(what + ": checkpoint of experiment '" + ex + "'; expected elastic_transition");
+            e.import_state(decode_engine_state(d->section("engine"), what));
+            drive.load(d->section("grips"), what);
+            r.history = load_history(d->section("history"), what);
+            generation = d->meta.value("generation", std::uint64_t{0}) + 1;
+            finished_before = d->meta.value("finished", false);
+            resumed = true;
+            r.resumed_from_step = e.step_count();
+        }
     }
+    auto save = [&](bool finished) {
+        CheckpointData d;
+        d.meta = {{"experiment", "elastic_transition"}, {"realization", c.realization}, {"step", e.step_count()},
+                  {"time", e.time()}, {"particles", e.size()}, {"links", e.links()}, {"finished", finished},
+                  {"stop_reason", r.stop_reason}, {"seed", c.seed}, {"lattice_nx", c.lattice.nx},
+                  {"lattice_ny", c.lattice.ny}, {"sections", {"engine", "grips", "history"}}};
+        d.sections["engine"] = encode_engine_state(e.export_state());
+        d.sections["grips"] = drive.save();
+        d.sections["history"] = save_history(r.history);
+        if (write_checkpoint(ckpt, std::move(d), generation)) ++generation;
+    };
+    if (!resumed) {
+        e.compute_forces();
+        record();
+    }
+    const std::int64_t nsteps = static_cast<std::int64_t>(std::ceil(c.t_end_over_t0 * r.t0 / c.dt));
+    auto last_ckpt = std::chrono::steady_clock::now();
+    std::int64_t last_ckpt_step = e.step_count();
+    bool stopped = false;
+    for (std::int64_t k = e.step_count() + 1; !finished_before && k <= nsteps; ++k) {
+        e.step(&drive);
+        if (k % c.sample_every != 0 && k != nsteps) continue;
+        record();
+        if (k == nsteps) break;
+        const bool stop = hooks.stop_requested && hooks.stop_requested();
+        const auto now = std::chrono::steady_clock::now();
+        const bool late = ckpt.deadline && now >= *ckpt.deadline;
+        if (stop) r.stop_reason = "interrupted";
+        else if (late) r.stop_reason = "max walltime reached";
+        if (checkpointing) {
+            const bool due = (ckpt.every_steps > 0 && e.step_count() / ckpt.every_steps > last_ckpt_step / ckpt.every_steps) ||
+                             (ckpt.every_seconds > 0.0 && std::chrono::duration<double>(now - last_ckpt).count() >= ckpt.every_seconds);
+            if (stop || late || due) {
+                save(false);
+                last_ckpt = now;
+                last_ckpt_step = e.step_count();
+            }
+        }
+        if (stop || late) {
+            stopped = true;
+            break;
+        }
+    }
+    if (stopped) {  // nothing fitted: the run continues from the checkpoint
+        r.steps = e.step_count();
+        r.particles = e.size();
+        r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        return r;
+    }
+    if (checkpointing && !finished_before) save(true);
     // slopes of σ_y/ε̇ against t (Fig. D1a) and the long-time Poisson ratio (Fig. D1b)
     std::vector<double> t, s_over_rate;
     for (const auto& h : r.history) {

@@ -36,7 +36,9 @@ RunInfo base_info(const Scene& scene, std::uint64_t seed, double wall) {
     return info;
 }
 
-int run_transition(Scene& scene, const SceneRunOptions& o) {
+}  // namespace
+
+int run_elastic_transition_scene(Scene& scene, const SceneRunOptions& o) {
     ElasticTransitionConfig c = read_elastic_transition_config(scene);
     scene.finish();
     if (o.quick) {
@@ -49,7 +51,11 @@ int run_transition(Scene& scene, const SceneRunOptions& o) {
     const fs::path out(o.out);
     fs::create_directories(out);
     scene.write_resolved(out / "scene.resolved.toml");
-    const ElasticTransitionResult r = run_elastic_transition(c);
+    TensionHooks hooks;  // checkpoints (issue 10): docs/scenes/lattice_checkpoint.md
+    hooks.stop_requested = o.stop_requested;
+    if (o.checkpoint_for) hooks.checkpoint = o.checkpoint_for(0);
+    const ElasticTransitionResult r = run_elastic_transition(c, hooks);
+    if (r.stop_reason != "finished") return static_cast<int>(ExitCode::interrupted);  // outputs on --resume
     CsvWriter csv(out / "history.csv", {"time", "t_over_t0", "eps_y", "eps_x", "sigma_y", "sigma_x", "sigma_y_over_rate", "nu"});
     for (const auto& h : r.history)
         csv.row({h.time, h.time / r.t0, h.eps_y, h.eps_x, h.sigma_y, h.sigma_x, h.sigma_y / c.rate, h.nu});
@@ -81,7 +87,7 @@ int run_transition(Scene& scene, const SceneRunOptions& o) {
     return 0;
 }
 
-int run_concrete(Scene& scene, const SceneRunOptions& o) {
+int run_concrete_impact_scene(Scene& scene, const SceneRunOptions& o) {
     ConcreteImpactConfig c = read_concrete_impact_config(scene);
     scene.finish();
     if (o.quick) c = quick_concrete(c);
@@ -89,7 +95,11 @@ int run_concrete(Scene& scene, const SceneRunOptions& o) {
     const fs::path out(o.out);
     fs::create_directories(out);
     scene.write_resolved(out / "scene.resolved.toml");
-    const ConcreteImpactResult r = run_concrete_impact(c, out);
+    TensionHooks hooks;  // checkpoints (issue 10): docs/scenes/lattice_checkpoint.md
+    hooks.stop_requested = o.stop_requested;
+    if (o.checkpoint_for) hooks.checkpoint = o.checkpoint_for(0);
+    const ConcreteImpactResult r = run_concrete_impact(c, out, hooks);
+    if (r.stop_reason != "finished") return static_cast<int>(ExitCode::interrupted);  // outputs on --resume
     RunInfo info = base_info(scene, c.seed, r.wall_time_s);
     info.extra = concrete_summary_json(c, r);
     info.extra["quick"] = o.quick;
@@ -100,6 +110,8 @@ int run_concrete(Scene& scene, const SceneRunOptions& o) {
                out.string());
     return 0;
 }
+
+namespace {
 
 int run_taylor_scene(Scene& scene, const SceneRunOptions& o) {
     TaylorConfig c = read_taylor_config(scene);
@@ -153,8 +165,8 @@ bool is_experiment(const std::string& name) {
 }
 
 int run_experiment_scene(const std::string& name, Scene& scene, const SceneRunOptions& o) {
-    if (name == "elastic_transition") return run_transition(scene, o);
-    if (name == "concrete_impact") return run_concrete(scene, o);
+    if (name == "elastic_transition") return run_elastic_transition_scene(scene, o);
+    if (name == "concrete_impact") return run_concrete_impact_scene(scene, o);
     if (name == "taylor") return run_taylor_scene(scene, o);
     if (name == "plate_impact") return run_plate_scene(scene, o);
     throw Error("lattice: unknown experiment " + name);

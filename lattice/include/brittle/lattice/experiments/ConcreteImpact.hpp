@@ -12,11 +12,13 @@
 /// uniaxial-strain state of the impact is kept (docs/equations/md_experiments.md, P3).
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "brittle/lattice/Engine.hpp"
+#include "brittle/lattice/Tension.hpp"
 
 namespace brittle {
 class Scene;
@@ -67,6 +69,10 @@ struct ConcreteImpactResult {
     std::int64_t steps = 0;
     std::size_t particles = 0;
     double wall_time_s = 0;
+    /// "finished", or "interrupted" / "max walltime reached" (a checkpoint was written,
+    /// no outputs: the run continues with --resume; issue 10)
+    std::string stop_reason = "finished";
+    std::int64_t resumed_from_step = -1; ///< step of the checkpoint it continued (-1: a fresh run)
 };
 
 ConcreteImpactConfig read_concrete_impact_config(Scene& scene);
@@ -84,9 +90,16 @@ struct ConcreteGeometry {
 };
 ConcreteGeometry make_concrete_geometry(const ConcreteImpactConfig& c, std::uint64_t realization = 0);
 
+/// Hash of every configuration value that changes the results (not threads): the
+/// checkpoints' scene hash.
+std::uint64_t concrete_config_hash(const ConcreteImpactConfig& c);
+
 /// Runs the impact; writes history.csv, profile.csv, particles.csv and broken_links.csv into `out`
-/// when `out` is not empty.
-ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const std::filesystem::path& out = {});
+/// when `out` is not empty (and the run was not stopped).  Checkpoints (issue 10,
+/// docs/scenes/lattice_checkpoint.md) through hooks.checkpoint at the history's sample
+/// points: the engine state and the history so far; hooks.stop_requested is polled there.
+ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const std::filesystem::path& out = {},
+                                         const TensionHooks& hooks = {});
 nlohmann::json concrete_summary_json(const ConcreteImpactConfig& c, const ConcreteImpactResult& r);
 
 }  // namespace brittle::lattice

@@ -7,9 +7,11 @@
 /// ν^(ε) = −ε_x/ε_y follows the same transition (Fig. D1).  Elastic (no breaking) by
 /// default: the curve of Fig. D1 is the one shared by all rates that stay elastic.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "brittle/lattice/Engine.hpp"
+#include "brittle/lattice/Tension.hpp"
 
 namespace brittle {
 class Scene;
@@ -48,10 +50,20 @@ struct ElasticTransitionResult {
     double wall_time_s = 0;
     std::int64_t steps = 0;
     std::size_t particles = 0;
+    /// "finished", or "interrupted" / "max walltime reached" (a checkpoint was written and
+    /// nothing fitted: the run continues with --resume; issue 10)
+    std::string stop_reason = "finished";
+    std::int64_t resumed_from_step = -1; ///< step of the checkpoint it continued (-1: a fresh run)
 };
 
 ElasticTransitionConfig read_elastic_transition_config(Scene& scene);
-ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c);
+/// Hash of every configuration value that changes the results (not threads): the
+/// checkpoints' scene hash.
+std::uint64_t elastic_transition_config_hash(const ElasticTransitionConfig& c);
+/// Runs the test.  Checkpoints (issue 10, docs/scenes/lattice_checkpoint.md) through
+/// hooks.checkpoint at the sample points: the engine state, the driven rows' work-rate
+/// accumulator and the history so far; hooks.stop_requested is polled there.
+ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c, const TensionHooks& hooks = {});
 /// Least-squares slope of y against x over the samples with x in [a, b].
 double fit_slope(const std::vector<double>& x, const std::vector<double>& y, double a, double b);
 

@@ -22,5 +22,10 @@ bool is_experiment(const std::string& name);
 /// Reads the scene of experiment `name`, runs it and writes its outputs into o.out.
 /// Returns the exit code.
 int run_experiment_scene(const std::string& name, Scene& scene, const SceneRunOptions& o);
+/// The concrete plate impact and the Appendix D transition (what run_experiment_scene
+/// calls); with o.checkpoint_for they write checkpoints and resume (issue 10,
+/// docs/scenes/lattice_checkpoint.md); a stopped run writes no outputs and returns 130.
+int run_concrete_impact_scene(Scene& scene, const SceneRunOptions& o);
+int run_elastic_transition_scene(Scene& scene, const SceneRunOptions& o);
 
 }  // namespace brittle::lattice

@@ -1,0 +1,179 @@
+// Checkpoints of the issue-5 experiments that run on the Engine's own state (issue 10;
+// docs/scenes/lattice_checkpoint.md): the §3.2 concrete plate impact and the Appendix D
+// elastic transition, stopped at a seeded sample point and resumed, give the uninterrupted
+// run's outputs bit for bit; a checkpoint of another configuration is refused; the binary
+// continues a concrete scene stopped at --max-walltime.  Quick sizes (about a second each).
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <string>
+
+#include "brittle/common/Random.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
+#include "brittle/lattice/experiments/ConcreteImpact.hpp"
+#include "brittle/lattice/experiments/ElasticTransition.hpp"
+
+namespace fs = std::filesystem;
+using namespace brittle;
+using namespace brittle::lattice;
+
+namespace {
+
+fs::path exe() {
+    const char* b = std::getenv("BRITTLE_BUILD");
+    return fs::path(b ? b : BRITTLE_BUILD_DIR) / "bin" / "brittle-lattice";
+}
+
+fs::path fresh_dir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("brittle_checkpoint_exp_test_" + name);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+int run_exe(const std::string& args, const fs::path& log) {
+    std::string cmd = "'";  // built by appending (GCC 12 warns falsely on "literal" + string)
+    cmd.append(exe().string()).append("' ").append(args).append(" > '").append(log.string()).append("' 2>&1");
+    const int rc = std::system(cmd.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+/// The quick concrete impact of test_concrete.cpp at the book's higher speed (links break).
+ConcreteImpactConfig small_concrete() {
+    ConcreteImpactConfig c;
+    c.lattice.alpha_l = 0.2;
+    c.lattice.beta_l = 0.6;
+    c.lattice.eps_cr = 0.001;
+    c.lattice.compression = CompressionKind::hooke;
+    c = quick_concrete(c);
+    c.v_over_CL = 0.24;
+    c.t_end_over_transit = 1.5;
+    c.samples = 60;
+    return c;
+}
+
+/// A sample point drawn from a fixed seed, away from both ends of a series of n.
+int seeded_sample(std::size_t n, std::uint64_t entity) {
+    RandomStream rs(20261213, 2, entity);
+    return 2 + static_cast<int>(rs.uniform() * static_cast<double>(n - 10));
+}
+
+}  // namespace
+
+TEST_CASE("lattice checkpoint: a concrete impact stopped at a seeded sample point resumes bit-identically",
+          "[lattice][checkpoint]") {
+    const ConcreteImpactConfig c = small_concrete();
+    const fs::path d = fresh_dir("concrete");
+    const ConcreteImpactResult full = run_concrete_impact(c, d / "full");
+    REQUIRE(full.history.size() > 20);
+    REQUIRE(full.broken_links > 0);  // the damage (broken-link log) crosses the checkpoint
+    const int at = seeded_sample(full.history.size(), 0);
+    std::cout << "lattice checkpoint test: concrete impact stopped at sample " << at << " of " << full.history.size() << "\n";
+    INFO("stopped at sample point " << at);
+    TensionHooks h;
+    h.checkpoint.dir = d / "ckpt";
+    h.checkpoint.every_steps = 50;
+    h.checkpoint.note = [](const std::string&) {};
+    int polls = 0;
+    h.stop_requested = [&polls, at] { return ++polls == at; };
+    fs::create_directories(d / "resumed");
+    const ConcreteImpactResult part = run_concrete_impact(c, d / "resumed", h);
+    REQUIRE(part.stop_reason == "interrupted");
+    CHECK_FALSE(fs::exists(d / "resumed" / "history.csv"));  // a stopped run writes no outputs
+    TensionHooks again;
+    again.checkpoint.dir = d / "ckpt";
+    again.checkpoint.resume = true;
+    const ConcreteImpactResult resumed = run_concrete_impact(c, d / "resumed", again);
+    CHECK(resumed.resumed_from_step == part.steps);
+    CHECK(resumed.stop_reason == "finished");
+    CHECK(resumed.steps == full.steps);
+    for (const char* f : {"history.csv", "profile.csv", "particles.csv", "broken_links.csv"}) {
+        INFO(f);
+        CHECK(slurp(d / "resumed" / f) == slurp(d / "full" / f));
+    }
+    CHECK(std::memcmp(&resumed.damage, &full.damage, sizeof(double)) == 0);
+    CHECK(std::memcmp(&resumed.momentum_y, &full.momentum_y, sizeof(double)) == 0);
+    // another configuration does not take this checkpoint (scene hash)
+    ConcreteImpactConfig other = c;
+    other.seed = c.seed + 1;
+    CHECK_THROWS_AS(run_concrete_impact(other, {}, again), CheckpointError);
+}
+
+TEST_CASE("lattice checkpoint: an Appendix D elastic transition stopped at a seeded sample point resumes bit-identically",
+          "[lattice][checkpoint]") {
+    ElasticTransitionConfig c;  // 15 × 41, ideal elastic lattice, 10 t0 (about 0.3 s)
+    c.lattice.nx = 15;
+    c.lattice.ny = 41;
+    c.lattice.alpha_l = 1.0;
+    c.lattice.beta_l = 1.0;
+    c.lattice.breaking = false;
+    c.t_end_over_t0 = 10.0;
+    c.long_fit_from_over_t0 = 4.0;
+    c.sample_every = 8;
+    const ElasticTransitionResult full = run_elastic_transition(c);
+    REQUIRE(full.history.size() > 20);
+    const int at = seeded_sample(full.history.size(), 1);
+    std::cout << "lattice checkpoint test: elastic transition stopped at sample " << at << " of " << full.history.size() << "\n";
+    INFO("stopped at sample point " << at);
+    const fs::path d = fresh_dir("transition");
+    TensionHooks h;
+    h.checkpoint.dir = d;
+    h.checkpoint.every_steps = 200;
+    h.checkpoint.note = [](const std::string&) {};
+    int polls = 0;
+    h.stop_requested = [&polls, at] { return ++polls == at; };
+    REQUIRE(run_elastic_transition(c, h).stop_reason == "interrupted");
+    TensionHooks again;
+    again.checkpoint.dir = d;
+    again.checkpoint.resume = true;
+    const ElasticTransitionResult resumed = run_elastic_transition(c, again);
+    CHECK(resumed.resumed_from_step > 0);
+    REQUIRE(resumed.history.size() == full.history.size());
+    CHECK(resumed.steps == full.steps);
+    bool same = true;
+    for (std::size_t k = 0; k < full.history.size(); ++k) {
+        const ElasticTransitionSample &a = full.history[k], &b = resumed.history[k];
+        for (auto f : {&ElasticTransitionSample::time, &ElasticTransitionSample::eps_y, &ElasticTransitionSample::eps_x,
+                       &ElasticTransitionSample::sigma_y, &ElasticTransitionSample::sigma_x, &ElasticTransitionSample::nu})
+            same = same && std::memcmp(&(a.*f), &(b.*f), sizeof(double)) == 0;
+    }
+    CHECK(same);
+    for (auto f : {&ElasticTransitionResult::E_st, &ElasticTransitionResult::E_lt, &ElasticTransitionResult::nu_lt,
+                   &ElasticTransitionResult::t_transition})
+        CHECK(std::memcmp(&(resumed.*f), &(full.*f), sizeof(double)) == 0);
+    ElasticTransitionConfig other = c;
+    other.rate = 2.0 * c.rate;
+    CHECK_THROWS_AS(run_elastic_transition(other, again), CheckpointError);
+}
+
+TEST_CASE("lattice checkpoint: brittle-lattice run --resume continues a concrete impact stopped at --max-walltime",
+          "[lattice][checkpoint]") {
+    REQUIRE(fs::exists(exe()));
+    const fs::path d = fresh_dir("concrete_cli");
+    std::string scene = "'";  // built by appending (GCC 12 warns falsely on "literal" + string)
+    scene.append((fs::path(BRITTLE_SOURCE_DIR) / "scenes" / "concrete_impact_low.toml").string())
+        .append("' --quick --set impact.t_end_over_transit=1.0");
+    REQUIRE(run_exe("run " + scene + " --out '" + (d / "full").string() + "'", d / "full.log") == 0);
+    const fs::path part = d / "part";
+    // 1e-9 s: the stop comes at the first sample point after the start
+    REQUIRE(run_exe("run " + scene + " --out '" + part.string() + "' --max-walltime 1e-9", d / "part.log") == 130);
+    REQUIRE(fs::exists(part / "checkpoint" / "realization_000"));
+    CHECK_FALSE(fs::exists(part / "history.csv"));
+    REQUIRE(run_exe("run --resume '" + part.string() + "'", d / "resume.log") == 0);
+    for (const char* f : {"history.csv", "profile.csv", "particles.csv", "broken_links.csv"}) {
+        INFO(f);
+        CHECK(slurp(part / f) == slurp(d / "full" / f));
+    }
+    CHECK_FALSE(fs::exists(part / "checkpoint"));
+}
