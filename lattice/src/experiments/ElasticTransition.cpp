@@ -290,6 +290,7 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
     }
     r.steps = e.step_count();
     r.particles = e.size();
+    r.work_in = e.energies().work_in;
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return r;
 }

@@ -150,7 +150,7 @@ TEST_CASE("lattice checkpoint: an Appendix D elastic transition stopped at a see
     }
     CHECK(same);
     for (auto f : {&ElasticTransitionResult::E_st, &ElasticTransitionResult::E_lt, &ElasticTransitionResult::nu_lt,
-                   &ElasticTransitionResult::t_transition})
+                   &ElasticTransitionResult::t_transition, &ElasticTransitionResult::work_in})  // work_in: the grips' state
         CHECK(std::memcmp(&(resumed.*f), &(full.*f), sizeof(double)) == 0);
     ElasticTransitionConfig other = c;
     other.rate = 2.0 * c.rate;

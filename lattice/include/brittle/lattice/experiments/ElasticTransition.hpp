@@ -50,6 +50,7 @@ struct ElasticTransitionResult {
     double wall_time_s = 0;
     std::int64_t steps = 0;
     std::size_t particles = 0;
+    double work_in = 0;       ///< work done by the driven rows at the end (Engine energies) [reduced]
     /// "finished", or "interrupted" / "max walltime reached" (a checkpoint was written and
     /// nothing fitted: the run continues with --resume; issue 10)
     std::string stop_reason = "finished";
