@@ -160,6 +160,23 @@ void require_empty_column(const Table& t, const std::string& column, const std::
     }
 }
 
+Table read_deterministic_table(const fs::path& file, const fs::path& base_scene, const std::string& model) {
+    Table t = read_table(file, base_scene);
+    const std::string why = model + " is deterministic: no seed, no realizations";
+    require_empty_column(t, kSeed, why);
+    require_empty_column(t, kRealizations, why);
+    return t;
+}
+
+std::vector<std::string> scene_arguments(const Row& r, const fs::path& row_dir) {
+    std::vector<std::string> a{r.scene, "--out", row_dir.string()};
+    for (const auto& [k, v] : r.sets) {
+        a.push_back("--set");
+        a.push_back(k + "=" + v);
+    }
+    return a;
+}
+
 fs::path row_dir(const fs::path& out, int index) { return out / fmt::format("row_{:04d}", index); }
 
 Report run(const Table& table, const Options& o) {

@@ -8,20 +8,11 @@ namespace brittle::continuum {
 namespace fs = std::filesystem;
 
 sweep::Table read_table_sweep(const fs::path& file, const fs::path& base_scene) {
-    sweep::Table t = sweep::read_table(file, base_scene);
-    const char* why = "the continuum model is deterministic: no seed, no realizations";
-    sweep::require_empty_column(t, sweep::kSeed, why);
-    sweep::require_empty_column(t, sweep::kRealizations, why);
-    return t;
+    return sweep::read_deterministic_table(file, base_scene, "the continuum model");
 }
 
 std::vector<std::string> table_sweep_arguments(const sweep::Row& r, const fs::path& row_dir) {
-    std::vector<std::string> a{r.scene, "--out", row_dir.string()};
-    for (const auto& [k, v] : r.sets) {
-        a.push_back("--set");
-        a.push_back(k + "=" + v);
-    }
-    return a;
+    return sweep::scene_arguments(r, row_dir);
 }
 
 const std::vector<std::string>& table_sweep_columns() {

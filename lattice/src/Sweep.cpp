@@ -89,11 +89,8 @@ SweepTable read_sweep_table(const fs::path& file, const fs::path& base_scene) {
 fs::path sweep_row_dir(const fs::path& out, int index) { return sweep::row_dir(out, index); }
 
 std::vector<std::string> sweep_row_arguments(const SweepRow& r, const SweepOptions& o) {
-    std::vector<std::string> a{"run", r.scene, "--out", sweep_row_dir(fs::absolute(o.out), r.index).string()};
-    for (const auto& [k, v] : r.sets) {
-        a.push_back("--set");
-        a.push_back(k + "=" + v);
-    }
+    std::vector<std::string> a{"run"};
+    for (auto& s : sweep::scene_arguments(r, sweep_row_dir(fs::absolute(o.out), r.index))) a.push_back(std::move(s));
     if (!r.seed.empty()) {
         a.push_back("--set");
         a.push_back(seed_key(r) + "=" + r.seed);

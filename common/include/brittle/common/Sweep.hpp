@@ -70,6 +70,15 @@ Table read_table(const std::filesystem::path& file, const std::filesystem::path&
 /// non-empty `column` cell (`seed`, `realizations`), `why` saying why it has no meaning.
 void require_empty_column(const Table& t, const std::string& column, const std::string& why);
 
+/// read_table for a model without randomness (`model`, e.g. "the continuum model"): a
+/// `seed` or `realizations` cell is refused by require_empty_column.
+Table read_deterministic_table(const std::filesystem::path& file, const std::filesystem::path& base_scene,
+                               const std::string& model);
+
+/// The common part of a row's command line: `SCENE --out ROW_DIR [--set key=value]...`
+/// (the row's scene, its folder and its scene-key cells, in column order).
+std::vector<std::string> scene_arguments(const Row& r, const std::filesystem::path& row_dir);
+
 /// Folder of row `index` inside the sweep folder: `row_%04d`.
 std::filesystem::path row_dir(const std::filesystem::path& out, int index);
 
