@@ -9,6 +9,6 @@ brittle_add_test(lattice_sweep_tests
   LABELS lattice)
 add_dependencies(lattice_sweep_tests brittle-lattice)
 # Areas add their own test/bench targets in <area>.cmake beside this file.
-foreach(area md experiments checkpoint lammps)
+foreach(area md experiments checkpoint lammps periodic)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
 endforeach()
