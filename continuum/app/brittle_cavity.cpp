@@ -19,8 +19,7 @@
 #include "brittle/common/Cli.hpp"
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
-#include "brittle/common/Signals.hpp"
-#include "brittle/common/Sweep.hpp"
+#include "brittle/common/SweepCli.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/continuum/Cavity.hpp"
 #include "brittle/continuum/Companions.hpp"
@@ -105,53 +104,16 @@ void write_companions(const fs::path& dir, const CompanionValues& v) {
     fmt::print("parabolic fit (4.20)        sigma/K0 = {:.6g} + {:.6g} (adot/C_L)^2\n", v.st, v.pa.k);
 }
 
-/// `sweep` and `collect` (issue 10, docs/scenes/sweeps.md): one child run of this
-/// program per table row (a rate sweep: a `cavity.rate_over_CL` column), and the
-/// summary of a sweep folder.
-int sweep_main(int argc, char** argv) {
-    CLI::App app{"brittle-cavity sweep/collect: one continuum run per row of a parameter table"};
-    app.require_subcommand(1);
-    auto* sw = app.add_subcommand("sweep", "run one continuum run per row of a parameter table (CSV)");
-    std::string table_path, out, base_scene;
-    int workers = 1, row = -1;
-    sw->add_option("table", table_path, "sweep table (CSV: scene keys such as cavity.rate_over_CL, description, scene)")
-        ->required();
-    sw->add_option("--out", out, "sweep folder (one row_KKKK folder per row)")->required();
-    sw->add_option("--scene", base_scene, "base scene for rows without a `scene` cell");
-    sw->add_option("--workers", workers, "rows run at the same time")->check(CLI::Range(1, 1024));
-    sw->add_option("--row", row, "run only this row (0-based; e.g. $SLURM_ARRAY_TASK_ID)")->check(CLI::Range(0, 100000000));
-    auto* co = app.add_subcommand("collect", "gather the rows of a sweep folder into DIR/summary.csv");
-    std::string dir;
-    co->add_option("dir", dir, "sweep folder")->required();
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : static_cast<int>(ExitCode::config);
-    }
-    if (co->parsed()) {
-        const fs::path p = sweep::collect(dir, table_sweep_collector());
-        fmt::print("brittle-cavity collect: {}\n", p.string());
-        return 0;
-    }
-    const sweep::Table table = read_table_sweep(table_path, base_scene);
-    StopRequest stop;
-    sweep::Options o;
-    o.program = kSweepProgram;
-    o.out = out;
-    o.executable = fs::read_symlink("/proc/self/exe");
-    o.workers = workers;
-    if (row >= 0) o.row = row;
-    o.stop_requested = [&stop] { return stop.requested(); };
-    o.arguments = [](const sweep::Row& r, const fs::path& rd) { return table_sweep_arguments(r, rd); };
-    const sweep::Report rep = sweep::run(table, o);
-    return sweep::report_and_status(kSweepProgram, rep, out, stop.requested());
-}
 
 }  // namespace
 
 int main(int argc, char** argv) {
     return guarded_main("brittle-cavity", [&]() -> int {
-        if (argc > 1 && (std::string(argv[1]) == "sweep" || std::string(argv[1]) == "collect")) return sweep_main(argc, argv);
+        if (sweep::is_sweep_command(argc, argv))
+            return sweep::cli_main({kSweepProgram, "one continuum run per row of a parameter table",
+                                    "scene keys such as cavity.rate_over_CL, description, scene", read_table_sweep,
+                                    table_sweep_arguments, table_sweep_collector},
+                                   argc, argv);
         CLI::App app{"brittle-cavity: high-velocity cylindrical cavity expansion in a brittle solid (§4.1)"};
         std::string scene_file, out_dir, rates_text;
         std::vector<std::string> sets;

@@ -13,62 +13,19 @@
 
 #include "brittle/common/Cli.hpp"
 #include "brittle/common/Scene.hpp"
-#include "brittle/common/Signals.hpp"
-#include "brittle/common/Sweep.hpp"
+#include "brittle/common/SweepCli.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/penetration/SceneIO.hpp"
 #include "brittle/penetration/Sweep.hpp"
 
-namespace {
-
-/// `sweep` and `collect` (issue 10, docs/scenes/sweeps.md): one child run of this
-/// program per table row, and the summary of a sweep folder.
-int sweep_main(int argc, char** argv) {
-    namespace bp = brittle::penetration;
-    namespace fs = std::filesystem;
-    CLI::App app{"brittle-penetrate sweep/collect: one penetration run per row of a parameter table"};
-    app.require_subcommand(1);
-    auto* sw = app.add_subcommand("sweep", "run one penetration run per row of a parameter table (CSV)");
-    std::string table_path, out, base_scene;
-    int workers = 1, row = -1;
-    sw->add_option("table", table_path, "sweep table (CSV: scene keys, description, scene)")->required();
-    sw->add_option("--out", out, "sweep folder (one row_KKKK folder per row)")->required();
-    sw->add_option("--scene", base_scene, "base scene for rows without a `scene` cell");
-    sw->add_option("--workers", workers, "rows run at the same time")->check(CLI::Range(1, 1024));
-    sw->add_option("--row", row, "run only this row (0-based; e.g. $SLURM_ARRAY_TASK_ID)")->check(CLI::Range(0, 100000000));
-    auto* co = app.add_subcommand("collect", "gather the rows of a sweep folder into DIR/summary.csv");
-    std::string dir;
-    co->add_option("dir", dir, "sweep folder")->required();
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : static_cast<int>(brittle::ExitCode::config);
-    }
-    if (co->parsed()) {
-        const fs::path p = brittle::sweep::collect(dir, bp::table_sweep_collector());
-        std::printf("brittle-penetrate collect: %s\n", p.string().c_str());
-        return 0;
-    }
-    const brittle::sweep::Table table = bp::read_table_sweep(table_path, base_scene);
-    brittle::StopRequest stop;
-    brittle::sweep::Options o;
-    o.program = bp::kSweepProgram;
-    o.out = out;
-    o.executable = fs::read_symlink("/proc/self/exe");
-    o.workers = workers;
-    if (row >= 0) o.row = row;
-    o.stop_requested = [&stop] { return stop.requested(); };
-    o.arguments = [](const brittle::sweep::Row& r, const fs::path& rd) { return bp::table_sweep_arguments(r, rd); };
-    const brittle::sweep::Report rep = brittle::sweep::run(table, o);
-    return brittle::sweep::report_and_status(bp::kSweepProgram, rep, out, stop.requested());
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
     return brittle::guarded_main("brittle-penetrate", [&]() -> int {
-        if (argc > 1 && (std::string(argv[1]) == "sweep" || std::string(argv[1]) == "collect")) return sweep_main(argc, argv);
         namespace bp = brittle::penetration;
+        if (brittle::sweep::is_sweep_command(argc, argv))
+            return brittle::sweep::cli_main({bp::kSweepProgram, "one penetration run per row of a parameter table",
+                                             "scene keys, description, scene", bp::read_table_sweep,
+                                             bp::table_sweep_arguments, bp::table_sweep_collector},
+                                            argc, argv);
         CLI::App app{"brittle-penetrate: depth of a rigid projectile from the cavity-expansion resistance (Section 4.2)"};
         std::string scene_file, out = "out/penetration", sweep;
         std::vector<std::string> overrides;
