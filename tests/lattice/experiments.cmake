@@ -4,5 +4,6 @@ brittle_add_test(lattice_experiments_tests
           ${CMAKE_CURRENT_LIST_DIR}/experiments/test_concrete.cpp
           ${CMAKE_CURRENT_LIST_DIR}/experiments/test_lj_tests.cpp
           ${CMAKE_CURRENT_LIST_DIR}/experiments/test_defects.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/experiments/test_burgers.cpp
   LIBS brittle::lattice
   LABELS lattice experiments)
