@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "brittle/common/Error.hpp"
@@ -44,6 +45,10 @@ void write_damage_segments(const fs::path& file, const Engine& e) {
 
 int run_tension_scene(Scene& scene, const SceneRunOptions& o) {
     TensionConfig c = read_tension_config(scene);
+    // realizations first … first+N−1 (seeded by (seed, index)): an ensemble can be extended
+    // piece by piece with the same specimens as one run of all of them
+    const auto first = static_cast<std::uint64_t>(
+        scene.integer("tension.first_realization", 0, 0, std::numeric_limits<std::int64_t>::max()));
     scene.finish();
     if (o.quick) c = quick_tension(c);
     c.validate(&scene);
@@ -53,15 +58,15 @@ int run_tension_scene(Scene& scene, const SceneRunOptions& o) {
         TensionHooks h;
         h.stop_requested = o.stop_requested;
         if (o.checkpoint_for) h.checkpoint = o.checkpoint_for(r);  // issue 10: docs/scenes/lattice_checkpoint.md
-        if (r == 0) h.on_finish = [&](const Engine& e) { write_damage_segments(o.out / "damage.dat", e); };
+        if (r == first) h.on_finish = [&](const Engine& e) { write_damage_segments(o.out / "damage.dat", e); };
         return h;
     };
     std::vector<TensionResult> runs;
     if (o.realizations == 1) {
         c.threads = o.threads;
-        runs.push_back(run_tension(c, 0, hooks_for(0)));
+        runs.push_back(run_tension(c, first, hooks_for(first)));
     } else {
-        runs = run_tension_ensemble(c, o.realizations, o.threads, 0, hooks_for);
+        runs = run_tension_ensemble(c, o.realizations, o.threads, first, hooks_for);
     }
     CsvWriter sw(o.out / "strength.csv", {"realization", "sigma_m_over_E0", "sigma_m_over_K0", "eps_at_peak",
                                           "damage_at_peak", "steps", "dt", "wall_time_s", "method", "stop_reason"});
@@ -89,7 +94,7 @@ int run_tension_scene(Scene& scene, const SceneRunOptions& o) {
     info.scene_name = scene.name();
     info.scene_toml = scene.resolved();
     info.seed = c.seed;
-    info.realization = runs.size() == 1 ? 0 : -1;
+    info.realization = runs.size() == 1 ? static_cast<std::int64_t>(first) : -1;
     info.wall_time_s = wall;
     info.extra = {{"experiment", "tension"},
                   {"realizations", o.realizations},
