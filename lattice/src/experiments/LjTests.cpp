@@ -3,8 +3,10 @@
 #include "brittle/lattice/experiments/LjTests.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <limits>
 #include <memory>
 
@@ -55,6 +57,9 @@ constexpr double kSpallLoss = 0.25;
 /// The planar-impact p_m = (1+ν)² σ_y / 3 with the triangular lattice's ν^(ε) = 1/3 (§3.2).
 constexpr double kPlaneStrainNu = 1.0 / 3.0;
 /// Quick variants: Taylor 7 × 101 (Table 3.1's second size), plate 21 × 13 onto 21 × 33.
+/// Degrees per radian and half a turn [deg] (the dislocations' angles in dislocations.csv).
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+constexpr double kHalfTurnDeg = 180.0;
 constexpr int kQuickTaylorNx = 7, kQuickTaylorNy = 101;
 constexpr int kQuickFlyerNx = 21, kQuickFlyerNy = 13, kQuickTargetNx = 21, kQuickTargetNy = 33;
 
@@ -296,29 +301,53 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
     };
     // Fig. 3.8: defect atoms (interior atoms with coordination ≠ 6, Defects.hpp, M11)
     const std::int64_t defect_every = c.defect_frames > 0 ? std::max<std::int64_t>(1, nsteps / c.defect_frames) : 0;
-    std::unique_ptr<CsvWriter> dcsv, dncsv;
+    std::unique_ptr<CsvWriter> dcsv, dncsv, bcsv;
     if (!out.empty() && defect_every > 0) {
         std::vector<std::string> cols{"frame", "time"};
         if (c.md.tungsten) cols.push_back("time_ps");
-        auto cols_n = cols;
+        auto cols_n = cols, cols_b = cols;
         cols.insert(cols.end(), {"atom", "x", "y", "coordination"});
-        cols_n.push_back("defects");
+        cols_n.insert(cols_n.end(), {"defects", "dislocations", "closed_regions", "open_regions", "max_rotation_deg"});
+        cols_b.insert(cols_b.end(), {"x", "y", "n1", "n2", "bx", "by", "bx_lab", "by_lab", "glide_deg", "rotation_deg", "triangles",
+                                     "circuit_bonds", "corner_distance", "height"});
         dcsv = std::make_unique<CsvWriter>(out / "defects.csv", cols);
         dncsv = std::make_unique<CsvWriter>(out / "defect_counts.csv", cols_n);
+        bcsv = std::make_unique<CsvWriter>(out / "dislocations.csv", cols_b);
     }
+    // the nose corners: the first and last atom of row 0 (append_block's order), followed as they move
+    const std::array<std::size_t, 2> corners{0, static_cast<std::size_t>(c.nx - 1)};
     auto defect_frame = [&]() {
         DefectCriteria dc;
         dc.cutoff = c.defect_cutoff;
         const auto d = find_defects(e.x(), e.y(), dc);
+        BurgersCriteria bc;
+        bc.bond_cutoff = c.defect_cutoff;
+        const BurgersAnalysis ba = burgers_analysis(e.x(), e.y(), bc);
+        const auto disl = ba.dislocations();
         const auto frame = static_cast<std::int64_t>(r.defect_times.size());
         r.defect_times.push_back(e.time());
         r.defect_counts.push_back(static_cast<std::int64_t>(d.size()));
+        r.dislocation_counts.push_back(static_cast<std::int64_t>(disl.size()));
         if (!dcsv) return;
         std::vector<CsvCell> head{frame, e.time()};
         if (c.md.tungsten) head.emplace_back(md::kTungsten.time_s(e.time()) * 1e12);
         auto row_n = head;
-        row_n.emplace_back(static_cast<std::int64_t>(d.size()));
+        row_n.insert(row_n.end(), {CsvCell{static_cast<std::int64_t>(d.size())}, CsvCell{static_cast<std::int64_t>(disl.size())},
+                                   CsvCell{static_cast<std::int64_t>(ba.regions.size())}, CsvCell{static_cast<std::int64_t>(ba.open_regions)},
+                                   CsvCell{ba.max_rotation * kDegPerRad}});
         dncsv->row(row_n);
+        for (const auto& q : disl) {
+            double corner = 1e300;
+            for (auto k : corners) corner = std::min(corner, std::hypot(q.x - e.x()[k], q.y - e.y()[k]));
+            // glide direction of an edge dislocation in 2D: along b (the line is ±z), taken in [0°, 180°)
+            const double glide = std::fmod(std::atan2(q.by_lab, q.bx_lab) * kDegPerRad + kHalfTurnDeg, kHalfTurnDeg);
+            auto row = head;
+            row.insert(row.end(), {CsvCell{q.x}, CsvCell{q.y}, CsvCell{static_cast<std::int64_t>(q.n1)}, CsvCell{static_cast<std::int64_t>(q.n2)},
+                                   CsvCell{q.bx}, CsvCell{q.by}, CsvCell{q.bx_lab}, CsvCell{q.by_lab}, CsvCell{glide},
+                                   CsvCell{q.rotation * kDegPerRad}, CsvCell{static_cast<std::int64_t>(q.triangles)},
+                                   CsvCell{static_cast<std::int64_t>(q.circuit_bonds)}, CsvCell{corner}, CsvCell{q.y}});
+            bcsv->row(row);
+        }
         for (const auto& a : d) {
             auto row = head;
             row.insert(row.end(), {CsvCell{static_cast<std::int64_t>(a.index)}, CsvCell{e.x()[a.index]}, CsvCell{e.y()[a.index]},
@@ -386,7 +415,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
         if (hist) hist->commit();
         if (gcsv) gcsv->commit();
         if (tcsv) tcsv->commit();
-        if (dcsv) dcsv->commit(), dncsv->commit();
+        if (dcsv) dcsv->commit(), dncsv->commit(), bcsv->commit();
         std::vector<double> m, n;
         cumulative_distribution(r.fragment_sizes, m, n);
         CsvWriter f(out / "fragments.csv", {"size", "cumulative_count"});
@@ -456,7 +485,8 @@ nlohmann::json taylor_summary_json(const TaylorConfig& c, const TaylorResult& r)
     if (!r.defect_counts.empty()) {
         const auto most = std::max_element(r.defect_counts.begin(), r.defect_counts.end()) - r.defect_counts.begin();
         j["defects"] = {{"frames", r.defect_counts.size()}, {"cutoff", c.defect_cutoff}, {"times", r.defect_times},
-                        {"counts", r.defect_counts}, {"max_count", r.defect_counts[most]}, {"time_of_max", r.defect_times[most]}};
+                        {"counts", r.defect_counts}, {"max_count", r.defect_counts[most]}, {"time_of_max", r.defect_times[most]},
+                        {"dislocations", r.dislocation_counts}};
     }
     if (c.md.tungsten) {
         j["v_m_s"] = md::kTungsten.velocity_m_s(r.v);

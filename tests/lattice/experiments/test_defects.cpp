@@ -119,5 +119,7 @@ TEST_CASE("defects: the Taylor run records defect frames and a slow elastic impa
     REQUIRE(r.defect_counts.size() == 4);
     REQUIRE(r.defect_times.size() == 4);
     for (auto n : r.defect_counts) CHECK(n == 0);
+    REQUIRE(r.dislocation_counts.size() == 4);
+    for (auto n : r.dislocation_counts) CHECK(n == 0);  // no Burgers vector anywhere (M12)
     CHECK(r.defect_times.back() == Approx(0.5 * r.L0 / kLjCL).margin(2 * c.md.dt));
 }

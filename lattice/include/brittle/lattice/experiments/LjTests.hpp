@@ -84,6 +84,7 @@ struct TaylorResult {
     std::vector<MbSample> mb;             ///< Fig. 3.5: χ² tests of md::maxwell_boltzmann_test (95 %)
     std::vector<double> defect_times;     ///< Fig. 3.8: instants of the defect frames [t0]
     std::vector<std::int64_t> defect_counts;  ///< defect atoms at each frame [-]
+    std::vector<std::int64_t> dislocation_counts;  ///< closed defect regions with b ≠ 0 at each frame (Burgers circuits, M12) [-]
 };
 
 struct PlateImpactConfig {
