@@ -9,6 +9,7 @@
 #include <numbers>
 #include <vector>
 
+#include "brittle/common/Random.hpp"
 #include "brittle/lattice/experiments/Defects.hpp"
 
 using namespace brittle::lattice;
@@ -149,4 +150,23 @@ TEST_CASE("burgers: a vacancy is a closed defect region without a Burgers vector
     CHECK(a.regions[0].circuit_bonds == 6);  // the hexagon of its six neighbours
     CHECK(std::hypot(a.regions[0].x - 10.0, a.regions[0].y - 10 * kRowSpacing) < 0.5);
     CHECK(a.dislocations().empty());
+}
+
+TEST_CASE("burgers: thermal noise of a hot crystal makes no dislocation", "[lattice][experiments][defects]") {
+    // Gaussian displacements of σ = 0.07 r0 per component: the harmonic estimate at k_B T = 1.04 ε (≈ 6000 K in the
+    // tungsten preset, the hottest Taylor map): <u_x²> = k_B T / (3 V''(r0)) with V''(r0) = 72 ε/r0² (LJ), σ = 0.069 r0.
+    // Some bonds then stretch past 1.3 r0 (b = 0 regions); none may read as a dislocation.
+    constexpr double kSigma = 0.07;
+    Crystal c = crystal(41, 41);
+    for (std::uint64_t realization = 0; realization < 5; ++realization) {
+        Crystal n = c;
+        brittle::RandomStream rs(2026, realization, 0);
+        for (std::size_t i = 0; i < n.x.size(); ++i) n.x[i] += kSigma * rs.normal(), n.y[i] += kSigma * rs.normal();
+        const auto a = burgers_analysis(n.x, n.y);
+        CHECK(a.dislocations().empty());
+        const auto b = burgers_circuit(n.x, n.y, 20.0, 20 * kRowSpacing, 12.0);
+        REQUIRE(b.has_value());
+        CHECK(b->n1 == 0);
+        CHECK(b->n2 == 0);
+    }
 }
