@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <numeric>
 
 #include <omp.h>
@@ -24,6 +26,11 @@ constexpr double kRowSpacing = 0.5 * kSqrt3;
 constexpr double kCaptureMargin = 3.0;
 /// Extra distance between the wave front and the edge when a lattice is enlarged [l_c].
 constexpr double kEnlargeMargin = 3.0;
+/// Wall rim (L18): the largest ω_w δt = sqrt(k_w/m) δt allowed for the wall's one-sided
+/// spring [-]: a contact with the wall then lasts π/ω_w ≥ 15 steps and Verlet's energy
+/// error of it, O((ω_w δt)²/8), stays below 0.5 % (the stability limit is ω δt < 2);
+/// the explicit dashpot's c_w δt/m = 2 ζ_w ω_w δt ≤ 0.4 is far inside its limit 2.
+constexpr double kWallMaxOmegaDt = 0.2;
 
 /// Estimated initial rim radius before the lattice exists: the perimeter of a
 /// one-particle cavity is at λ̄; of a cavity of radius a0 at about a0 + λ̄/2.
@@ -35,55 +42,140 @@ double inscribed_radius(int nx, int ny) {
     return 0.5 * std::min(w, h);
 }
 
-/// The rim: prescribes r = R(t) for the particles it has reached (§3.4), records
-/// the radial force they receive and the work they do.
-class Rim final : public Driver {
-public:
-    Rim(Engine& e, double cx, double cy, double a0, double rate)
-        : cx_(cx), cy_(cy), rate_(rate) {
-        const std::size_t n = e.size();
-        std::vector<double> r(n);
-        for (std::size_t i = 0; i < n; ++i) r[i] = std::hypot(e.x()[i] - cx, e.y()[i] - cy);
-        // nucleation: remove the central particle, or all within a0
-        std::vector<std::uint8_t> gone(n, 0);
-        if (a0 <= 0.0) {
-            const std::size_t c = static_cast<std::size_t>(std::min_element(r.begin(), r.end()) - r.begin());
-            gone[c] = 1;
-        } else {
-            for (std::size_t i = 0; i < n; ++i) gone[i] = r[i] < a0;
-        }
-        // the perimeter: live particles linked to a removed one
-        std::vector<std::uint8_t> perim(n, 0);
-        for (std::size_t l = 0; l < e.links(); ++l) {
-            if (e.link_state(l) != LinkState::intact) continue;
-            const auto a = static_cast<std::size_t>(e.link_i(l)), b = static_cast<std::size_t>(e.link_j(l));
-            if (gone[a] && !gone[b]) perim[b] = 1;
-            if (gone[b] && !gone[a]) perim[a] = 1;
-        }
-        for (std::size_t i = 0; i < n; ++i)
-            if (gone[i]) e.remove_particle(i);
-        double sum = 0.0;
-        int count = 0;
-        for (std::size_t i = 0; i < n; ++i)
-            if (perim[i]) {
-                sum += r[i];
-                ++count;
-            }
-        if (count == 0) throw Error("lattice: the cavity has no perimeter particles");
-        r0_ = sum / count;
-        for (std::size_t i = 0; i < n; ++i)
-            if (perim[i]) capture(e, i);
-        // capture candidates by initial radius
-        for (std::size_t i = 0; i < n; ++i)
-            if (!gone[i] && !perim[i]) order_.push_back(static_cast<std::int32_t>(i));
-        std::sort(order_.begin(), order_.end(), [&](std::int32_t a, std::int32_t b) {
-            return r[a] != r[b] ? r[a] < r[b] : a < b;
-        });
-        r_init_ = std::move(r);
-    }
+/// The nucleated cavity (§3.4): the central particle (or all within a0) removed, the
+/// perimeter (live particles linked to a removed one), the initial radii.
+struct Nucleus {
+    std::vector<double> r_init;        ///< initial distance of every particle from the centre [l_c]
+    std::vector<std::uint8_t> gone;    ///< removed by the nucleation
+    std::vector<std::uint8_t> perim;   ///< the perimeter particles
+    double r_mean = 0.0;               ///< mean perimeter radius [l_c]
+    double r_min = 0.0;                ///< smallest perimeter radius [l_c]
+};
 
+Nucleus nucleate(Engine& e, double cx, double cy, double a0) {
+    const std::size_t n = e.size();
+    Nucleus nu;
+    std::vector<double>& r = nu.r_init;
+    r.resize(n);
+    for (std::size_t i = 0; i < n; ++i) r[i] = std::hypot(e.x()[i] - cx, e.y()[i] - cy);
+    // nucleation: remove the central particle, or all within a0
+    nu.gone.assign(n, 0);
+    if (a0 <= 0.0) {
+        const std::size_t c = static_cast<std::size_t>(std::min_element(r.begin(), r.end()) - r.begin());
+        nu.gone[c] = 1;
+    } else {
+        for (std::size_t i = 0; i < n; ++i) nu.gone[i] = r[i] < a0;
+    }
+    // the perimeter: live particles linked to a removed one
+    nu.perim.assign(n, 0);
+    for (std::size_t l = 0; l < e.links(); ++l) {
+        if (e.link_state(l) != LinkState::intact) continue;
+        const auto a = static_cast<std::size_t>(e.link_i(l)), b = static_cast<std::size_t>(e.link_j(l));
+        if (nu.gone[a] && !nu.gone[b]) nu.perim[b] = 1;
+        if (nu.gone[b] && !nu.gone[a]) nu.perim[a] = 1;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (nu.gone[i]) e.remove_particle(i);
+    double sum = 0.0;
+    int count = 0;
+    nu.r_min = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i)
+        if (nu.perim[i]) {
+            sum += r[i];
+            nu.r_min = std::min(nu.r_min, r[i]);
+            ++count;
+        }
+    if (count == 0) throw Error("lattice: the cavity has no perimeter particles");
+    nu.r_mean = sum / count;
+    return nu;
+}
+
+/// The sorted capture / contact candidates: particles in `keep`, by initial radius (then index).
+std::vector<std::int32_t> by_initial_radius(const std::vector<double>& r, const std::vector<std::uint8_t>& keep) {
+    std::vector<std::int32_t> order;
+    for (std::size_t i = 0; i < r.size(); ++i)
+        if (keep[i]) order.push_back(static_cast<std::int32_t>(i));
+    std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) { return r[a] != r[b] ? r[a] < r[b] : a < b; });
+    return order;
+}
+
+bool bad_index(const std::vector<std::int32_t>& v, std::size_t n) {
+    return std::any_of(v.begin(), v.end(), [n](std::int32_t i) { return i < 0 || static_cast<std::size_t>(i) >= n; });
+}
+
+/// A rim law (RimLaw, docs/equations/lattice.md L17–L18): a Driver that moves the rim
+/// r = a(t) = a(0) + ȧ t, loads the particles it reaches, books the work it does and
+/// accumulates σ_r^c over each output interval.  Kinematic and wall rims implement it.
+class RimDriver : public Driver {
+public:
+    RimDriver(double cx, double cy, double rate, double r0) : cx_(cx), cy_(cy), rate_(rate), r0_(r0) {}
     double radius(double t) const { return r0_ + rate_ * t; }
     double initial_radius() const { return r0_; }
+    /// The power at t = 0 (forces of the initial state).
+    void start(Engine& e) { initial(e); traction_sum_ = 0.0; traction_count_ = 0; }
+    /// Mean σ_r^c (force per length, compressive positive) since the last call.
+    double take_traction() {
+        const double v = traction_count_ > 0 ? traction_sum_ / traction_count_ : 0.0;
+        traction_sum_ = 0.0;
+        traction_count_ = 0;
+        return v;
+    }
+    /// The loading programme's position for a checkpoint (the rest follows from the lattice).
+    virtual std::string save() const = 0;
+    /// Restores save() into a rim built on the same lattice, after the engine's state was imported.
+    virtual void load(std::string_view bytes, const std::string& what, const Engine& e) = 0;
+
+protected:
+    virtual void initial(Engine& e) { after_forces(e, 0.0); }
+    /// Books the rim's power (trapezoid over the step: the engine's work_in) and adds
+    /// `radial` / 2π a(t) to the traction accumulator.
+    void record(Engine& e, double power, double radial, double t) {
+        if (have_power_) e.add_work(0.5 * (power + last_power_) * e.dt());
+        last_power_ = power;
+        have_power_ = true;
+        traction_sum_ += radial / (2.0 * kPi * radius(t));
+        ++traction_count_;
+    }
+    void save_accumulators(ByteWriter& w) const {
+        w.f64(last_power_);
+        w.f64(traction_sum_);
+        w.u8(have_power_);
+        w.i64(traction_count_);
+    }
+    void load_accumulators(ByteReader& r) {
+        last_power_ = r.f64();
+        traction_sum_ = r.f64();
+        have_power_ = r.u8() != 0;
+        traction_count_ = static_cast<int>(r.i64());
+    }
+    void check_r0(ByteReader& r, const std::string& what) const {
+        const double r0 = r.f64();
+        if (r0 != r0_) throw CheckpointError(what + ": rim radius r0 " + std::to_string(r0) + " is not this lattice's " + std::to_string(r0_));
+    }
+
+    double cx_, cy_, rate_, r0_;
+
+private:
+    double last_power_ = 0.0, traction_sum_ = 0.0;
+    bool have_power_ = false;
+    int traction_count_ = 0;
+};
+
+/// cavity.rim = "kinematic": prescribes r = a(t) for the particles the rim has reached
+/// (§3.4; infinite mass, carried on their rays at ȧ), records the radial force they
+/// receive and the work they do.  a(0) = the mean perimeter radius.
+class KinematicRim final : public RimDriver {
+public:
+    KinematicRim(Engine& e, Nucleus nu, double cx, double cy, double rate) : RimDriver(cx, cy, rate, nu.r_mean) {
+        const std::size_t n = e.size();
+        for (std::size_t i = 0; i < n; ++i)
+            if (nu.perim[i]) capture(e, i);
+        // capture candidates by initial radius
+        std::vector<std::uint8_t> rest(n, 0);
+        for (std::size_t i = 0; i < n; ++i) rest[i] = !nu.gone[i] && !nu.perim[i];
+        order_ = by_initial_radius(nu.r_init, rest);
+        r_init_ = std::move(nu.r_init);
+    }
 
     void apply(Engine& e, double t_new) override {
         const double R = radius(t_new);
@@ -107,28 +199,11 @@ public:
             power -= fx * e.vx()[i] + fy * e.vy()[i];
             radial -= fx * ex_[m] + fy * ey_[m];
         }
-        if (have_power_) e.add_work(0.5 * (power + last_power_) * e.dt());
-        last_power_ = power;
-        have_power_ = true;
-        traction_sum_ += radial / (2.0 * kPi * radius(t));
-        ++traction_count_;
+        record(e, power, radial, t);
     }
-    /// The power at t = 0 (forces of the initial state).
-    void start(Engine& e) { after_forces(e, 0.0); traction_sum_ = 0.0; traction_count_ = 0; }
 
-    /// Mean σ_r^c (force per length, compressive positive) since the last call.
-    double take_traction() {
-        const double v = traction_count_ > 0 ? traction_sum_ / traction_count_ : 0.0;
-        traction_sum_ = 0.0;
-        traction_count_ = 0;
-        return v;
-    }
-    std::size_t rim_size() const { return rim_.size(); }
-
-    /// The loading programme's position for a checkpoint: rim members and their radial
-    /// directions, the capture scan, the work-rate and traction accumulators.  The rest
-    /// (initial radii, capture order, r0) follows from the lattice and is rebuilt.
-    std::string save() const {
+    /// Rim members and their radial directions, the capture scan, the accumulators.
+    std::string save() const override {
         ByteWriter w;
         w.f64(r0_);
         w.u64(next_);
@@ -136,31 +211,21 @@ public:
         w.vec(rim_);
         w.vec(ex_);
         w.vec(ey_);
-        w.f64(last_power_);
-        w.f64(traction_sum_);
-        w.u8(have_power_);
-        w.i64(traction_count_);
+        save_accumulators(w);
         return std::move(w.bytes());
     }
-    void load(std::string_view bytes, const std::string& what) {
+    void load(std::string_view bytes, const std::string& what, const Engine& /*e*/) override {
         ByteReader r(bytes, what + " [rim]");
-        const double r0 = r.f64();
-        if (r0 != r0_) throw CheckpointError(what + ": rim radius r0 " + std::to_string(r0) + " is not this lattice's " + std::to_string(r0_));
+        check_r0(r, what);
         next_ = r.u64();
         active_ = r.vec<std::int32_t>();
         rim_ = r.vec<std::int32_t>();
         ex_ = r.vec<double>();
         ey_ = r.vec<double>();
-        last_power_ = r.f64();
-        traction_sum_ = r.f64();
-        have_power_ = r.u8() != 0;
-        traction_count_ = static_cast<int>(r.i64());
+        load_accumulators(r);
         r.expect_done();
-        const auto n = static_cast<std::int32_t>(r_init_.size());
-        auto bad = [n](const std::vector<std::int32_t>& v) {
-            return std::any_of(v.begin(), v.end(), [n](std::int32_t i) { return i < 0 || i >= n; });
-        };
-        if (next_ > order_.size() || bad(active_) || bad(rim_) || ex_.size() != rim_.size() || ey_.size() != rim_.size())
+        const std::size_t n = r_init_.size();
+        if (next_ > order_.size() || bad_index(active_, n) || bad_index(rim_, n) || ex_.size() != rim_.size() || ey_.size() != rim_.size())
             throw CheckpointError(what + " [rim]: rim members do not fit this lattice");
     }
 
@@ -181,15 +246,212 @@ private:
         ey_.push_back(uy);
     }
 
-    double cx_, cy_, rate_, r0_ = 0.0;
     std::vector<double> r_init_;
     std::vector<std::int32_t> order_, active_, rim_;
     std::vector<double> ex_, ey_;
     std::size_t next_ = 0;
-    double last_power_ = 0.0, traction_sum_ = 0.0;
-    bool have_power_ = false;
-    int traction_count_ = 0;
 };
+
+/// The wall rim's force (a ForceTerm of the engine, evaluated after links and contacts):
+/// a rigid frictionless cylinder r = R moving out at ȧ that only pushes (L18), on each
+/// particle inside it (penetration δ_i = R − r_i > 0) the radial force
+///     f_i = max(0, k_w δ_i + c_w (ȧ − v_r,i)),   c_w = 2 ζ_w sqrt(k_w m),
+/// nothing on particles ahead of it, no tangential force.  The spring is the stiff
+/// penalty of the contact (potential ½ k_w δ², in the engine's potential energy);
+/// the normal dashpot (ζ_w = 1: critical) makes the contact inelastic, so that a particle
+/// the wall reaches moves on with it instead of rebounding at 2ȧ; ζ_w = 0 is the elastic wall.
+/// v_r is the half-step velocity the engine holds when it evaluates forces.
+///
+/// Energy (L18): the wall puts in (i) ȧ Σ k_w δ_i (it moves the penalty's anchor; a
+/// trapezoid over the step) and (ii) the work of the non-spring part f_i − k_w δ_i, booked
+/// exactly as the kinetic energy its two half kicks give (F · (v_before + v_after)/2 · δt/2).
+/// What the dashpot dissipates is then outside the books (the wall's own work ȧ Σ f is larger).
+class WallForce final : public ForceTerm {
+public:
+    WallForce(double cx, double cy, double R, double rate, double k_w, double c_w)
+        : cx_(cx), cy_(cy), R_(R), rate_(rate), k_w_(k_w), c_w_(c_w) {}
+    const char* name() const override { return "cavity_wall"; }
+    void add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) override {
+        grow();
+        // the first half kick of this step (v_n → v_n+1/2) was made with the previous forces
+        double pending = 0.0;
+        for (std::size_t m = 0; m < cand_.size(); ++m) {
+            const std::int32_t i = cand_[m];
+            pending += fdx_[m] * 0.5 * (vxn_[m] + e.vx()[i]) + fdy_[m] * 0.5 * (vyn_[m] + e.vy()[i]);
+        }
+        pending_ += pending * 0.5 * e.dt();
+        double total = 0.0, anchor = 0.0;
+        for (std::size_t m = 0; m < cand_.size(); ++m) {
+            const std::int32_t i = cand_[m];
+            fdx_[m] = fdy_[m] = 0.0;
+            vxh_[m] = e.vx()[i];
+            vyh_[m] = e.vy()[i];
+            const double dx = e.x()[i] - cx_, dy = e.y()[i] - cy_;
+            const double r2 = dx * dx + dy * dy;
+            if (!(r2 < R_ * R_) || r2 <= 0.0) continue;
+            const double r = std::sqrt(r2), ux = dx / r, uy = dy / r;
+            const double pen = R_ - r, vr = e.vx()[i] * ux + e.vy()[i] * uy;
+            const double f = std::max(0.0, k_w_ * pen + c_w_ * (rate_ - vr));
+            fx[i] += f * ux;
+            fy[i] += f * uy;
+            fdx_[m] = (f - k_w_ * pen) * ux;
+            fdy_[m] = (f - k_w_ * pen) * uy;
+            total += f;
+            anchor += k_w_ * pen * rate_;
+        }
+        total_ = total;
+        anchor_power_ = anchor;
+    }
+    /// Called after the second half kick (v_n+1/2 → v_n+1): returns the non-spring work of
+    /// both half kicks booked since the last call, and remembers v_n+1.
+    double take_kick_work(const Engine& e) {
+        grow();
+        double w = 0.0;
+        for (std::size_t m = 0; m < cand_.size(); ++m) {
+            const std::int32_t i = cand_[m];
+            w += fdx_[m] * 0.5 * (vxh_[m] + e.vx()[i]) + fdy_[m] * 0.5 * (vyh_[m] + e.vy()[i]);
+        }
+        w = w * 0.5 * e.dt() + pending_;
+        pending_ = 0.0;
+        remember_velocities(e);
+        return w;
+    }
+    void remember_velocities(const Engine& e) {
+        grow();
+        for (std::size_t m = 0; m < cand_.size(); ++m) {
+            vxn_[m] = e.vx()[cand_[m]];
+            vyn_[m] = e.vy()[cand_[m]];
+        }
+    }
+    double energy(const Engine& e) const override {
+        double v = 0.0;
+        for (const std::int32_t i : cand_) {
+            const double pen = R_ - std::hypot(e.x()[i] - cx_, e.y()[i] - cy_);
+            if (pen > 0.0) v += 0.5 * k_w_ * pen * pen;
+        }
+        return v;
+    }
+    void visit_pairs(const Engine&, const std::function<void(const PairView&)>&) const override {}  // an external load, no pairs
+    /// The penalty's k_w on the particles in contact (the dashpot is bounded by kWallMaxOmegaDt).
+    void add_frequency_rows(const Engine& e, std::vector<double>& row) const override {
+        for (const std::int32_t i : cand_)
+            if (std::hypot(e.x()[i] - cx_, e.y()[i] - cy_) < R_) row[i] += k_w_;
+    }
+    /// Σ f_i of the last force evaluation: the wall's total radial force [force].
+    double total() const { return total_; }
+    /// ȧ Σ k_w δ_i of the last force evaluation [energy/time].
+    double anchor_power() const { return anchor_power_; }
+    void set_radius(double R) { R_ = R; }
+    void add_candidate(std::int32_t i) { cand_.push_back(i); }
+    /// Checkpoint: candidates and the non-spring forces of the last evaluation.
+    void save(ByteWriter& w) const {
+        w.vec(cand_);
+        w.vec(fdx_);
+        w.vec(fdy_);
+    }
+    void load(ByteReader& r, std::size_t particles, const std::string& what, const Engine& e) {
+        cand_ = r.vec<std::int32_t>();
+        fdx_ = r.vec<double>();
+        fdy_ = r.vec<double>();
+        if (bad_index(cand_, particles) || fdx_.size() != cand_.size() || fdy_.size() != cand_.size())
+            throw CheckpointError(what + " [rim]: wall candidates do not fit this lattice");
+        vxh_.assign(cand_.size(), 0.0);
+        vyh_.assign(cand_.size(), 0.0);
+        vxn_.assign(cand_.size(), 0.0);
+        vyn_.assign(cand_.size(), 0.0);
+        pending_ = 0.0;
+        remember_velocities(e);  // the checkpoint is taken after a complete step: v_n
+    }
+    std::size_t candidates() const { return cand_.size(); }
+
+private:
+    /// New candidates start with no force and the velocity they have.
+    void grow() {
+        const std::size_t n = cand_.size();
+        fdx_.resize(n, 0.0);
+        fdy_.resize(n, 0.0);
+        vxh_.resize(n, 0.0);
+        vyh_.resize(n, 0.0);
+        vxn_.resize(n, 0.0);
+        vyn_.resize(n, 0.0);
+    }
+    double cx_, cy_, R_, rate_, k_w_, c_w_;
+    double total_ = 0.0, anchor_power_ = 0.0, pending_ = 0.0;
+    std::vector<std::int32_t> cand_;
+    std::vector<double> fdx_, fdy_, vxh_, vyh_, vxn_, vyn_;
+};
+
+/// cavity.rim = "wall": the rigid frictionless wall (WallForce) at r = a(t) =
+/// r_min + ȧ t, r_min the smallest perimeter radius (the wall touches the nearest
+/// perimeter particle at t = 0 and meets the others as it grows: no start-up impulse).
+/// Particles are candidates for contact once their initial radius is within
+/// kCaptureMargin of the wall.  σ_r^c = Σ f_i / 2πa.
+class WallRim final : public RimDriver {
+public:
+    WallRim(Engine& e, Nucleus nu, double cx, double cy, double rate, double k_w, double c_w)
+        : RimDriver(cx, cy, rate, nu.r_min), force_(std::make_shared<WallForce>(cx, cy, nu.r_min, rate, k_w, c_w)) {
+        std::vector<std::uint8_t> live(e.size(), 0);
+        for (std::size_t i = 0; i < e.size(); ++i) live[i] = !nu.gone[i];
+        order_ = by_initial_radius(nu.r_init, live);
+        r_init_ = std::move(nu.r_init);
+        scan(radius(0.0));
+        e.add_force_term(force_);  // evaluates the forces of the initial state with the wall
+    }
+    void apply(Engine& /*e*/, double t_new) override {
+        const double R = radius(t_new);
+        force_->set_radius(R);
+        scan(R);
+    }
+    void after_forces(Engine& e, double t) override {
+        e.add_work(force_->take_kick_work(e));
+        record(e, force_->anchor_power(), force_->total(), t);
+    }
+    std::string save() const override {
+        ByteWriter w;
+        w.f64(r0_);
+        w.u64(next_);
+        force_->save(w);
+        save_accumulators(w);
+        return std::move(w.bytes());
+    }
+    void load(std::string_view bytes, const std::string& what, const Engine& e) override {
+        ByteReader r(bytes, what + " [rim]");
+        check_r0(r, what);
+        next_ = r.u64();
+        force_->load(r, r_init_.size(), what, e);
+        load_accumulators(r);
+        r.expect_done();
+        if (next_ > order_.size() || force_->candidates() != next_)
+            throw CheckpointError(what + " [rim]: wall candidates do not fit this lattice");
+        force_->set_radius(radius(e.time()));
+    }
+
+protected:
+    /// t = 0: no kick has been made yet; the power of the initial state starts the trapezoid.
+    void initial(Engine& e) override {
+        force_->remember_velocities(e);
+        record(e, force_->anchor_power(), force_->total(), 0.0);
+    }
+
+private:
+    void scan(double R) {
+        while (next_ < order_.size() && r_init_[order_[next_]] < R + kCaptureMargin) force_->add_candidate(order_[next_++]);
+    }
+    std::shared_ptr<WallForce> force_;
+    std::vector<double> r_init_;
+    std::vector<std::int32_t> order_;
+    std::size_t next_ = 0;
+};
+
+std::unique_ptr<RimDriver> make_rim(const CavityConfig& c, Engine& e, double cx, double cy, double rate) {
+    Nucleus nu = nucleate(e, cx, cy, c.a0_over_lc);
+    if (c.rim == RimLaw::wall) {
+        const double k_w = c.wall_stiffness_over_k * c.lattice.k_mean;
+        const double c_w = 2.0 * c.wall_damping_ratio * std::sqrt(k_w * kParticleMass);
+        return std::make_unique<WallRim>(e, std::move(nu), cx, cy, rate, k_w, c_w);
+    }
+    return std::make_unique<KinematicRim>(e, std::move(nu), cx, cy, rate);
+}
 
 /// Region observables at one instant (§3.4, eqs. 2.10, 2.11, A5–A8).
 void sample_regions(const Engine& e, const CavityConfig& c, double cx, double cy, double r_in, double r_out, double t,
@@ -292,12 +554,12 @@ CavityConfig resolve_size(CavityConfig c) {
     return c;
 }
 
-/// Ring width for the front detection [l_c] and the thresholds on n/N (FrontSample).
+/// Ring width for the front detection [l_c] and the damage threshold on n/N (FrontSample);
+/// the comminution threshold is the scene key cavity.comminuted_fraction (default 1/2).
 constexpr double kFrontRingWidth = 1.0;
-constexpr double kComminutedFraction = 0.5;
 constexpr double kDamagedFraction = 0.02;
 
-FrontSample sample_fronts(const Engine& e, double cx, double cy, double rim, double t) {
+FrontSample sample_fronts(const Engine& e, double cx, double cy, double rim, double t, double comminuted_fraction) {
     std::vector<int> total, broken;
     for (std::size_t l = 0; l < e.links(); ++l) {
         const LinkState st = e.link_state(l);
@@ -316,7 +578,7 @@ FrontSample sample_fronts(const Engine& e, double cx, double cy, double rim, dou
     }
     FrontSample f{t, rim, rim, rim};
     std::size_t k = 0;
-    while (k < total.size() && total[k] > 0 && broken[k] >= kComminutedFraction * total[k]) ++k;
+    while (k < total.size() && total[k] > 0 && broken[k] >= comminuted_fraction * total[k]) ++k;
     f.comminuted_front = rim + k * kFrontRingWidth;
     for (std::size_t m = total.size(); m-- > 0;)
         if (total[m] > 0 && broken[m] >= kDamagedFraction * total[m]) {
@@ -377,6 +639,16 @@ void CavityConfig::validate_sized(const Scene* scene) const {
                 "at most " + std::to_string(max_da) + " l_c on this lattice before the longitudinal wave reaches its edge; "
                 "set boundary.mode = \"enlarge\" (a lattice sized from C_L and delta_a) or \"absorbing\"");
     }
+    if (!(comminuted_fraction > 0.0 && comminuted_fraction <= 1.0)) err("cavity.comminuted_fraction", "a fraction n/N in (0, 1]");
+    if (rim == RimLaw::wall) {
+        const double omega_dt = std::sqrt(wall_stiffness_over_k * lattice.k_mean / kParticleMass) * dt;
+        if (!(wall_stiffness_over_k > 0.0) || !(omega_dt <= kWallMaxOmegaDt))
+            err("cavity.wall_stiffness_over_k",
+                "a positive k_w / k_mean with sqrt(k_w/m) dt <= " + std::to_string(kWallMaxOmegaDt) + " (got " + std::to_string(omega_dt) +
+                    "; at dt = " + std::to_string(dt) + " at most " +
+                    std::to_string(kWallMaxOmegaDt * kWallMaxOmegaDt / (dt * dt) * kParticleMass / lattice.k_mean) + ")");
+    }
+    if (!(wall_damping_ratio >= 0.0 && wall_damping_ratio <= 1.0)) err("cavity.wall_damping_ratio", "a damping ratio in [0, 1]");
     if (!(end_time() > 0.0)) err("lattice.nx", "a lattice larger than the cavity (the wave reaches the edge at t <= 0)");
 }
 
@@ -415,6 +687,18 @@ std::uint64_t cavity_config_hash(const CavityConfig& c) {
     w.f64(c.region_outer_radius.value_or(0.0));
     w.f64(c.min_region_width);
     w.u64(c.seed);
+    // keys added later: hashed only when not at their defaults, so that the checkpoints of
+    // default (kinematic, n/N >= 1/2) runs written before them still resume
+    if (c.rim != RimLaw::kinematic) {
+        w.str("rim");
+        w.u8(static_cast<std::uint8_t>(c.rim));
+        w.f64(c.wall_stiffness_over_k);
+        w.f64(c.wall_damping_ratio);
+    }
+    if (c.comminuted_fraction != 0.5) {
+        w.str("comminuted_fraction");
+        w.f64(c.comminuted_fraction);
+    }
     return fnv1a64(w.bytes());
 }
 
@@ -495,7 +779,8 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
     Engine e(g, cfg.lattice, cfg.dt, cfg.threads);
     e.set_guards(cfg.guards);
     const double cx = 0.5 * (g.xmin + g.xmax), cy = 0.5 * (g.ymin + g.ymax);
-    Rim rim(e, cx, cy, cfg.a0_over_lc, rate);
+    const std::unique_ptr<RimDriver> rim_ptr = make_rim(cfg, e, cx, cy, rate);
+    RimDriver& rim = *rim_ptr;
     const double r_edge = inscribed_radius(cfg.lattice.nx, cfg.lattice.ny);
     if (cfg.boundary == BoundaryMode::absorbing) {
         // viscous layer: γ(s) = γ_max (s/w)² at depth s into the layer from its inner side
@@ -536,7 +821,7 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
                                       "', realization " + std::to_string(d->meta.value("realization", std::uint64_t{0})) +
                                       "; expected cavity realization " + std::to_string(realization));
             e.import_state(decode_engine_state(d->section("engine"), what));
-            rim.load(d->section("rim"), what);
+            rim.load(d->section("rim"), what, e);
             load_series(d->section("series"), what, res);
             generation = d->meta.value("generation", std::uint64_t{0}) + 1;
             wall_before = d->meta.value("wall_time_s", 0.0);
@@ -574,12 +859,12 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
     bool stopped = hooks.stop_requested && hooks.stop_requested() && !finished_before;
     if (stopped) res.stop_reason = "interrupted";
     for (std::int64_t s = e.step_count() + 1; s <= nsteps && !stopped; ++s) {
-        e.step(&rim);
+        e.step(rim_ptr.get());
         if (s % cfg.output_every == 0 || s == nsteps) {
             const double t = e.time();
             res.traction.push_back({t, rate * t, rim.take_traction() / k0.K0});
             sample_regions(e, cfg, cx, cy, rim.radius(t), r_out, t, rate * t, res.regions);
-            res.fronts.push_back(sample_fronts(e, cx, cy, rim.radius(t), t));
+            res.fronts.push_back(sample_fronts(e, cx, cy, rim.radius(t), t, cfg.comminuted_fraction));
         }
         if (cfg.snapshot_every > 0 && (s % cfg.snapshot_every == 0 || s == nsteps)) snapshot();
         if (hooks.after_step) hooks.after_step(s);

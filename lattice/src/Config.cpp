@@ -23,6 +23,11 @@ CavityConfig read_cavity_config(Scene& s) {
     c.a0_over_lc = s.number("cavity.a0_over_lc", 0.0, Range::non_negative(), "l_c");
     c.delta_a_over_lc = s.optional_number("cavity.delta_a_over_lc", Range::positive(), "l_c");
     c.seed = static_cast<std::uint64_t>(s.integer("cavity.seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+    const std::string rim = s.string("cavity.rim", "kinematic", {"kinematic", "wall"});
+    c.rim = rim == "wall" ? RimLaw::wall : RimLaw::kinematic;
+    c.wall_stiffness_over_k = s.number("cavity.wall_stiffness_over_k", 100.0, Range::positive(), "-");
+    c.wall_damping_ratio = s.number("cavity.wall_damping_ratio", 1.0, Range::closed(0.0, 1.0), "-");
+    c.comminuted_fraction = s.number("cavity.comminuted_fraction", 0.5, Range::left_open(0.0, 1.0), "-");
     // [boundary]
     const std::string mode = s.string("boundary.mode", "stop_at_wave", {"stop_at_wave", "enlarge", "absorbing"});
     c.boundary = mode == "enlarge" ? BoundaryMode::enlarge : mode == "absorbing" ? BoundaryMode::absorbing : BoundaryMode::stop_at_wave;

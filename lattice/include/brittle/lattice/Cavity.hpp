@@ -27,6 +27,16 @@ namespace brittle::lattice {
 /// a lattice enlarged from C_L and Δa, or by an absorbing (viscous) boundary layer.
 enum class BoundaryMode { stop_at_wave, enlarge, absorbing };
 
+/// How the rim r = a(t) loads the particles it reaches (scene key cavity.rim,
+/// docs/scenes/lattice.md; docs/equations/lattice.md L17–L18).
+///  - kinematic: a particle the rim reaches is captured and rides on its ray at ȧ
+///    (infinite mass, infinite tangential friction); σ_r^c from the forces on the captured particles.
+///  - wall: a rigid, frictionless cylinder that only pushes: a one-sided radial penalty
+///    k_w (a − r) with a normal dashpot on particles inside it, nothing on those ahead of it,
+///    no tangential force;
+///    σ_r^c = the radial force of the wall / 2πa.
+enum class RimLaw { kinematic, wall };
+
 struct CavityConfig {
     LatticeParams lattice;              ///< geometry, disorder, link law
     double dt = 0.001;                  ///< time step [reduced time]
@@ -35,6 +45,10 @@ struct CavityConfig {
     double a0_over_lc = 0.0;            ///< initial cavity radius; 0: remove the central particle [l_c]
     std::optional<double> delta_a_over_lc;  ///< requested expansion Δa [l_c]; empty: until the wave arrives
     BoundaryMode boundary = BoundaryMode::stop_at_wave;
+    RimLaw rim = RimLaw::kinematic;     ///< how the rim loads the particles (RimLaw)
+    double wall_stiffness_over_k = 100.0;  ///< wall rim: penalty stiffness k_w / k̄ [-] (L18)
+    double wall_damping_ratio = 1.0;    ///< wall rim: ζ_w of the normal dashpot, c_w = 2 ζ_w sqrt(k_w m) [-] (L18)
+    double comminuted_fraction = 0.5;   ///< n/N at or above which a front ring counts as comminuted [-]
     double absorbing_width = 10.0;      ///< width of the absorbing layer [l_c]
     double absorbing_gamma = 2.0;       ///< peak damping rate of the layer [1/reduced time]
     int output_every = 100;             ///< steps between output rows
@@ -95,7 +109,7 @@ struct RegionSample {
 struct FrontSample {
     double time;
     double rim_radius;          ///< a(t) [l_c]
-    double comminuted_front;    ///< outer radius of the rings next to the rim with n/N ≥ 1/2 [l_c]
+    double comminuted_front;    ///< outer radius of the rings next to the rim with n/N ≥ comminuted_fraction (default 1/2) [l_c]
     double damage_front;        ///< outermost ring with n/N ≥ 2 % (the process zone / crack tips) [l_c]
 };
 
