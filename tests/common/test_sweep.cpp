@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "TestFiles.hpp"
 #include "brittle/common/CsvRead.hpp"
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Sweep.hpp"
@@ -17,19 +18,9 @@ using namespace brittle;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("brittle_common_sweep_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path fresh_dir(const std::string& name) { return brittle::testing::fresh_dir("brittle_common_sweep_", name); }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using brittle::testing::slurp;
 
 // Column `value` is passed to the row's shell: "fail" makes it exit 3 with one line on
 // stderr (as guarded_main does for a NumericalError); anything else writes value.txt.

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "TestFiles.hpp"
 #include "brittle/common/Writers.hpp"
 
 namespace fs = std::filesystem;
@@ -18,12 +19,7 @@ fs::path scratch(const std::string& name) {
     fs::create_directories(dir);
     return dir / name;
 }
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using brittle::testing::slurp;
 }  // namespace
 
 TEST_CASE("common.writers: CSV has one header row and round-trip numbers", "[common][writers]") {

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "TestFiles.hpp"
 #include "brittle/common/Error.hpp"
 #include "brittle/lattice/Sweep.hpp"
 #include "brittle/common/CsvRead.hpp"
@@ -23,19 +24,11 @@ using namespace brittle::lattice;
 
 namespace {
 
-fs::path exe() {
-    const char* b = std::getenv("BRITTLE_BUILD");
-    return fs::path(b ? b : BRITTLE_BUILD_DIR) / "bin" / "brittle-lattice";
-}
+fs::path exe() { return brittle::testing::program_path("brittle-lattice"); }
 
 fs::path book_scene() { return fs::path(BRITTLE_SOURCE_DIR) / "scenes" / "cavity_book.toml"; }
 
-fs::path fresh_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("brittle_sweep_test_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path fresh_dir(const std::string& name) { return brittle::testing::fresh_dir("brittle_sweep_test_", name); }
 
 fs::path write_table(const fs::path& dir, const std::string& text) {
     const fs::path p = dir / "table.csv";
@@ -43,12 +36,7 @@ fs::path write_table(const fs::path& dir, const std::string& text) {
     return p;
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using brittle::testing::slurp;
 
 // Row 1 asks for a cavity rate above C_L: the scene reader refuses it (ConfigError,
 // exit 2) and the row fails; rows 0 and 2 are fine.

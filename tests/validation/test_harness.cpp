@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "TestFiles.hpp"
 #include "brittle/common/Error.hpp"
 #include "brittle/validation/Answers.hpp"
 #include "brittle/validation/Case.hpp"
@@ -23,12 +24,7 @@ using Catch::Matchers::WithinRel;
 namespace fs = std::filesystem;
 
 namespace {
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using brittle::testing::slurp;
 fs::path temp_dir(const std::string& name) {
     const fs::path d = fs::temp_directory_path() / ("brittle_validation_test_" + name);
     fs::remove_all(d);

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <string>
 
+#include "TestFiles.hpp"
 #include "brittle/validation/Answers.hpp"
 #include "brittle/validation/Registry.hpp"
 #include "brittle/validation/Report.hpp"
@@ -39,12 +40,7 @@ std::string find_chromium() {
     return {};
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using brittle::testing::slurp;
 
 fs::path report_dir() {
     const char* b = std::getenv("BRITTLE_BUILD");

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "TestFiles.hpp"
 #include "brittle/common/Random.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
@@ -31,31 +32,15 @@ using namespace brittle::lattice;
 
 namespace {
 
-fs::path exe() {
-    const char* b = std::getenv("BRITTLE_BUILD");
-    return fs::path(b ? b : BRITTLE_BUILD_DIR) / "bin" / "brittle-lattice";
-}
+fs::path exe() { return brittle::testing::program_path("brittle-lattice"); }
 fs::path book_scene() { return fs::path(BRITTLE_SOURCE_DIR) / "scenes" / "cavity_book.toml"; }
 
-fs::path fresh_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("brittle_checkpoint_test_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path fresh_dir(const std::string& name) { return brittle::testing::fresh_dir("brittle_checkpoint_test_", name); }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using brittle::testing::slurp;
 
 /// Runs brittle-lattice with `args`; returns its exit status (output into `log`).
-int run_exe(const std::string& args, const fs::path& log) {
-    std::string cmd = "'";  // built by appending (GCC 12 warns falsely on "literal" + string)
-    cmd.append(exe().string()).append("' ").append(args).append(" > '").append(log.string()).append("' 2>&1");
-    const int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+int run_exe(const std::string& args, const fs::path& log) { return brittle::testing::run_program(exe(), args, log); }
 
 /// The quick book scene shrunk further and to a fixed size (a second or less per run).
 CavityConfig small_config() {

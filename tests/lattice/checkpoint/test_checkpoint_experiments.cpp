@@ -14,6 +14,7 @@
 #include <iterator>
 #include <string>
 
+#include "TestFiles.hpp"
 #include "brittle/common/Random.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
@@ -25,29 +26,14 @@ using namespace brittle::lattice;
 
 namespace {
 
-fs::path exe() {
-    const char* b = std::getenv("BRITTLE_BUILD");
-    return fs::path(b ? b : BRITTLE_BUILD_DIR) / "bin" / "brittle-lattice";
-}
+fs::path exe() { return brittle::testing::program_path("brittle-lattice"); }
 
-fs::path fresh_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("brittle_checkpoint_exp_test_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path fresh_dir(const std::string& name) { return brittle::testing::fresh_dir("brittle_checkpoint_exp_test_", name); }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using brittle::testing::slurp;
 
-int run_exe(const std::string& args, const fs::path& log) {
-    std::string cmd = "'";  // built by appending (GCC 12 warns falsely on "literal" + string)
-    cmd.append(exe().string()).append("' ").append(args).append(" > '").append(log.string()).append("' 2>&1");
-    const int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
+/// Runs brittle-lattice with `args`; returns its exit status (output into `log`).
+int run_exe(const std::string& args, const fs::path& log) { return brittle::testing::run_program(exe(), args, log); }
 
 /// The quick concrete impact of test_concrete.cpp at the book's higher speed (links break).
 ConcreteImpactConfig small_concrete() {
