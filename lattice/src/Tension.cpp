@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include "brittle/common/Error.hpp"
+#include "brittle/common/Random.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 
 namespace brittle::lattice {
@@ -248,6 +249,40 @@ std::optional<CheckpointData> load_tension_checkpoint(const CheckpointPolicy& ck
     return d;
 }
 
+/// Seed tag of the thermal-velocity streams (T13): keeps them apart from the disorder streams
+/// of the same (seed, realization) (an arbitrary odd 64-bit constant, the golden-ratio word + 2).
+constexpr std::uint64_t kThermalSeedTag = 0x9E3779B97F4A7C17ull;
+
+/// (T13) adds Maxwell–Boltzmann velocities, sd √(kT/m) per component, to the free particles,
+/// less their mean (no net momentum); returns the kinetic energy added.
+double add_thermal_velocities(Engine& e, const Specimen& s, const TensionConfig& c, std::uint64_t realization) {
+    const double sd = std::sqrt(c.thermal_kinetic / kParticleMass);
+    std::vector<double> ux(e.size(), 0.0), uy(e.size(), 0.0);
+    double mx = 0.0, my = 0.0;
+    std::size_t free = 0;
+    for (std::size_t i = 0; i < e.size(); ++i) {
+        if (s.is_grip[i]) continue;
+        RandomStream rs(c.seed ^ kThermalSeedTag, realization, i);
+        ux[i] = sd * rs.normal();
+        uy[i] = sd * rs.normal();
+        mx += ux[i];
+        my += uy[i];
+        ++free;
+    }
+    if (free == 0) return 0.0;
+    mx /= static_cast<double>(free);
+    my /= static_cast<double>(free);
+    double added = 0.0;
+    for (std::size_t i = 0; i < e.size(); ++i) {
+        if (s.is_grip[i]) continue;
+        const double vx0 = e.vx()[i], vy0 = e.vy()[i];
+        e.vx()[i] = vx0 + ux[i] - mx;
+        e.vy()[i] = vy0 + uy[i] - my;
+        added += 0.5 * kParticleMass * (e.vx()[i] * e.vx()[i] + e.vy()[i] * e.vy()[i] - vx0 * vx0 - vy0 * vy0);
+    }
+    return added;
+}
+
 TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, const TensionHooks& hooks) {
     TensionResult r;
     r.realization = realization;
@@ -279,6 +314,7 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
             gvy.push_back(vy);
         }
     }
+    if (c.thermal_kinetic > 0.0) k_initial += add_thermal_velocities(e, s, c, realization);
     e.add_work(k_initial);  // the initial field is energy given to the specimen (T4)
     GripDriver drive(grips, gx0, gy0, gvx, gvy);
     drive.after_forces(e, 0.0);
@@ -555,6 +591,7 @@ std::uint64_t tension_config_hash(const TensionConfig& c) {
     w.vec(c.gauge_positions);
     w.u8(c.guards.allow_unstable);
     w.u64(c.seed);
+    if (c.thermal_kinetic > 0.0) w.f64(c.thermal_kinetic);  // (absent when 0: older checkpoints keep their hash)
     return fnv1a64(w.bytes());
 }
 

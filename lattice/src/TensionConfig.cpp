@@ -71,6 +71,7 @@ TensionConfig read_tension_config(Scene& s) {
     c.max_strain = s.number("tension.max_strain", 0.01, Range::positive(), "-");
     c.stop_fraction = s.number("tension.stop_fraction", 0.3, Range::open(0.0, 1.0), "-");
     c.seed = static_cast<std::uint64_t>(s.integer("tension.seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+    c.thermal_kinetic = s.number("tension.thermal_kinetic", 0.0, Range::non_negative(), "reduced energy per particle (kT)");
     c.gauge_positions = s.numbers("gauges.positions", {0.8, 0.4, 0.0}, Range::open(-1.0, 1.0), "L/2");
     c.gauge_length = s.number("gauges.length_over_lc", 10.0, Range::positive(), "l_c");
     c.gauge_width = s.number("gauges.width_over_lc", 6.0, Range::positive(), "l_c");
@@ -101,6 +102,8 @@ void TensionConfig::validate(const Scene* scene) const {
     if (2 * grip_rows + 2 >= lattice.ny) fail("tension.grip_rows", "fewer grip rows than (ny - 2)/2");
     if (method == TensionMethod::quasi_static && qs_strain_increment > kMaxIncrementOverEpsCr * lattice.eps_cr)
         fail("quasi_static.strain_increment", "an increment <= 0.1 eps_cr (coarser steps skip the avalanches)");
+    if (method == TensionMethod::quasi_static && thermal_kinetic > 0.0)
+        fail("tension.thermal_kinetic", "0 with method = \"quasi_static\" (an equilibrium has no kinetic energy)");
     if (method == TensionMethod::quasi_static && setup == TensionSetup::natural)
         fail("tension.setup", "\"homogeneous\" with method = \"quasi_static\" (an equilibrium has no wave transits)");
     if (!(dt_used() > 0.0) || !std::isfinite(dt_used())) fail("integrator.dt", "a positive time step");

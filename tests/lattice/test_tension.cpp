@@ -87,6 +87,24 @@ TEST_CASE("lattice_tension: strength is bit-reproducible from (seed, realization
     CHECK(e1[0].sigma_m_over_E0 != e1[1].sigma_m_over_E0);  // realizations differ
 }
 
+TEST_CASE("lattice_tension: a thermal background adds N kT of kinetic energy (T13)", "[lattice][tension]") {
+    // 21 × 61 at 1e3 /s, stopped at ε_y = 1e-4 (1 000 steps).  The first curve row is t = 0:
+    // kinetic = initial field + Σ m u²/2 over the N free particles, whose mean is N kT (2D); the sum of
+    // 2N squared normals has relative sd 1/√N ≈ 3 % here, so the tolerance is 12 % (4 sd).  The cross
+    // term Σ m v_field·u has mean 0 and is ≈ 0.4 % of N kT at this rate and kT (v_field ≤ 2.6e-4).
+    TensionConfig c = small(1e3);
+    c.max_strain = 1e-4;
+    const double k_field = run_tension(c, 0).curve.front().kinetic;
+    c.thermal_kinetic = 1e-6;
+    const TensionResult t1 = run_tension(c, 0);
+    const double n_free = static_cast<double>(t1.particles) - 2.0 * c.lattice.nx;  // one grip row at each end
+    CHECK(t1.curve.front().kinetic - k_field == Approx(n_free * c.thermal_kinetic).epsilon(0.12));
+    c.threads = 2;
+    CHECK(run_tension(c, 0).curve.back().sigma_y_over_E0 == t1.curve.back().sigma_y_over_E0);  // per-particle streams
+    c.method = TensionMethod::quasi_static;  // an equilibrium has no kinetic energy: refused
+    CHECK_THROWS_AS(c.validate(), Error);
+}
+
 TEST_CASE("lattice_tension: upper plateau near the affine strength E_eps eps_cr / E0 (Table 3.1, 1e7 /s)", "[lattice][tension]") {
     // At 1e7 /s the specimen fails in 0.01 reduced time, far below one wave transit:
     // the response is affine and the peak sits at ε_y ≈ ε_cr (book: σ_m/E0 = 1.07e-3

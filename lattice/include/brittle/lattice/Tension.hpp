@@ -65,6 +65,9 @@ struct TensionConfig {
     double qs_strain_increment = 5e-6;   ///< Δε_y per load step [-]
     FireOptions fire;
     std::uint64_t seed = 1;
+    /// Initial random (thermal) kinetic energy per free particle, ⟨m v²/2⟩ = kT in 2D, on top
+    /// of the initial field [reduced energy]; 0: none (T13, dynamic method only)
+    double thermal_kinetic = 0.0;
     int threads = 1;                     ///< OpenMP threads inside one realization
 
     ReducedConstants constants() const { return ReducedConstants::make(lattice.k_mean); }
