@@ -18,6 +18,9 @@ namespace {
 constexpr std::uint8_t kSlotDead = static_cast<std::uint8_t>(LinkState::removed);
 /// Contact distance of never-linked pairs: λ̄ (§2.2, Fig. 2.6b) [l_c].
 constexpr double kContactDistance = kMeanLinkLength;
+/// Fewest cells of the periodic cell list across the period (PB4): with 3 the neighbour
+/// cells a − 1, a, a + 1 are distinct, so no candidate is listed twice [-].
+constexpr long kPeriodicCells = 3;
 /// Particles per chunk of the ELL force layout (a multiple of the vector width).
 constexpr std::size_t kEllChunk = 64;
 /// Fixed number of chunks for deterministic parallel sums (independent of threads).
@@ -45,6 +48,23 @@ template <class C>
 struct Laws {
     IntactLink<C> intact;
     ContactLaw<C> contact;
+};
+
+/// x separation of a non-periodic lattice: the branch vector as it is (no code in the loop).
+struct NoImage {
+    double operator()(double dx) const { return dx; }
+};
+/// 1.5 · 2^52: adding and subtracting it rounds a double |t| < 2^51 to the nearest integer
+/// (IEEE 754 round-to-nearest; no library call, so the force loop still vectorizes).
+constexpr double kRoundShift = 6755399441055744.0;
+/// PB2 (docs/equations/lattice_periodic.md): the minimum image dx − L nint(dx/L) of an x
+/// separation on a lattice of period L; exact for |dx/L| < 2^51.
+struct MinImage {
+    double L, inv_L;
+    double operator()(double dx) const {
+        const double t = dx * inv_L;  // (t + s) − s is not folded to t without -ffast-math
+        return dx - L * ((t + kRoundShift) - kRoundShift);
+    }
 };
 
 }  // namespace
@@ -104,6 +124,16 @@ Engine::Engine(const Geometry& g, const LatticeParams& p, double dt, int threads
     build_slots();
     nx_ = g.nx;
     ny_ = g.ny;
+    if (g.period_x != 0.0) {
+        // PB4: the minimum image is unique and the periodic cell list has ≥ 3 distinct
+        // cells across the period only if the period holds 3 contact cut-offs
+        const double need = kPeriodicCells * (kContactDistance + p_.contact_skin);
+        if (!(g.period_x >= need) || !std::isfinite(g.period_x))
+            throw Error("lattice: lateral period " + std::to_string(g.period_x) + " l_c is shorter than " +
+                        std::to_string(kPeriodicCells) + " contact cut-offs (" + std::to_string(need) + " l_c)");
+        period_x_ = g.period_x;
+        inv_period_x_ = 1.0 / g.period_x;
+    }
     build_ell();
     build_stencil();
     cont_start_.assign(n + 1, 0);
@@ -165,8 +195,12 @@ void Engine::build_ell() {
 
 void Engine::build_stencil() {
     const std::size_t n = size();
-    stencil_ = nx_ >= 2 && ny_ >= 2 && static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) == n;
-    if (!stencil_) return;
+    // periodic (PB3): the seam links have no fixed in-row offset — the ELL loop with the minimum image
+    stencil_ = period_x_ == 0.0 && nx_ >= 2 && ny_ >= 2 && static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) == n;
+    if (!stencil_) {
+        stencil_ok_ = false;
+        return;
+    }
     for (int d = 0; d < 3; ++d) {
         st_r0_[d].assign(n, 1.0);
         st_ir0_[d].assign(n, 1.0);
@@ -284,13 +318,16 @@ void Engine::rebuild_contacts() {
         cont_j_.clear();
         return;
     }
-    const long cx = std::max(1L, static_cast<long>((xmax - xmin) / cut));
+    // periodic (PB3): cells tile one period [0, L) and x is wrapped into it for binning only
+    const bool periodic = period_x_ > 0.0;
+    const long cx = periodic ? static_cast<long>(period_x_ / cut) : std::max(1L, static_cast<long>((xmax - xmin) / cut));
     const long cy = std::max(1L, static_cast<long>((ymax - ymin) / cut));
-    const double sx = cx / (xmax - xmin + 1e-12), sy = cy / (ymax - ymin + 1e-12);
+    const double sx = periodic ? cx * inv_period_x_ : cx / (xmax - xmin + 1e-12), sy = cy / (ymax - ymin + 1e-12);
     std::vector<std::int32_t> cell(n, -1);
     std::vector<std::int64_t> cstart(static_cast<std::size_t>(cx * cy) + 1, 0);
     auto cell_of = [&](std::size_t i) {
-        const long a = std::min(cx - 1, static_cast<long>((x_[i] - xmin) * sx));
+        const long a = periodic ? ((static_cast<long>(std::floor(x_[i] * sx)) % cx) + cx) % cx
+                                : std::min(cx - 1, static_cast<long>((x_[i] - xmin) * sx));
         const long b = std::min(cy - 1, static_cast<long>((y_[i] - ymin) * sy));
         return static_cast<std::int32_t>(b * cx + a);
     };
@@ -328,13 +365,15 @@ void Engine::rebuild_contacts() {
             if (cell[i] >= 0) {
                 for (std::int64_t sl = slot_start_[i]; sl < slot_start_[i + 1]; ++sl) stamp[slot_j_[sl]] = static_cast<std::int32_t>(i);
                 const long a = cell[i] % cx, b = cell[i] / cx;
+                const long a_lo = periodic ? a - 1 : std::max(0L, a - 1), a_hi = periodic ? a + 1 : std::min(cx - 1, a + 1);
                 for (long bb = std::max(0L, b - 1); bb <= std::min(cy - 1, b + 1); ++bb)
-                    for (long aa = std::max(0L, a - 1); aa <= std::min(cx - 1, a + 1); ++aa) {
+                    for (long a_raw = a_lo; a_raw <= a_hi; ++a_raw) {
+                        const long aa = periodic ? (a_raw + cx) % cx : a_raw;
                         const long c = bb * cx + aa;
                         for (std::int64_t m = cstart[c]; m < cstart[c + 1]; ++m) {
                             const std::int32_t j = members[m];
                             if (static_cast<std::size_t>(j) == i || stamp[j] == static_cast<std::int32_t>(i)) continue;
-                            const double dx = x_[j] - x_[i], dy = y_[j] - y_[i];
+                            const double dx = image_dx(x_[j] - x_[i]), dy = y_[j] - y_[i];
                             if (dx * dx + dy * dy >= cut2) continue;
                             pj.push_back(j);
                             ++count;
@@ -360,7 +399,7 @@ std::size_t Engine::active_contacts() const {
     for (std::size_t i = 0; i < size(); ++i)
         for (std::int64_t s = cont_start_[i]; s < cont_start_[i + 1]; ++s) {
             const std::int32_t j = cont_j_[s];
-            const double dx = x_[j] - x_[i], dy = y_[j] - y_[i];
+            const double dx = image_dx(x_[j] - x_[i]), dy = y_[j] - y_[i];
             if (dx * dx + dy * dy < kContactDistance * kContactDistance) ++c;
         }
     return c / 2;
@@ -375,10 +414,12 @@ void Engine::compute_forces() {
         std::fill(fy_.begin(), fy_.end(), 0.0);
     } else if (p_.compression == CompressionKind::born_mayer) {
         const Laws<BornMayerCompression> laws{{BornMayerCompression{p_.wall_B}}, {BornMayerCompression{p_.wall_B}}};
-        stencil_ ? compute_forces_stencil(laws) : compute_forces_impl(laws);
+        if (period_x_ > 0.0) compute_forces_impl(laws, MinImage{period_x_, inv_period_x_});  // PB3
+        else stencil_ ? compute_forces_stencil(laws) : compute_forces_impl(laws, NoImage{});
     } else {
         const Laws<HookeCompression> laws{{HookeCompression{}}, {HookeCompression{}}};
-        stencil_ ? compute_forces_stencil(laws) : compute_forces_impl(laws);
+        if (period_x_ > 0.0) compute_forces_impl(laws, MinImage{period_x_, inv_period_x_});  // PB3
+        else stencil_ ? compute_forces_stencil(laws) : compute_forces_impl(laws, NoImage{});
     }
     apply_breaks();
     for (auto& t : terms_) t->add_forces(*this, fx_, fy_);  // md (issue 5): extra force terms
@@ -389,8 +430,8 @@ namespace {
 /// in the same order: first its side list of broken / never-linked-but-close pairs
 /// (contact distance and stiffness per pair), then the cell-list candidates, which
 /// repel below the contact distance rc with stiffness kc.
-template <class Contact>
-[[gnu::always_inline]] inline void add_contact_forces(const Contact& contact, const double* __restrict xs,
+template <class Contact, class Image>
+[[gnu::always_inline]] inline void add_contact_forces(const Contact& contact, const Image& image, const double* __restrict xs,
                                                       const double* __restrict ys, double xi, double yi,
                                                       std::int64_t e0, std::int64_t e1, const std::int32_t* ej,
                                                       const double* er0, const double* ek, std::int64_t q0,
@@ -398,7 +439,7 @@ template <class Contact>
                                                       double kc, double& fxi, double& fyi) {
     for (std::int64_t sl = e0; sl < e1; ++sl) {
         const std::int32_t j = ej[sl];
-        const double dx = xs[j] - xi, dy = ys[j] - yi;
+        const double dx = image(xs[j] - xi), dy = ys[j] - yi;
         const double r = std::sqrt(dx * dx + dy * dy);
         const double fr = contact.force(r, er0[sl], ek[sl]) / r;
         fxi -= fr * dx;
@@ -406,7 +447,7 @@ template <class Contact>
     }
     for (std::int64_t sl = q0; sl < q1; ++sl) {
         const std::int32_t j = cj[sl];
-        const double dx = xs[j] - xi, dy = ys[j] - yi;
+        const double dx = image(xs[j] - xi), dy = ys[j] - yi;
         const double r2 = dx * dx + dy * dy;
         if (r2 >= rc2) continue;
         const double r = std::sqrt(r2);
@@ -417,8 +458,8 @@ template <class Contact>
 }
 }  // namespace
 
-template <class L>
-void Engine::compute_forces_impl(const L& laws) {
+template <class L, class Image>
+void Engine::compute_forces_impl(const L& laws, const Image& image) {
     const std::size_t n = size();
     if (static_cast<int>(new_breaks_.size()) < threads_) new_breaks_.resize(threads_);
     const double* __restrict xs = x_.data();
@@ -454,7 +495,7 @@ void Engine::compute_forces_impl(const L& laws) {
 #pragma omp simd
                 for (std::size_t q = 0; q < m; ++q) {
                     const std::int32_t j = ej[base + q];
-                    const double dx = xs[j] - xs[i0 + q], dy = ys[j] - ys[i0 + q];
+                    const double dx = image(xs[j] - xs[i0 + q]), dy = ys[j] - ys[i0 + q];
                     const double r = std::sqrt(dx * dx + dy * dy);
                     const double r0 = er0[base + q], ks = ek[base + q];
                     const double k = std::abs(ks);
@@ -476,11 +517,11 @@ void Engine::compute_forces_impl(const L& laws) {
                     for (std::int64_t sl = slot_start_[i]; sl < slot_start_[i + 1]; ++sl) {
                         const std::int32_t j = slot_j_[sl];
                         if (slot_state_[sl] != 0 || static_cast<std::size_t>(j) < i) continue;
-                        const double dx = xs[j] - xi, dy = ys[j] - yi;
+                        const double dx = image(xs[j] - xi), dy = ys[j] - yi;
                         if (std::sqrt(dx * dx + dy * dy) >= slot_r0_[sl] * stretch_cr) nb.push_back(slot_link_[sl]);
                     }
                 }
-                add_contact_forces(laws.contact, xs, ys, xi, yi, extra_start_[i], extra_start_[i + 1], extra_j_.data(),
+                add_contact_forces(laws.contact, image, xs, ys, xi, yi, extra_start_[i], extra_start_[i + 1], extra_j_.data(),
                                    extra_r0_.data(), extra_k_.data(), cs[i], cs[i + 1], cj, rc, rc2, kc, fxi, fyi);
                 fxs[i] = fxi;
                 fys[i] = fyi;
@@ -606,7 +647,7 @@ void Engine::compute_forces_stencil(const L& laws) {
                 if (e0 == e1 && q0 == q1) continue;
                 double fxi = fxs[i], fyi = fys[i];
                 const double xi = xs[i], yi = ys[i];
-                add_contact_forces(laws.contact, xs, ys, xi, yi, e0, e1, extra_j_.data(), extra_r0_.data(),
+                add_contact_forces(laws.contact, NoImage{}, xs, ys, xi, yi, e0, e1, extra_j_.data(), extra_r0_.data(),
                                    extra_k_.data(), q0, q1, cj, rc, rc2, kc, fxi, fyi);
                 fxs[i] = fxi;
                 fys[i] = fyi;
@@ -631,7 +672,7 @@ void Engine::apply_breaks() {
     for (std::int32_t l : all) {
         if (link_state_[l] != LinkState::intact) continue;
         const std::int32_t a = link_i_[l], b = link_j_[l];
-        const double dx = x_[b] - x_[a], dy = y_[b] - y_[a];
+        const double dx = image_dx(x_[b] - x_[a]), dy = y_[b] - y_[a];
         broken_energy_ += tension.energy(std::sqrt(dx * dx + dy * dy), link_r0_[l], link_k_[l]);  // r ≥ r0: Hookean branch
         link_state_[l] = LinkState::broken;
         slot_state_[link_slot_a_[l]] = slot_state_[link_slot_b_[l]] = static_cast<std::uint8_t>(LinkState::broken);
@@ -761,7 +802,7 @@ void Engine::for_pairs(F&& visit) const {
             const LinkState st = link_state_[l];
             if (st == LinkState::removed) continue;
             const std::int32_t a = link_i_[l], b = link_j_[l];
-            const double dx = x_[b] - x_[a], dy = y_[b] - y_[a];
+            const double dx = image_dx(x_[b] - x_[a]), dy = y_[b] - y_[a];
             const double r = std::sqrt(dx * dx + dy * dy), r0 = link_r0_[l], k = link_k_[l];
             PairView pv{a, b, static_cast<std::int64_t>(l), st, r, r0, k, 0, 0, 0, dx, dy};
             if (st == LinkState::intact) {
@@ -779,7 +820,7 @@ void Engine::for_pairs(F&& visit) const {
             for (std::int64_t s = cont_start_[i]; s < cont_start_[i + 1]; ++s) {
                 const std::int32_t j = cont_j_[s];
                 if (static_cast<std::size_t>(j) < i) continue;
-                const double dx = x_[j] - x_[i], dy = y_[j] - y_[i];
+                const double dx = image_dx(x_[j] - x_[i]), dy = y_[j] - y_[i];
                 const double r = std::sqrt(dx * dx + dy * dy);
                 if (r >= kContactDistance) continue;
                 const double k = p_.k_mean;

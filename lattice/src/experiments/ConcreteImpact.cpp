@@ -40,6 +40,8 @@ constexpr int kMaxDiscs = 1000000;
 /// Rows on each side of the interface searched for the closest flyer–target pair [-]
 /// (node displacements are below λ̄/2, so pairs further apart are farther than λ̄).
 constexpr int kInterfaceRows = 3;
+/// Cells of the engine's periodic cell list across the period (PB4) [-].
+constexpr double kPeriodicCellsAcross = 3.0;
 /// Share of the target's broken links that the "damaged band" must hold [-].
 constexpr double kBandShare = 0.8;
 
@@ -95,6 +97,7 @@ std::uint64_t concrete_config_hash(const ConcreteImpactConfig& c) {
                      c.t_end_over_transit, c.courant})
         w.f64(v);
     w.u8(c.rollers);
+    if (c.lattice.periodic_x) w.str("periodic_x");  // absent for the non-periodic runs: their hashes are unchanged
     w.u64(static_cast<std::uint64_t>(c.samples));
     w.u64(static_cast<std::uint64_t>(c.profile_bins));
     w.u64(c.seed);
@@ -122,7 +125,18 @@ ConcreteImpactConfig read_concrete_impact_config(Scene& s) {
     c.aggregate_r_min = s.number("aggregates.r_min", 3.0, Range::positive(), "l_c");
     c.aggregate_r_max = s.number("aggregates.r_max", 8.0, Range::positive(), "l_c");
     if (c.aggregate_r_max < c.aggregate_r_min) throw s.error("aggregates.r_max", "a radius >= aggregates.r_min");
-    c.rollers = s.boolean("impact.rollers", true);
+    // lateral boundary (docs/scenes/lattice_periodic.md): periodic as the book, or mirror planes (P3)
+    c.lattice.periodic_x = s.boolean("lattice.periodic_x", false);
+    c.rollers = s.boolean("impact.rollers", !c.lattice.periodic_x);
+    if (c.lattice.periodic_x && c.rollers) throw s.error("impact.rollers", "false (or no value) when lattice.periodic_x = true");
+    if (c.lattice.periodic_x) {
+        // PB4: ≥ kMinPeriodicColumns columns and a period of ≥ 3 contact cut-offs (λ̄ + skin)
+        const int need = std::max(kMinPeriodicColumns,
+                                  static_cast<int>(std::ceil(kPeriodicCellsAcross * (kMeanLinkLength + c.lattice.contact_skin))));
+        if (c.lattice.nx < need)
+            throw s.error(s.has("lattice.nx") ? "lattice.nx" : "lattice.periodic_x",
+                          fmt::format("at least {} columns for a periodic lattice (lattice.periodic_x = true)", need));
+    }
     c.t_end_over_transit = s.number("impact.t_end_over_transit", 3.0, Range::positive(), "h_target/C_L");
     c.courant = s.number("integrator.courant", 0.2, Range::left_open(0.0, 1.0), "-");
     c.samples = static_cast<int>(s.integer("output.samples", 200, 2, 1000000));
@@ -168,7 +182,9 @@ ConcreteGeometry make_concrete_geometry(const ConcreteImpactConfig& c, std::uint
         if (ri < c.ny_target - kInterfaceRows || ri >= c.ny_target) continue;
         for (std::size_t j = static_cast<std::size_t>(c.ny_target) * nx; j < n; ++j) {
             if (static_cast<int>(j) / nx >= c.ny_target + kInterfaceRows) break;
-            dmin = std::min(dmin, std::hypot(g.x[j] - g.x[i], g.y[j] - g.y[i]));
+            const double dx = g.period_x > 0.0 ? g.x[j] - g.x[i] - g.period_x * std::nearbyint((g.x[j] - g.x[i]) / g.period_x)
+                                               : g.x[j] - g.x[i];  // minimum image (PB2)
+            dmin = std::min(dmin, std::hypot(dx, g.y[j] - g.y[i]));
         }
     }
     const double shift = std::max(0.0, kMeanLinkLength - dmin) + c.gap;
@@ -181,12 +197,15 @@ ConcreteGeometry make_concrete_geometry(const ConcreteImpactConfig& c, std::uint
     RandomStream rs(c.seed, realization, kAggregateStream);
     std::size_t inside = 0;
     const std::size_t want = static_cast<std::size_t>(std::ceil(c.aggregate_fraction * static_cast<double>(n)));
+    // periodic: centres uniform over one period [0, L) and the discs wrap (minimum image)
+    const double L = h.period_x;
+    const double cx_lo = L > 0.0 ? 0.0 : h.xmin, cx_hi = L > 0.0 ? L : h.xmax;
     for (int d = 0; d < kMaxDiscs && inside < want; ++d) {
-        const double cx = rs.uniform(h.xmin, h.xmax), cy = rs.uniform(h.ymin, h.ymax);
+        const double cx = rs.uniform(cx_lo, cx_hi), cy = rs.uniform(h.ymin, h.ymax);
         const double r = rs.uniform(c.aggregate_r_min, c.aggregate_r_max);
         for (std::size_t i = 0; i < n; ++i) {
             if (cg.aggregate[i]) continue;
-            const double dx = h.x[i] - cx, dy = h.y[i] - cy;
+            const double dx = L > 0.0 ? h.x[i] - cx - L * std::nearbyint((h.x[i] - cx) / L) : h.x[i] - cx, dy = h.y[i] - cy;
             if (dx * dx + dy * dy <= r * r) cg.aggregate[i] = 1, ++inside;
         }
     }
@@ -379,7 +398,7 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const fs
         CsvWriter bc(out / "broken_links.csv", {"x", "y", "dx", "dy", "aggregate_link"});
         for (auto l : e.broken_links()) {
             const auto a = e.link_i(l), b = e.link_j(l);
-            bc.row({e.x()[a], e.y()[a], e.x()[b] - e.x()[a], e.y()[b] - e.y()[a], static_cast<std::int64_t>(cg.link_aggregate[l])});
+            bc.row({e.x()[a], e.y()[a], e.image_dx(e.x()[b] - e.x()[a]), e.y()[b] - e.y()[a], static_cast<std::int64_t>(cg.link_aggregate[l])});
         }
         bc.commit();
     }
@@ -396,6 +415,7 @@ nlohmann::json concrete_summary_json(const ConcreteImpactConfig& c, const Concre
             {"aggregate_stiffness_ratio", c.aggregate_ratio},
             {"aggregate_area_fraction", r.aggregate_area_fraction},
             {"rollers", c.rollers},
+            {"periodic_x", c.lattice.periodic_x},
             {"dt", r.dt},
             {"steps", r.steps},
             {"particles", r.particles},

@@ -7,6 +7,7 @@
 /// Forces are gathered per particle over a CSR list of its link slots and a CSR list
 /// of contact candidates, so each particle's force is a sum in a fixed order written
 /// by one thread only: results are bit-identical for any thread count.
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -46,7 +47,15 @@ struct LatticeParams {
     /// Never-linked pairs closer than λ̄ at t = 0 get a contact at their initial distance
     /// (stress-free start, default); false: they repel below λ̄ as Fig. 2.6b reads (pre-stressed).
     bool stress_free_overlaps = true;
+    /// Periodic in x with period nx λ̄ (docs/equations/lattice_periodic.md PB1–PB4):
+    /// the row ends are linked across the seam and every pair uses the minimum image.
+    bool periodic_x = false;
 };
+
+/// Fewest columns of a periodic lattice: the overlap search of the disorder generator
+/// spans ±3 columns (7 distinct ones) and the cell list needs ≥ 3 cells across the
+/// period (docs/equations/lattice_periodic.md PB4) [-].
+inline constexpr int kMinPeriodicColumns = 8;
 
 /// State of one link.
 enum class LinkState : std::uint8_t {
@@ -77,12 +86,14 @@ struct Geometry {
     std::vector<double> link_k;               ///< stiffness k_ij [force/length]
     std::vector<LinkState> link_state;
     double xmin = 0, xmax = 0, ymin = 0, ymax = 0;  ///< bounding box of the ideal sites
+    double period_x = 0;                      ///< lateral period nx λ̄ [l_c]; 0: not periodic
     std::size_t size() const { return x.size(); }
     std::size_t links() const { return link_i.size(); }
 };
 
-/// The ideal triangular lattice nx × ny (α_l = β_l = 1) with stiffness k.
-Geometry make_ideal_lattice(int nx, int ny, double k);
+/// The ideal triangular lattice nx × ny (α_l = β_l = 1) with stiffness k; periodic_x:
+/// the row ends are linked across the seam x = nx λ̄ (needs nx ≥ kMinPeriodicColumns).
+Geometry make_ideal_lattice(int nx, int ny, double k, bool periodic_x = false);
 /// The disordered lattice of `p` for realization `realization` of `seed`: node
 /// displacements give the geometric disorder, uniform stiffnesses the structural
 /// disorder (docs/equations/lattice.md §"Disorder").  Deterministic in (seed, realization).
@@ -249,6 +260,10 @@ public:
     /// Chooses the force loop: the gather-free stencil (default when the topology allows)
     /// or the ELL gather loop (the oracle in the tests).  Returns whether the stencil is on.
     bool set_stencil(bool on) { stencil_ = on && stencil_ok_; return stencil_; }
+    /// Lateral period [l_c] (0: not periodic; from the Geometry, docs/equations/lattice_periodic.md).
+    double period_x() const { return period_x_; }
+    /// The minimum image of an x separation (PB2): dx − L round(dx/L); dx itself if not periodic.
+    double image_dx(double dx) const { return period_x_ > 0.0 ? dx - period_x_ * std::nearbyint(dx * inv_period_x_) : dx; }
     int threads() const { return threads_; }
     void set_threads(int t) { threads_ = t < 1 ? 1 : t; }
 
@@ -268,7 +283,9 @@ public:
     /// the same order.  The integrator and the guards are the caller's (set_integrator,
     /// set_guards); the damping layer is stored (set_damping is then not needed again).
     /// Extra ForceTerms (add_force_term, md) are not part of it: a caller that adds them
-    /// saves and restores their own state.
+    /// saves and restores their own state.  The lateral period (periodic_x) is no state:
+    /// it comes with the Geometry, and the minimum image needs nothing stored (the seam
+    /// links make link_i/link_j differ, so a non-periodic state is refused on import).
     struct State {
         double dt = 0.0, t = 0.0;
         std::int64_t steps = 0;
@@ -299,7 +316,7 @@ public:
 
 private:
     std::vector<std::shared_ptr<ForceTerm>> terms_;  ///< md (issue 5): evaluated after links and contacts
-    template <class Law> void compute_forces_impl(const Law& intact);
+    template <class Law, class Image> void compute_forces_impl(const Law& laws, const Image& image);
     void build_slots();   ///< per-particle CSR link slots from the link arrays
     void rebuild_contacts();
     void compact_slots();
@@ -344,6 +361,7 @@ private:
     void build_stencil();
     bool stencil_ = false, stencil_ok_ = false;
     int nx_ = 0, ny_ = 0;
+    double period_x_ = 0.0, inv_period_x_ = 0.0;           ///< lateral period and 1/period (0: none)
     std::vector<double> st_r0_[3], st_ir0_[3], st_k_[3];   ///< k: +intact, −broken, 0 none/removed
     std::vector<double> st_fx_[3], st_fy_[3];              ///< force on the lower end
     std::vector<std::int32_t> st_link_[3];                 ///< link index (−1: none)

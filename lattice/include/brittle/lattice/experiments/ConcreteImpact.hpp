@@ -6,10 +6,10 @@
 /// (area fraction ≈ 0.5, links inside an aggregate k_a = aggregate_ratio · k) move
 /// towards each other with relative speed v_P so that the centre of mass is at rest.
 ///
-/// The book's lateral periodic boundaries are replaced by rollers (mirror planes) at
-/// both lateral edges: the outermost particle of every row keeps its initial x (Driver).
-/// A mirror plane is the symmetry plane of the periodic, mirrored specimen, so the
-/// uniaxial-strain state of the impact is kept (docs/equations/md_experiments.md, P3).
+/// Lateral boundary: periodic as in the book (lattice.periodic_x = true, the scenes'
+/// default; period nx λ̄, docs/equations/lattice_periodic.md PB1–PB5), or rollers (mirror
+/// planes: the outermost particle of every row keeps its initial x, a Driver; the
+/// symmetry plane of the periodic, mirrored specimen, docs/equations/md_experiments.md P3).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -36,7 +36,7 @@ struct ConcreteImpactConfig {
     double aggregate_ratio = 4.0;       ///< k_a / k of links inside an aggregate [-] (text garbled; see docs)
     double aggregate_r_min = 3.0;       ///< aggregate disc radii, uniform in [r_min, r_max] [l_c]
     double aggregate_r_max = 8.0;
-    bool rollers = true;                ///< lateral mirror planes (substitute of the book's PBC)
+    bool rollers = true;                ///< lateral mirror planes (off when lattice.periodic_x: the book's PBC)
     double t_end_over_transit = 3.0;    ///< run length in target transits h_target / C_L [-]
     double courant = 0.2;               ///< δt = courant / ω_bound (Gershgorin bound of the highest frequency)
     int samples = 200;                  ///< history rows
