@@ -6,11 +6,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <vector>
 
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Random.hpp"
 #include "brittle/common/Scene.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/Engine.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
@@ -32,6 +38,26 @@ double max_abs(const std::vector<double>& v) {
     double m = 0.0;
     for (double a : v) m = std::max(m, std::abs(a));
     return m;
+}
+
+/// The quick periodic concrete impact (21 × (19 + 39)) at `v` C_L over 1.5 target transits.
+ConcreteImpactConfig periodic_concrete(double v) {
+    ConcreteImpactConfig c;
+    c.lattice.alpha_l = 0.2;
+    c.lattice.beta_l = 0.6;
+    c.lattice.eps_cr = 0.001;
+    c.lattice.compression = CompressionKind::hooke;
+    c = quick_concrete(c);
+    c.lattice.periodic_x = true;
+    c.rollers = false;
+    c.t_end_over_transit = 1.5;
+    c.v_over_CL = v;
+    return c;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 LatticeParams periodic_params(int nx, int ny) {
@@ -266,15 +292,7 @@ TEST_CASE("periodic: export/import of the engine state resumes byte-identically"
 
 TEST_CASE("periodic: the concrete impact periodic keeps the centre of mass at rest within the energy guard",
           "[lattice][periodic][concrete]") {
-    ConcreteImpactConfig c;
-    c.lattice.alpha_l = 0.2;
-    c.lattice.beta_l = 0.6;
-    c.lattice.eps_cr = 0.001;
-    c.lattice.compression = CompressionKind::hooke;
-    c = quick_concrete(c);
-    c.lattice.periodic_x = true;
-    c.rollers = false;
-    c.t_end_over_transit = 1.5;
+    ConcreteImpactConfig c = periodic_concrete(0.24);
     // v → 0: stress-free start across the seam too, nothing breaks
     c.v_over_CL = 1e-6;
     CHECK(run_concrete_impact(c).broken_links == 0);
@@ -289,6 +307,41 @@ TEST_CASE("periodic: the concrete impact periodic keeps the centre of mass at re
         REQUIRE(std::abs(e - r.kinetic0) < 0.02 * r.kinetic0);  // Guards::max_energy_error
     }
     CHECK(r.broken_links > 0);
+}
+
+TEST_CASE("periodic: a periodic concrete impact stopped at a sample point resumes bit-identically", "[lattice][periodic][checkpoint]") {
+    namespace fs = std::filesystem;
+    ConcreteImpactConfig c = periodic_concrete(0.24);
+    c.samples = 40;
+    const fs::path d = fs::temp_directory_path() / "brittle_periodic_test_resume";
+    fs::remove_all(d);
+    fs::create_directories(d / "full");
+    fs::create_directories(d / "resumed");
+    const ConcreteImpactResult full = run_concrete_impact(c, d / "full");
+    REQUIRE(full.broken_links > 0);
+    TensionHooks h;
+    h.checkpoint.dir = d / "ckpt";
+    h.checkpoint.every_steps = 50;
+    h.checkpoint.note = [](const std::string&) {};
+    int polls = 0;
+    h.stop_requested = [&polls] { return ++polls == 17; };  // a sample point in the middle, after breaks began
+    REQUIRE(run_concrete_impact(c, d / "resumed", h).stop_reason == "interrupted");
+    TensionHooks again;
+    again.checkpoint.dir = d / "ckpt";
+    again.checkpoint.resume = true;
+    const ConcreteImpactResult resumed = run_concrete_impact(c, d / "resumed", again);
+    CHECK(resumed.resumed_from_step > 0);
+    for (const char* f : {"history.csv", "profile.csv", "particles.csv", "broken_links.csv"}) {
+        INFO(f);
+        CHECK(slurp(d / "resumed" / f) == slurp(d / "full" / f));
+    }
+    CHECK(std::memcmp(&resumed.damage, &full.damage, sizeof(double)) == 0);
+    // the rollers' configuration does not take the periodic checkpoint (configuration hash)
+    ConcreteImpactConfig rollers = c;
+    rollers.lattice.periodic_x = false;
+    rollers.rollers = true;
+    CHECK_THROWS_AS(run_concrete_impact(rollers, {}, again), CheckpointError);
+    fs::remove_all(d);
 }
 
 TEST_CASE("periodic: a width that cannot be periodic is refused", "[lattice][periodic][config]") {
