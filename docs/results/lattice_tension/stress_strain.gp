@@ -5,8 +5,10 @@ set key outside right
 set grid
 set xlabel 'eps_y [1e-3]'
 set ylabel 'sigma_y/E0 [1e-3]'
-set title 'Fig. 3.23: stress-strain curves, realization 0, 85x243'
-plot 'curve_1e1.csv' using ($2*1e3):($4*1e3) with lines title '1e1 /s', \
+set title 'Fig. 3.23: stress-strain curves, realization 0, 85x243 unless labelled'
+plot 'curve_low41_1.csv' using ($2*1e3):($4*1e3) with lines lw 2 title '1 /s (41x121)', \
+  'curve_low41_1e1.csv' using ($2*1e3):($4*1e3) with lines lw 2 title '1e1 /s (41x121)', \
+  'curve_1e1.csv' using ($2*1e3):($4*1e3) with lines title '1e1 /s', \
   'curve_1e2.csv' using ($2*1e3):($4*1e3) with lines title '1e2 /s', \
   'curve_1e3.csv' using ($2*1e3):($4*1e3) with lines title '1e3 /s', \
   'curve_1e4.csv' using ($2*1e3):($4*1e3) with lines title '1e4 /s', \
