@@ -1,7 +1,12 @@
 // Tension virtual test (§3.3): the homogeneous set-up, its checks, and determinism.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
 
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
@@ -153,6 +158,43 @@ TEST_CASE("lattice_tension: bad scene values give a ConfigError naming the key",
         Scene s = Scene::parse(std::string(base) + "[tension]\nmethod = \"quasi_static\"\n[quasi_static]\nstrain_increment = 1e-3\n", "bad.toml");
         CHECK_THROWS_AS(read_tension_config(s), ConfigError);
     }
+    {  // T13: an equilibrium has no kinetic energy
+        Scene s = Scene::parse(std::string(base) + "[tension]\nmethod = \"quasi_static\"\nthermal_kinetic = 1e-6\n", "bad.toml");
+        CHECK_THROWS_AS(read_tension_config(s), ConfigError);
+    }
+}
+
+TEST_CASE("lattice_tension: tension.first_realization runs the same specimens as one run of all of them", "[lattice][tension]") {
+    // The run cache of scripts/results-lattice-tension extends ensembles piece by piece with this key:
+    // realizations 2 and 3 of a scene run must be realizations 2 and 3 of run_tension, bit for bit
+    // (strength.csv writes round-trip digits).  21 × 61 at 1e7 /s: ~1 700 steps each.
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("brittle_test_first_realization_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+    Scene s = Scene::parse("experiment = \"tension\"\n[lattice]\nnx = 21\nny = 61\n[tension]\nstrain_rate_per_s = 1e7\n"
+                           "first_realization = 2\n[gauges]\nlength_over_lc = 4.0\nwidth_over_lc = 4.0\n",
+                           "first.toml");
+    SceneRunOptions o;
+    o.out = dir;
+    o.realizations = 2;
+    o.threads = 2;
+    REQUIRE(run_tension_scene(s, o) == 0);
+    std::map<int, double> got;
+    std::ifstream in(dir / "strength.csv");
+    std::string line;
+    std::getline(in, line);  // header: realization, sigma_m_over_E0, ...
+    while (std::getline(in, line)) {
+        const auto c1 = line.find(','), c2 = line.find(',', c1 + 1);
+        got[std::stoi(line.substr(0, c1))] = std::stod(line.substr(c1 + 1, c2 - c1 - 1));
+    }
+    std::filesystem::remove_all(dir);
+    TensionConfig c = small(1e7);
+    c.gauge_length = 4.0;
+    c.gauge_width = 4.0;
+    REQUIRE(got.size() == 2);
+    CHECK(got.count(2) == 1);
+    CHECK(got.count(3) == 1);
+    CHECK(got[2] == run_tension(c, 2).sigma_m_over_E0);
+    CHECK(got[3] == run_tension(c, 3).sigma_m_over_E0);
 }
 
 TEST_CASE("lattice_tension: a time step past the stability limit throws instead of printing numbers", "[lattice][tension]") {
