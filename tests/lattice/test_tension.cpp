@@ -93,12 +93,12 @@ TEST_CASE("lattice_tension: strength is bit-reproducible from (seed, realization
 }
 
 TEST_CASE("lattice_tension: a thermal background adds N kT of kinetic energy (T13)", "[lattice][tension]") {
-    // 21 × 61 at 1e3 /s, stopped at ε_y = 1e-4 (1 000 steps).  The first curve row is t = 0:
+    // 21 × 61 at 1e3 /s, stopped at ε_y = 2e-5 (200 steps).  The first curve row is t = 0:
     // kinetic = initial field + Σ m u²/2 over the N free particles, whose mean is N kT (2D); the sum of
     // 2N squared normals has relative sd 1/√N ≈ 3 % here, so the tolerance is 12 % (4 sd).  The cross
     // term Σ m v_field·u has mean 0 and is ≈ 0.4 % of N kT at this rate and kT (v_field ≤ 2.6e-4).
     TensionConfig c = small(1e3);
-    c.max_strain = 1e-4;
+    c.max_strain = 2e-5;
     const double k_field = run_tension(c, 0).curve.front().kinetic;
     c.thermal_kinetic = 1e-6;
     const TensionResult t1 = run_tension(c, 0);
