@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "LatticeTestConfigs.hpp"
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/lattice/Cavity.hpp"
@@ -16,26 +17,9 @@ using namespace brittle;
 using namespace brittle::lattice;
 
 namespace {
-std::filesystem::path scene_file(const std::string& name) {
-    return std::filesystem::path(BRITTLE_SOURCE_DIR) / "scenes" / name;
-}
-CavityConfig load(const std::string& name, const std::vector<std::string>& sets = {}) {
-    Scene s = Scene::load(scene_file(name), sets);
-    CavityConfig c = read_cavity_config(s);
-    s.finish();
-    return c;
-}
-/// ConfigError message of a scene text, or "" when it loads.
-std::string config_error(const std::string& text) {
-    try {
-        Scene s = Scene::parse(text, "bad.toml");
-        (void)read_cavity_config(s);
-        s.finish();
-    } catch (const ConfigError& e) {
-        return e.what();
-    }
-    return "";
-}
+using brittle::lattice::testing::scene_file;
+CavityConfig load(const std::string& name, const std::vector<std::string>& sets = {}) { return brittle::lattice::testing::load_cavity(name, sets); }
+std::string config_error(const std::string& text) { return brittle::lattice::testing::cavity_config_error(text); }
 }  // namespace
 
 TEST_CASE("lattice: elastic cavity traction jump within 5 % of rho C_L adot (3.6)", "[lattice][cavity]") {

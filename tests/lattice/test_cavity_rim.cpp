@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "LatticeTestConfigs.hpp"
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/lattice/Cavity.hpp"
@@ -23,22 +24,8 @@ using namespace brittle;
 using namespace brittle::lattice;
 
 namespace {
-CavityConfig load(const std::string& name, const std::vector<std::string>& sets = {}) {
-    Scene s = Scene::load(fs::path(BRITTLE_SOURCE_DIR) / "scenes" / name, sets);
-    CavityConfig c = read_cavity_config(s);
-    s.finish();
-    return c;
-}
-std::string config_error(const std::string& text) {
-    try {
-        Scene s = Scene::parse(text, "bad.toml");
-        (void)read_cavity_config(s);
-        s.finish();
-    } catch (const ConfigError& e) {
-        return e.what();
-    }
-    return "";
-}
+CavityConfig load(const std::string& name, const std::vector<std::string>& sets = {}) { return brittle::lattice::testing::load_cavity(name, sets); }
+std::string config_error(const std::string& text) { return brittle::lattice::testing::cavity_config_error(text); }
 /// The quick book variant (41 × 47 particles, about a second) with the given rim.
 CavityConfig small(const std::string& rim) {
     CavityConfig c = quick_variant(load("cavity_book.toml", {"cavity.rim=\"" + rim + "\""}));

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "LatticeTestConfigs.hpp"
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Random.hpp"
 #include "brittle/common/Scene.hpp"
@@ -42,12 +43,7 @@ double max_abs(const std::vector<double>& v) {
 
 /// The quick periodic concrete impact (21 × (19 + 39)) at `v` C_L over 1.5 target transits.
 ConcreteImpactConfig periodic_concrete(double v) {
-    ConcreteImpactConfig c;
-    c.lattice.alpha_l = 0.2;
-    c.lattice.beta_l = 0.6;
-    c.lattice.eps_cr = 0.001;
-    c.lattice.compression = CompressionKind::hooke;
-    c = quick_concrete(c);
+    ConcreteImpactConfig c = brittle::lattice::testing::quick_book_concrete();
     c.lattice.periodic_x = true;
     c.rollers = false;
     c.t_end_over_transit = 1.5;

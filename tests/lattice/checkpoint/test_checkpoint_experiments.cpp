@@ -15,6 +15,7 @@
 #include <string>
 
 #include "TestFiles.hpp"
+#include "../LatticeTestConfigs.hpp"
 #include "brittle/common/Random.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
@@ -37,12 +38,7 @@ int run_exe(const std::string& args, const fs::path& log) { return brittle::test
 
 /// The quick concrete impact of test_concrete.cpp at the book's higher speed (links break).
 ConcreteImpactConfig small_concrete() {
-    ConcreteImpactConfig c;
-    c.lattice.alpha_l = 0.2;
-    c.lattice.beta_l = 0.6;
-    c.lattice.eps_cr = 0.001;
-    c.lattice.compression = CompressionKind::hooke;
-    c = quick_concrete(c);
+    ConcreteImpactConfig c = brittle::lattice::testing::quick_book_concrete();
     c.v_over_CL = 0.24;
     c.t_end_over_transit = 1.5;
     c.samples = 60;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "../LatticeTestConfigs.hpp"
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/lattice/Constants.hpp"
@@ -14,12 +15,7 @@ using namespace brittle::lattice;
 
 namespace {
 ConcreteImpactConfig quick(double v_over_CL) {
-    ConcreteImpactConfig c;
-    c.lattice.alpha_l = 0.2;
-    c.lattice.beta_l = 0.6;
-    c.lattice.eps_cr = 0.001;
-    c.lattice.compression = CompressionKind::hooke;
-    c = quick_concrete(c);
+    ConcreteImpactConfig c = brittle::lattice::testing::quick_book_concrete();
     c.v_over_CL = v_over_CL;
     c.t_end_over_transit = 1.5;
     return c;
