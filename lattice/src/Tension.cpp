@@ -48,54 +48,6 @@ double mean_x(const Engine& e, const std::vector<std::int32_t>& idx) {
     return idx.empty() ? 0.0 : s / static_cast<double>(idx.size());
 }
 
-/// The driven rows (3.4): positions x0 + v t with the velocity of the initial field.
-class GripDriver final : public Driver {
-public:
-    GripDriver(std::vector<std::int32_t> grips, std::vector<double> x0, std::vector<double> y0, std::vector<double> vx,
-               std::vector<double> vy)
-        : grips_(std::move(grips)), x0_(std::move(x0)), y0_(std::move(y0)), vx_(std::move(vx)), vy_(std::move(vy)) {}
-    void apply(Engine& e, double t) override {
-        for (std::size_t m = 0; m < grips_.size(); ++m) {
-            const auto i = static_cast<std::size_t>(grips_[m]);
-            e.x()[i] = x0_[m] + vx_[m] * t;
-            e.y()[i] = y0_[m] + vy_[m] * t;
-        }
-    }
-    void after_forces(Engine& e, double /*t*/) override {
-        // power delivered to the lattice: −Σ f_i·v_i over the driven particles (trapezoid in time)
-        double power = 0.0;
-        for (std::size_t m = 0; m < grips_.size(); ++m) {
-            const auto i = static_cast<std::size_t>(grips_[m]);
-            power -= e.fx()[i] * vx_[m] + e.fy()[i] * vy_[m];
-        }
-        if (have_) e.add_work(0.5 * (power + last_) * e.dt());
-        last_ = power;
-        have_ = true;
-    }
-
-    /// The work-rate accumulator for a checkpoint (the rest follows from the lattice).
-    std::string save() const {
-        ByteWriter w;
-        w.u64(grips_.size());
-        w.f64(last_);
-        w.u8(have_);
-        return std::move(w.bytes());
-    }
-    void load(std::string_view bytes, const std::string& what) {
-        ByteReader r(bytes, what + " [grips]");
-        if (r.u64() != grips_.size()) throw CheckpointError(what + " [grips]: another number of driven particles");
-        last_ = r.f64();
-        have_ = r.u8() != 0;
-        r.expect_done();
-    }
-
-private:
-    std::vector<std::int32_t> grips_;
-    std::vector<double> x0_, y0_, vx_, vy_;
-    double last_ = 0.0;
-    bool have_ = false;
-};
-
 /// Everything the observers need about the specimen.
 struct Specimen {
     double xc = 0, yc = 0, L0 = 0, W0 = 0;
@@ -360,8 +312,7 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
         r.curve.push_back(sample(e, s, k0, 0.0, 0.0, true));
         mon.add(r.curve.back());
     }
-    auto last_ckpt = std::chrono::steady_clock::now();
-    std::int64_t last_ckpt_step = e.step_count();
+    SamplePointCheckpoints checkpoints(ckpt, hooks.stop_requested, e.step_count());
     for (; !finished_before;) {
         for (std::int64_t k = 0; k < every; ++k) e.step(&drive);
         const double eps = rate * e.time();
@@ -387,23 +338,9 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
             r.stop_reason = "max_strain";
             break;
         }
-        const bool stop = hooks.stop_requested && hooks.stop_requested();
-        const auto now = std::chrono::steady_clock::now();
-        const bool late = ckpt.deadline && now >= *ckpt.deadline;
-        if (stop) r.stop_reason = "interrupted";
-        else if (late) r.stop_reason = "max walltime reached";
-        if (checkpointing) {
-            const bool due = (ckpt.every_steps > 0 && e.step_count() / ckpt.every_steps > last_ckpt_step / ckpt.every_steps) ||
-                             (ckpt.every_seconds > 0.0 && std::chrono::duration<double>(now - last_ckpt).count() >= ckpt.every_seconds);
-            if (stop || late || due) {
-                save(false);
-                last_ckpt = now;
-                last_ckpt_step = e.step_count();
-            }
-        }
-        if (stop || late) break;
+        if (checkpoints.poll(e.step_count(), r.stop_reason, [&] { save(false); })) break;
     }
-    if (checkpointing && !finished_before && r.stop_reason != "interrupted" && r.stop_reason != "max walltime reached") save(true);
+    if (checkpointing && !finished_before && !stopped_for_resume(r.stop_reason)) save(true);
     if (c.setup == TensionSetup::natural && r.stop_reason == "failed") {
         // time of the peak in wave transits
         const double t_peak = mon.eps_peak / rate;
@@ -490,8 +427,7 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
         r.curve.push_back(sample(e, s, k0, 0.0, 0.0, true));
         mon.add(r.curve.back());
     }
-    auto last_ckpt = std::chrono::steady_clock::now();
-    std::int64_t last_ckpt_step = stepn;
+    SamplePointCheckpoints checkpoints(ckpt, hooks.stop_requested, stepn);
     while (!finished_before) {
         ++stepn;
         const double eps_new = eps + c.qs_strain_increment;
@@ -517,24 +453,10 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
             r.stop_reason = "max_strain";
             break;
         }
-        const bool stop = hooks.stop_requested && hooks.stop_requested();
-        const auto now = std::chrono::steady_clock::now();
-        const bool late = ckpt.deadline && now >= *ckpt.deadline;
-        if (stop) r.stop_reason = "interrupted";
-        else if (late) r.stop_reason = "max walltime reached";
-        if (checkpointing) {
-            // every_steps counts load increments here
-            const bool due = (ckpt.every_steps > 0 && stepn / ckpt.every_steps > last_ckpt_step / ckpt.every_steps) ||
-                             (ckpt.every_seconds > 0.0 && std::chrono::duration<double>(now - last_ckpt).count() >= ckpt.every_seconds);
-            if (stop || late || due) {
-                save(false);
-                last_ckpt = now;
-                last_ckpt_step = stepn;
-            }
-        }
-        if (stop || late) break;
+        // every_steps counts load increments here
+        if (checkpoints.poll(stepn, r.stop_reason, [&] { save(false); })) break;
     }
-    if (checkpointing && !finished_before && r.stop_reason != "interrupted" && r.stop_reason != "max walltime reached") save(true);
+    if (checkpointing && !finished_before && !stopped_for_resume(r.stop_reason)) save(true);
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.steps = iterations;
     r.dt = 0.0;
@@ -546,6 +468,46 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
 }
 
 }  // namespace
+
+GripDriver::GripDriver(std::vector<std::int32_t> grips, std::vector<double> x0, std::vector<double> y0,
+                       std::vector<double> vx, std::vector<double> vy)
+    : grips_(std::move(grips)), x0_(std::move(x0)), y0_(std::move(y0)), vx_(std::move(vx)), vy_(std::move(vy)) {}
+
+void GripDriver::apply(Engine& e, double t) {
+    for (std::size_t m = 0; m < grips_.size(); ++m) {
+        const auto i = static_cast<std::size_t>(grips_[m]);
+        e.x()[i] = x0_[m] + vx_[m] * t;
+        e.y()[i] = y0_[m] + vy_[m] * t;
+    }
+}
+
+void GripDriver::after_forces(Engine& e, double /*t*/) {
+    // power delivered to the lattice: −Σ f_i·v_i over the driven particles (trapezoid in time)
+    double power = 0.0;
+    for (std::size_t m = 0; m < grips_.size(); ++m) {
+        const auto i = static_cast<std::size_t>(grips_[m]);
+        power -= e.fx()[i] * vx_[m] + e.fy()[i] * vy_[m];
+    }
+    if (have_) e.add_work(0.5 * (power + last_) * e.dt());
+    last_ = power;
+    have_ = true;
+}
+
+std::string GripDriver::save() const {
+    ByteWriter w;
+    w.u64(grips_.size());
+    w.f64(last_);
+    w.u8(have_);
+    return std::move(w.bytes());
+}
+
+void GripDriver::load(std::string_view bytes, const std::string& what) {
+    ByteReader r(bytes, what + " [grips]");
+    if (r.u64() != grips_.size()) throw CheckpointError(what + " [grips]: another number of driven particles");
+    last_ = r.f64();
+    have_ = r.u8() != 0;
+    r.expect_done();
+}
 
 StrainRatePreset strain_rate_preset(const std::string& name) {
     // End of §3.3: alumina, D = l_c = 10 μm, C_L ≈ 10 km/s (Grady 1995a); reduced

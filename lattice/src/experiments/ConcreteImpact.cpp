@@ -310,29 +310,14 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const fs
         record();
     }
     r.kinetic0 = r.history.front().kinetic;
-    auto last_ckpt = std::chrono::steady_clock::now();
-    std::int64_t last_ckpt_step = e.step_count();
+    SamplePointCheckpoints checkpoints(ckpt, hooks.stop_requested, e.step_count());
     bool stopped = false;
     for (std::int64_t k = e.step_count() + 1; !finished_before && k <= nsteps; ++k) {
         e.step(&drive);
         if (k % every != 0 && k != nsteps) continue;
         record();
         if (k == nsteps) break;
-        const bool stop = hooks.stop_requested && hooks.stop_requested();
-        const auto now = std::chrono::steady_clock::now();
-        const bool late = ckpt.deadline && now >= *ckpt.deadline;
-        if (stop) r.stop_reason = "interrupted";
-        else if (late) r.stop_reason = "max walltime reached";
-        if (checkpointing) {
-            const bool due = (ckpt.every_steps > 0 && e.step_count() / ckpt.every_steps > last_ckpt_step / ckpt.every_steps) ||
-                             (ckpt.every_seconds > 0.0 && std::chrono::duration<double>(now - last_ckpt).count() >= ckpt.every_seconds);
-            if (stop || late || due) {
-                save(false);
-                last_ckpt = now;
-                last_ckpt_step = e.step_count();
-            }
-        }
-        if (stop || late) {
+        if (checkpoints.poll(e.step_count(), r.stop_reason, [&] { save(false); })) {
             stopped = true;
             break;
         }

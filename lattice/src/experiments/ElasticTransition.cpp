@@ -25,48 +25,6 @@ constexpr int kEdgeColumns = 2;
 /// 2π, the period factor of (D2).
 constexpr double kTwoPi = 6.283185307179586;
 
-/// Driven rows on straight lines x0 + v t (3.4).
-class RowDriver final : public Driver {
-public:
-    RowDriver(std::vector<std::int32_t> idx, std::vector<double> x0, std::vector<double> y0, std::vector<double> vx,
-              std::vector<double> vy)
-        : idx_(std::move(idx)), x0_(std::move(x0)), y0_(std::move(y0)), vx_(std::move(vx)), vy_(std::move(vy)) {}
-    void apply(Engine& e, double t) override {
-        for (std::size_t m = 0; m < idx_.size(); ++m) {
-            e.x()[idx_[m]] = x0_[m] + vx_[m] * t;
-            e.y()[idx_[m]] = y0_[m] + vy_[m] * t;
-        }
-    }
-    void after_forces(Engine& e, double /*t*/) override {
-        double power = 0.0;
-        for (std::size_t m = 0; m < idx_.size(); ++m) power -= e.fx()[idx_[m]] * vx_[m] + e.fy()[idx_[m]] * vy_[m];
-        if (have_) e.add_work(0.5 * (power + last_) * e.dt());
-        last_ = power;
-        have_ = true;
-    }
-
-    /// The work-rate accumulator for a checkpoint (the rest follows from the lattice).
-    std::string save() const {
-        ByteWriter w;
-        w.u64(idx_.size());
-        w.f64(last_);
-        w.u8(have_);
-        return std::move(w.bytes());
-    }
-    void load(std::string_view bytes, const std::string& what) {
-        ByteReader r(bytes, what + " [grips]");
-        if (r.u64() != idx_.size()) throw CheckpointError(what + " [grips]: another number of driven particles");
-        last_ = r.f64();
-        have_ = r.u8() != 0;
-        r.expect_done();
-    }
-
-private:
-    std::vector<std::int32_t> idx_;
-    std::vector<double> x0_, y0_, vx_, vy_;
-    double last_ = 0.0;
-    bool have_ = false;
-};
 
 double mean_of(const std::vector<double>& v, const std::vector<std::int32_t>& idx) {
     double s = 0.0;
@@ -176,7 +134,7 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
             if (col >= nx - kEdgeColumns) right.push_back(static_cast<std::int32_t>(i));
         }
     }
-    RowDriver drive(grips, gx0, gy0, gvx, gvy);
+    GripDriver drive(grips, gx0, gy0, gvx, gvy);
     const double L0 = mean_of(e.y(), top) - mean_of(e.y(), bottom);
     const double W0 = mean_of(e.x(), right) - mean_of(e.x(), left);
     const double area0 = static_cast<double>(material_links(e)) * area_per_link();
@@ -230,29 +188,14 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
         record();
     }
     const std::int64_t nsteps = static_cast<std::int64_t>(std::ceil(c.t_end_over_t0 * r.t0 / c.dt));
-    auto last_ckpt = std::chrono::steady_clock::now();
-    std::int64_t last_ckpt_step = e.step_count();
+    SamplePointCheckpoints checkpoints(ckpt, hooks.stop_requested, e.step_count());
     bool stopped = false;
     for (std::int64_t k = e.step_count() + 1; !finished_before && k <= nsteps; ++k) {
         e.step(&drive);
         if (k % c.sample_every != 0 && k != nsteps) continue;
         record();
         if (k == nsteps) break;
-        const bool stop = hooks.stop_requested && hooks.stop_requested();
-        const auto now = std::chrono::steady_clock::now();
-        const bool late = ckpt.deadline && now >= *ckpt.deadline;
-        if (stop) r.stop_reason = "interrupted";
-        else if (late) r.stop_reason = "max walltime reached";
-        if (checkpointing) {
-            const bool due = (ckpt.every_steps > 0 && e.step_count() / ckpt.every_steps > last_ckpt_step / ckpt.every_steps) ||
-                             (ckpt.every_seconds > 0.0 && std::chrono::duration<double>(now - last_ckpt).count() >= ckpt.every_seconds);
-            if (stop || late || due) {
-                save(false);
-                last_ckpt = now;
-                last_ckpt_step = e.step_count();
-            }
-        }
-        if (stop || late) {
+        if (checkpoints.poll(e.step_count(), r.stop_reason, [&] { save(false); })) {
             stopped = true;
             break;
         }

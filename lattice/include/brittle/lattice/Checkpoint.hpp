@@ -133,4 +133,28 @@ std::optional<CheckpointData> load_checkpoint(const CheckpointPolicy& policy);
 std::string encode_engine_state(const Engine::State& s);
 Engine::State decode_engine_state(std::string_view bytes, const std::string& what);
 
+/// The stop-and-checkpoint decision of a run that polls at its sample points (dynamic and
+/// quasi-static tension, the concrete impact, the Appendix D transition): a stop request
+/// (SIGINT/SIGTERM) or the passed wall-time deadline stops the run after a checkpoint;
+/// otherwise a checkpoint is written when the progress counter (steps, or load increments)
+/// crossed a multiple of `every_steps` or `every_seconds` of wall time passed since the last.
+class SamplePointCheckpoints {
+public:
+    /// `counter`: the run's progress now (the start, or the resumed position).
+    SamplePointCheckpoints(const CheckpointPolicy& policy, std::function<bool()> stop_requested, std::int64_t counter);
+    /// At a sample point with progress `counter`: sets `stop_reason` to "interrupted" or
+    /// "max walltime reached" and returns true when the run must stop; calls `save` before
+    /// (only when the policy has a folder) when the run stops or a checkpoint is due.
+    bool poll(std::int64_t counter, std::string& stop_reason, const std::function<void()>& save);
+
+private:
+    const CheckpointPolicy& policy_;
+    std::function<bool()> stop_requested_;
+    std::chrono::steady_clock::time_point last_;
+    std::int64_t last_counter_;
+};
+
+/// True when `stop_reason` is one that poll() sets: the run stopped early and continues from its checkpoint.
+bool stopped_for_resume(const std::string& stop_reason);
+
 }  // namespace brittle::lattice

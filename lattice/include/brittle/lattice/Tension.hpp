@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "brittle/lattice/Checkpoint.hpp"
@@ -42,6 +43,27 @@ std::vector<std::string> strain_rate_preset_names();
 
 enum class TensionSetup { homogeneous, natural };
 enum class TensionMethod { dynamic, quasi_static };
+
+/// Driven particles on straight lines x0 + v t (3.4: the grips of the tension set-ups,
+/// the driven rows of Appendix D), with the work they do on the lattice (−Σ f·v, trapezoid
+/// in time) and a checkpoint section for that work-rate accumulator.
+class GripDriver final : public Driver {
+public:
+    GripDriver(std::vector<std::int32_t> grips, std::vector<double> x0, std::vector<double> y0, std::vector<double> vx,
+               std::vector<double> vy);
+    void apply(Engine& e, double t) override;
+    void after_forces(Engine& e, double t) override;
+    /// The work-rate accumulator for a checkpoint (the rest follows from the lattice).
+    std::string save() const;
+    /// Restores save(); throws CheckpointError ("what [grips]: …") when it does not fit these grips.
+    void load(std::string_view bytes, const std::string& what);
+
+private:
+    std::vector<std::int32_t> grips_;
+    std::vector<double> x0_, y0_, vx_, vy_;
+    double last_ = 0.0;
+    bool have_ = false;
+};
 
 struct TensionConfig {
     LatticeParams lattice;               ///< book: 85 × 243, k̄ 50, α 0.01, β 0.6, B 5, ε_cr 0.1 %
