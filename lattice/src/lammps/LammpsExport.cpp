@@ -384,6 +384,16 @@ double comm_cutoff(const LammpsExportSummary& sum, double max_hi) {
     return std::max(max_hi, kCommBondFactor * max_r0) + kNeighborSkin;
 }
 
+/// The first lines of an in.lammps deck: what wrote it, how to run it, what -var overrides,
+/// and the page (`doc`) that maps brittle's model onto LAMMPS's commands.
+void write_deck_preamble(std::ostream& o, const std::string& header, const LammpsExportOptions& opt, const std::string& doc) {
+    o << "# " << header << "\n";
+    if (!opt.command_line.empty()) o << "# written by: " << opt.command_line << "\n";
+    o << "# Run from this folder: lmp -in in.lammps   (MPI: mpirun -np 2 lmp -in in.lammps)\n"
+         "# Override with -var: nsteps, out_every, brk_every, rel_every, dump_every.  Mapping and what is not exact:\n"
+         "# " << doc << ".  Units: lj = the lattice's reduced units (l_c = 1, m = 1).\n";
+}
+
 }  // namespace
 
 std::vector<LammpsTableRow> lammps_bond_table(const LammpsBondClass& c, const LatticeParams& p, int n) {
@@ -483,11 +493,7 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
         const double comm_cut = comm_cutoff(sum, max_hi);
         AtomicFile f(dir / "in.lammps");
         auto& o = f.stream();
-        o << "# " << header << "\n";
-        if (!opt.command_line.empty()) o << "# written by: " << opt.command_line << "\n";
-        o << "# Run from this folder: lmp -in in.lammps   (MPI: mpirun -np 2 lmp -in in.lammps)\n"
-             "# Override with -var: nsteps, out_every, brk_every, rel_every, dump_every.  Mapping and what is not exact:\n"
-             "# docs/scenes/lattice_lammps.md.  Units: lj = the lattice's reduced units (l_c = 1, m = 1).\n";
+        write_deck_preamble(o, header, opt, "docs/scenes/lattice_lammps.md");
         o << fmt::format(
             "# {} atoms, {} links (a tension + a compression bond each) + {} contact_only pairs in {} bond types; "
             "max prestrain {:.3g}, max stiffness error {:.3g}\n",
@@ -612,11 +618,7 @@ LammpsTensionSummary export_lammps(const TensionConfig& c, const LammpsExportOpt
     const double comm_cut = comm_cutoff(sum, max_hi);
     AtomicFile f(dir / "in.lammps");
     auto& o = f.stream();
-    o << "# " << header << "\n";
-    if (!opt.command_line.empty()) o << "# written by: " << opt.command_line << "\n";
-    o << "# Run from this folder: lmp -in in.lammps   (MPI: mpirun -np 2 lmp -in in.lammps)\n"
-         "# Override with -var: nsteps, out_every, brk_every, rel_every, dump_every.  Mapping and what is not exact:\n"
-         "# docs/scenes/lattice_lammps.md (\"Tension\").  Units: lj = the lattice's reduced units (l_c = 1, m = 1).\n";
+    write_deck_preamble(o, header, opt, "docs/scenes/lattice_lammps.md (\"Tension\")");
     o << fmt::format("# dynamic uniaxial tension (§3.3), {} set-up: {} atoms, {} links (a tension + a compression bond each) + "
                      "{} contact_only pairs in {} bond types; max prestrain {:.3g}, max stiffness error {:.3g}\n",
                      c.setup == TensionSetup::homogeneous ? "homogeneous" : "natural", sum.atoms, sum.links, sum.contact_only,
