@@ -1,4 +1,5 @@
 // The shared sweep/collect subcommands of the thin executables (SweepCli.hpp).
+#include "brittle/common/CliParse.hpp"
 #include "brittle/common/SweepCli.hpp"
 
 #include <CLI/CLI.hpp>
@@ -38,11 +39,7 @@ int cli_main(const CliSpec& spec, int argc, char** argv) {
     auto* co = app.add_subcommand("collect", "gather the rows of a sweep folder into DIR/summary.csv");
     std::string dir;
     co->add_option("dir", dir, "sweep folder")->required();
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : static_cast<int>(ExitCode::config);
-    }
+    if (const auto rc = parse_command_line(app, argc, argv)) return *rc;
     if (co->parsed()) {
         const fs::path p = collect(dir, spec.collector());
         fmt::print("{} collect: {}\n", spec.program, p.string());

@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "brittle/common/Cli.hpp"
+#include "brittle/common/CliParse.hpp"
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/SweepCli.hpp"
@@ -123,12 +124,7 @@ int main(int argc, char** argv) {
         app.add_option("--rates", rates_text, "resistance curve: 'a:b:n' or 'r1,r2,...' (adot/C_L)");
         app.add_option("--set", sets, "override a scene key: table.key=value");
         app.add_flag("--companions", companions, "evaluate the companion formulas (3.6)-(4.20)");
-        try {
-            app.parse(argc, argv);
-        } catch (const CLI::ParseError& e) {
-            const int code = app.exit(e);
-            return code == 0 ? 0 : static_cast<int>(ExitCode::config);
-        }
+        if (const auto rc = parse_command_line(app, argc, argv)) return *rc;
         const auto t0 = std::chrono::steady_clock::now();
         Scene scene = Scene::load(scene_file, sets);
         const auto cs = read_cavity_scene(scene, fs::path(scene_file).parent_path());

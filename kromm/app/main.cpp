@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "brittle/common/Cli.hpp"
+#include "brittle/common/CliParse.hpp"
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
@@ -39,12 +40,7 @@ int main(int argc, char** argv) {
         app.add_option("scene", scene_file, "scene TOML file (docs/scenes/kromm.md)")->required();
         app.add_option("--out", out_dir, "output folder")->required();
         app.add_option("--set", sets, "override a scene key: table.key=value");
-        try {
-            app.parse(argc, argv);
-        } catch (const CLI::ParseError& e) {
-            const int code = app.exit(e);
-            return code == 0 ? 0 : static_cast<int>(ExitCode::config);
-        }
+        if (const auto rc = parse_command_line(app, argc, argv)) return *rc;
         const auto t0 = std::chrono::steady_clock::now();
         Scene scene = Scene::load(scene_file, sets);
         Medium medium;

@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "brittle/common/Cli.hpp"
+#include "brittle/common/CliParse.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Signals.hpp"
 #include "brittle/common/Writers.hpp"
@@ -70,11 +71,7 @@ int main(int argc, char** argv) {
         collect->add_option("dir", collect_dir, "sweep folder")->required();
         std::function<int()> export_lammps_run;
         auto* export_lammps = add_export_lammps(app, export_lammps_run);  // docs/scenes/lattice_lammps.md
-        try {
-            app.parse(argc, argv);
-        } catch (const CLI::ParseError& e) {
-            return app.exit(e) == 0 ? 0 : static_cast<int>(ExitCode::config);
-        }
+        if (const auto rc = parse_command_line(app, argc, argv)) return *rc;
         if (sweep->parsed()) {
             const SweepTable table = read_sweep_table(table_path, base_scene);
             StopRequest stop_sweep;

@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "brittle/common/Cli.hpp"
+#include "brittle/common/CliParse.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/SweepCli.hpp"
 #include "brittle/common/Writers.hpp"
@@ -33,11 +34,7 @@ int main(int argc, char** argv) {
         app.add_option("--out", out, "output folder");
         app.add_option("--sweep", sweep, "CSV of (target, projectile, v_s, mu) rows to run as a batch");
         app.add_option("--set", overrides, "override a scene key: table.key=value");
-        try {
-            app.parse(argc, argv);
-        } catch (const CLI::ParseError& e) {
-            return app.exit(e) == 0 ? 0 : static_cast<int>(brittle::ExitCode::config);
-        }
+        if (const auto rc = brittle::parse_command_line(app, argc, argv)) return *rc;
         const auto t0 = std::chrono::steady_clock::now();
         brittle::Scene scene = brittle::Scene::load(scene_file, overrides);
         const bp::RunConfig cfg = bp::read_config(scene);

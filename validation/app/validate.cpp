@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "brittle/common/Cli.hpp"
+#include "brittle/common/CliParse.hpp"
 #include "brittle/common/Progress.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
@@ -54,11 +55,7 @@ int main(int argc, char** argv) {
         app.add_flag("--require-all", require_all, "fail (exit 1) also when a case is not available");
         app.add_option("--write-answers", answers_dir,
                        "also write each case's answer file <case>.json into this folder (target update-validation-answers)");
-        try {
-            app.parse(argc, argv);
-        } catch (const CLI::ParseError& e) {
-            return app.exit(e) == 0 ? 0 : static_cast<int>(brittle::ExitCode::config);
-        }
+        if (const auto rc = brittle::parse_command_line(app, argc, argv)) return *rc;
         if (quick && full) throw brittle::ConfigError("command line", 0, "--quick/--full", "both", "at most one of them");
 
         brittle::Scene scene = scene_file.empty() ? brittle::Scene::parse(kDefaultScene, "<embedded validation scene>", overrides)
