@@ -19,6 +19,8 @@ namespace fs = std::filesystem;
 namespace brittle::lattice {
 namespace {
 
+/// run.json's realization of the deterministic MD runs (no disorder realization).
+constexpr std::int64_t kNoRealization = -1;
 /// Quick Appendix D run: 40 t0 with the long-time fit from 8 t0 (the test's settings).
 constexpr double kQuickTransitionT0 = 40.0, kQuickTransitionFit = 8.0;
 
@@ -36,6 +38,33 @@ RunInfo base_info(const Scene& scene, std::uint64_t seed, double wall) {
     return info;
 }
 
+/// What every runner does before it runs: the output folder and its scene.resolved.toml.
+fs::path prepare_output(const Scene& scene, const SceneRunOptions& o) {
+    const fs::path out(o.out);
+    fs::create_directories(out);
+    scene.write_resolved(out / "scene.resolved.toml");
+    return out;
+}
+
+/// The stop request and the checkpoint policy of realization 0 (issue 10:
+/// docs/scenes/lattice_checkpoint.md) for the runs that can resume.
+TensionHooks resumable_hooks(const SceneRunOptions& o) {
+    TensionHooks hooks;
+    hooks.stop_requested = o.stop_requested;
+    if (o.checkpoint_for) hooks.checkpoint = o.checkpoint_for(0);
+    return hooks;
+}
+
+/// run.json: the run's identity plus the experiment's summary and the --quick flag.
+void write_run_json(const fs::path& out, const Scene& scene, std::uint64_t seed, std::int64_t realization, double wall,
+                    nlohmann::json summary, bool quick) {
+    RunInfo info = base_info(scene, seed, wall);
+    info.realization = realization;
+    info.extra = std::move(summary);
+    info.extra["quick"] = quick;
+    write_sidecar(out / "run.json", info);
+}
+
 }  // namespace
 
 int run_elastic_transition_scene(Scene& scene, const SceneRunOptions& o) {
@@ -48,22 +77,14 @@ int run_elastic_transition_scene(Scene& scene, const SceneRunOptions& o) {
         c.long_fit_from_over_t0 = std::min(c.long_fit_from_over_t0, kQuickTransitionFit);
     }
     c.threads = o.threads;
-    const fs::path out(o.out);
-    fs::create_directories(out);
-    scene.write_resolved(out / "scene.resolved.toml");
-    TensionHooks hooks;  // checkpoints (issue 10): docs/scenes/lattice_checkpoint.md
-    hooks.stop_requested = o.stop_requested;
-    if (o.checkpoint_for) hooks.checkpoint = o.checkpoint_for(0);
-    const ElasticTransitionResult r = run_elastic_transition(c, hooks);
+    const fs::path out = prepare_output(scene, o);
+    const ElasticTransitionResult r = run_elastic_transition(c, resumable_hooks(o));
     if (r.stop_reason != "finished") return static_cast<int>(ExitCode::interrupted);  // outputs on --resume
     CsvWriter csv(out / "history.csv", {"time", "t_over_t0", "eps_y", "eps_x", "sigma_y", "sigma_x", "sigma_y_over_rate", "nu"});
     for (const auto& h : r.history)
         csv.row({h.time, h.time / r.t0, h.eps_y, h.eps_x, h.sigma_y, h.sigma_x, h.sigma_y / c.rate, h.nu});
     csv.commit();
-    RunInfo info = base_info(scene, c.seed, r.wall_time_s);
-    info.realization = static_cast<std::int64_t>(c.realization);
-    info.extra = {{"experiment", "elastic_transition"},
-                  {"quick", o.quick},
+    const nlohmann::json summary = {{"experiment", "elastic_transition"},
                   {"nx", c.lattice.nx},
                   {"ny", c.lattice.ny},
                   {"alpha_l", c.lattice.alpha_l},
@@ -80,7 +101,7 @@ int run_elastic_transition_scene(Scene& scene, const SceneRunOptions& o) {
                   {"nu_born", r.nu_born},
                   {"steps", r.steps},
                   {"particles", r.particles}};
-    write_sidecar(out / "run.json", info);
+    write_run_json(out, scene, c.seed, static_cast<std::int64_t>(c.realization), r.wall_time_s, summary, o.quick);
     fmt::print("brittle-lattice elastic_transition: E_st {:.4g}, E_lt {:.4g} (Born E^(eps) {:.4g}, C11 {:.4g}), nu_lt {:.4g}, "
                "t_transition/t0 {:.3g}, {:.2f} s -> {}\n",
                r.E_st, r.E_lt, r.E_born, r.C11, r.nu_lt, r.t_transition / r.t0, r.wall_time_s, out.string());
@@ -92,18 +113,10 @@ int run_concrete_impact_scene(Scene& scene, const SceneRunOptions& o) {
     scene.finish();
     if (o.quick) c = quick_concrete(c);
     c.threads = o.threads;
-    const fs::path out(o.out);
-    fs::create_directories(out);
-    scene.write_resolved(out / "scene.resolved.toml");
-    TensionHooks hooks;  // checkpoints (issue 10): docs/scenes/lattice_checkpoint.md
-    hooks.stop_requested = o.stop_requested;
-    if (o.checkpoint_for) hooks.checkpoint = o.checkpoint_for(0);
-    const ConcreteImpactResult r = run_concrete_impact(c, out, hooks);
+    const fs::path out = prepare_output(scene, o);
+    const ConcreteImpactResult r = run_concrete_impact(c, out, resumable_hooks(o));
     if (r.stop_reason != "finished") return static_cast<int>(ExitCode::interrupted);  // outputs on --resume
-    RunInfo info = base_info(scene, c.seed, r.wall_time_s);
-    info.extra = concrete_summary_json(c, r);
-    info.extra["quick"] = o.quick;
-    write_sidecar(out / "run.json", info);
+    write_run_json(out, scene, c.seed, 0, r.wall_time_s, concrete_summary_json(c, r), o.quick);
     fmt::print("brittle-lattice concrete_impact: v_P {:.4g} C_L, broken links {} ({:.3g} %), momentum {:.3g}, "
                "damaged-band width {:.3g} of the target, {:.2f} s -> {}\n",
                c.v_over_CL, r.broken_links, 100.0 * r.damage, r.momentum_y, r.damaged_band_fraction, r.wall_time_s,
@@ -118,15 +131,9 @@ int run_taylor_scene(Scene& scene, const SceneRunOptions& o) {
     scene.finish();
     if (o.quick) c = quick_taylor(c);
     c.md.threads = o.threads;
-    const fs::path out(o.out);
-    fs::create_directories(out);
-    scene.write_resolved(out / "scene.resolved.toml");
+    const fs::path out = prepare_output(scene, o);
     const TaylorResult r = run_taylor(c, out);
-    RunInfo info = base_info(scene, 0, r.wall_time_s);
-    info.realization = -1;
-    info.extra = taylor_summary_json(c, r);
-    info.extra["quick"] = o.quick;
-    write_sidecar(out / "run.json", info);
+    write_run_json(out, scene, 0, kNoRealization, r.wall_time_s, taylor_summary_json(c, r), o.quick);
     fmt::print("brittle-lattice taylor: {} x {} at {:.4g} C_L: L1/L0 {:.4g}, {} fragments (largest {}), disturbance velocity {:.4g} "
                "(C_L = 9), energy drift {:.2g}, {:.2f} s -> {}\n",
                c.nx, c.ny, c.v_over_CL, r.L1 / r.L0, r.fragment_sizes.size(), r.fragment_sizes.empty() ? 0 : r.fragment_sizes.front(),
@@ -139,36 +146,46 @@ int run_plate_scene(Scene& scene, const SceneRunOptions& o) {
     scene.finish();
     if (o.quick) c = quick_plate_impact(c);
     c.md.threads = o.threads;
-    const fs::path out(o.out);
-    fs::create_directories(out);
-    scene.write_resolved(out / "scene.resolved.toml");
+    const fs::path out = prepare_output(scene, o);
     const PlateImpactResult r = run_plate_impact(c, out);
-    RunInfo info = base_info(scene, 0, r.wall_time_s);
-    info.realization = -1;
-    info.extra = plate_summary_json(c, r);
-    info.extra["quick"] = o.quick;
-    write_sidecar(out / "run.json", info);
+    const nlohmann::json summary = plate_summary_json(c, r);
+    write_run_json(out, scene, 0, kNoRealization, r.wall_time_s, summary, o.quick);
     fmt::print("brittle-lattice plate_impact: {} m/s: peak sigma_y P1 {:.4g} GPa, p_m {:.4g} GPa, shock velocity {:.4g} m/s, "
                "spall at {:.3g} r0 from the free surface (flyer {:.3g} r0), {:.2f} s -> {}\n",
-               c.v_m_s, info.extra["peak_sigma_y_GPa"][0].get<double>(), info.extra["p_m_GPa"].get<double>(),
-               info.extra["shock_velocity_m_s"].get<double>(), r.spall_depth, r.flyer_thickness, r.wall_time_s, out.string());
+               c.v_m_s, summary["peak_sigma_y_GPa"][0].get<double>(), summary["p_m_GPa"].get<double>(),
+               summary["shock_velocity_m_s"].get<double>(), r.spall_depth, r.flyer_thickness, r.wall_time_s, out.string());
     return 0;
 }
 
 }  // namespace
 
-std::vector<std::string> experiment_names() { return {"elastic_transition", "concrete_impact", "taylor", "plate_impact"}; }
+namespace {
+
+/// The book tests a scene's `experiment` key can name, with their runners.
+struct ExperimentRunner {
+    const char* name;
+    int (*run)(Scene&, const SceneRunOptions&);
+};
+constexpr ExperimentRunner kExperiments[] = {{"elastic_transition", run_elastic_transition_scene},
+                                             {"concrete_impact", run_concrete_impact_scene},
+                                             {"taylor", run_taylor_scene},
+                                             {"plate_impact", run_plate_scene}};
+
+}  // namespace
+
+std::vector<std::string> experiment_names() {
+    std::vector<std::string> n;
+    for (const auto& e : kExperiments) n.emplace_back(e.name);
+    return n;
+}
 
 bool is_experiment(const std::string& name) {
-    const auto n = experiment_names();
-    return std::find(n.begin(), n.end(), name) != n.end();
+    return std::any_of(std::begin(kExperiments), std::end(kExperiments), [&](const ExperimentRunner& e) { return name == e.name; });
 }
 
 int run_experiment_scene(const std::string& name, Scene& scene, const SceneRunOptions& o) {
-    if (name == "elastic_transition") return run_elastic_transition_scene(scene, o);
-    if (name == "concrete_impact") return run_concrete_impact_scene(scene, o);
-    if (name == "taylor") return run_taylor_scene(scene, o);
-    if (name == "plate_impact") return run_plate_scene(scene, o);
+    for (const auto& e : kExperiments)
+        if (name == e.name) return e.run(scene, o);
     throw Error("lattice: unknown experiment " + name);
 }
 
