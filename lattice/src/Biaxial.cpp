@@ -226,9 +226,7 @@ std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c, const BiaxialHooks
     if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = biaxial_config_hash(c);
     std::uint64_t generation = 0;
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_checkpoint(ckpt)) {
-            const std::string ex = d->meta.value("experiment", std::string());
-            if (ex != "biaxial") throw CheckpointError(ckpt.dir.string() + ": checkpoint of experiment '" + ex + "'; expected biaxial");
+        if (const auto d = load_checkpoint_of(ckpt, "biaxial")) {
             load_points(d->section("points"), ckpt.dir.string(), out, done);
             generation = d->meta.value("generation", std::uint64_t{0}) + 1;
         }

@@ -814,12 +814,8 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
     double wall_before = 0.0;   // wall time of the sessions before this one [s]
     bool resumed = false, finished_before = false;
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_checkpoint(ckpt)) {
+        if (const auto d = load_checkpoint_of(ckpt, "cavity", realization)) {
             const std::string what = ckpt.dir.string();
-            if (d->meta.value("experiment", std::string()) != "cavity" || d->meta.value("realization", std::uint64_t{0}) != realization)
-                throw CheckpointError(what + ": checkpoint of experiment '" + d->meta.value("experiment", std::string()) +
-                                      "', realization " + std::to_string(d->meta.value("realization", std::uint64_t{0})) +
-                                      "; expected cavity realization " + std::to_string(realization));
             e.import_state(decode_engine_state(d->section("engine"), what));
             rim.load(d->section("rim"), what, e);
             load_series(d->section("series"), what, res);

@@ -188,19 +188,6 @@ void load_curve(std::string_view bytes, const std::string& what, std::vector<Ten
     r.expect_done();
 }
 
-/// The newest good checkpoint of this tension realization (empty: none); refuses one of
-/// another experiment or realization.
-std::optional<CheckpointData> load_tension_checkpoint(const CheckpointPolicy& ckpt, std::uint64_t realization) {
-    auto d = load_checkpoint(ckpt);
-    if (!d) return d;
-    const std::string ex = d->meta.value("experiment", std::string());
-    const std::uint64_t rz = d->meta.value("realization", std::uint64_t{0});
-    if (ex != "tension" || rz != realization)
-        throw CheckpointError(ckpt.dir.string() + ": checkpoint of experiment '" + ex + "', realization " + std::to_string(rz) +
-                              "; expected tension realization " + std::to_string(realization));
-    return d;
-}
-
 /// Seed tag of the thermal-velocity streams (T13): keeps them apart from the disorder streams
 /// of the same (seed, realization) (an arbitrary odd 64-bit constant, the golden-ratio word + 2).
 constexpr std::uint64_t kThermalSeedTag = 0x9E3779B97F4A7C17ull;
@@ -286,7 +273,7 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
     std::uint64_t generation = 0;
     bool resumed = false, finished_before = false;
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_tension_checkpoint(ckpt, realization)) {
+        if (const auto d = load_checkpoint_of(ckpt, "tension", realization)) {
             const std::string what = ckpt.dir.string();
             e.import_state(decode_engine_state(d->section("engine"), what));
             drive.load(d->section("grips"), what);
@@ -393,7 +380,7 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
     std::uint64_t generation = 0;
     bool resumed = false, finished_before = false;
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_tension_checkpoint(ckpt, realization)) {
+        if (const auto d = load_checkpoint_of(ckpt, "tension", realization)) {
             const std::string what = ckpt.dir.string();
             e.import_state(decode_engine_state(d->section("engine"), what));
             load_curve(d->section("curve"), what, r.curve, mon);

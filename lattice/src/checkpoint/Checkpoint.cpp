@@ -320,6 +320,20 @@ void hash_lattice_params(ByteWriter& w, const LatticeParams& l) {
     w.u8(l.stress_free_overlaps);
 }
 
+std::optional<CheckpointData> load_checkpoint_of(const CheckpointPolicy& policy, const std::string& experiment,
+                                                 std::optional<std::uint64_t> realization) {
+    auto d = load_checkpoint(policy);
+    if (!d) return d;
+    const std::string ex = d->meta.value("experiment", std::string());
+    const std::uint64_t rz = d->meta.value("realization", std::uint64_t{0});
+    if (ex == experiment && (!realization || rz == *realization)) return d;
+    std::string msg = policy.dir.string() + ": checkpoint of experiment '" + ex + "'";
+    if (realization) msg += ", realization " + std::to_string(rz);
+    msg += "; expected " + experiment;
+    if (realization) msg += " realization " + std::to_string(*realization);
+    throw CheckpointError(msg);
+}
+
 SamplePointCheckpoints::SamplePointCheckpoints(const CheckpointPolicy& policy, std::function<bool()> stop_requested,
                                                std::int64_t counter)
     : policy_(policy), stop_requested_(std::move(stop_requested)), last_(std::chrono::steady_clock::now()),

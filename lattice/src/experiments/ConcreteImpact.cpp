@@ -281,11 +281,8 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const fs
     std::uint64_t generation = 0;
     bool resumed = false, finished_before = false;
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_checkpoint(ckpt)) {
+        if (const auto d = load_checkpoint_of(ckpt, "concrete_impact")) {
             const std::string what = ckpt.dir.string();
-            const std::string ex = d->meta.value("experiment", std::string());
-            if (ex != "concrete_impact")
-                throw CheckpointError(what + ": checkpoint of experiment '" + ex + "'; expected concrete_impact");
             e.import_state(decode_engine_state(d->section("engine"), what));
             r.history = load_history(d->section("history"), what);
             if (r.history.empty()) throw CheckpointError(what + " [history]: empty");

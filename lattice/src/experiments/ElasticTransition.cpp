@@ -158,11 +158,8 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
     std::uint64_t generation = 0;
     bool resumed = false, finished_before = false;
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_checkpoint(ckpt)) {
+        if (const auto d = load_checkpoint_of(ckpt, "elastic_transition")) {
             const std::string what = ckpt.dir.string();
-            const std::string ex = d->meta.value("experiment", std::string());
-            if (ex != "elastic_transition")
-                throw CheckpointError(what + ": checkpoint of experiment '" + ex + "'; expected elastic_transition");
             e.import_state(decode_engine_state(d->section("engine"), what));
             drive.load(d->section("grips"), what);
             r.history = load_history(d->section("history"), what);

@@ -133,6 +133,12 @@ std::optional<CheckpointData> load_checkpoint(const CheckpointPolicy& policy);
 std::string encode_engine_state(const Engine::State& s);
 Engine::State decode_engine_state(std::string_view bytes, const std::string& what);
 
+/// load_checkpoint(policy), checked to be a checkpoint of `experiment` (meta "experiment")
+/// and, when given, of `realization` (meta "realization"): another one is a CheckpointError
+/// "DIR: checkpoint of experiment 'X'[, realization R]; expected EXPERIMENT[ realization N]".
+std::optional<CheckpointData> load_checkpoint_of(const CheckpointPolicy& policy, const std::string& experiment,
+                                                 std::optional<std::uint64_t> realization = std::nullopt);
+
 /// The stop-and-checkpoint decision of a run that polls at its sample points (dynamic and
 /// quasi-static tension, the concrete impact, the Appendix D transition): a stop request
 /// (SIGINT/SIGTERM) or the passed wall-time deadline stops the run after a checkpoint;
