@@ -221,14 +221,12 @@ std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c, const BiaxialHooks
     // checkpoints: the finished points (each point is one first-rupture search of a few
     // equilibria, the unit of work); resume runs only the others
     std::vector<std::uint8_t> done(out.size(), 0);
-    CheckpointPolicy ckpt = hooks.checkpoint;
-    const bool checkpointing = !ckpt.dir.empty();
-    if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = biaxial_config_hash(c);
-    std::uint64_t generation = 0;
+    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return biaxial_config_hash(c); });
+    const CheckpointPolicy& ckpt = checkpoint_files.policy();
+    const bool checkpointing = checkpoint_files.enabled();
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_checkpoint_of(ckpt, "biaxial")) {
+        if (const auto d = checkpoint_files.resume("biaxial")) {
             load_points(d->section("points"), ckpt.dir.string(), out, done);
-            generation = d->meta.value("generation", std::uint64_t{0}) + 1;
         }
     }
 #pragma omp parallel for num_threads(c.threads) if (c.threads > 1) schedule(dynamic, 1)
@@ -249,7 +247,7 @@ std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c, const BiaxialHooks
                               {"finished", count == static_cast<std::uint64_t>(n)}, {"seed", c.seed},
                               {"lattice_nx", c.lattice.nx}, {"lattice_ny", c.lattice.ny}, {"sections", {"points"}}};
                     d.sections["points"] = save_points(out, done);
-                    if (write_checkpoint(ckpt, std::move(d), generation)) ++generation;
+                    checkpoint_files.write(std::move(d));
                 }
             }
         } catch (...) {

@@ -807,19 +807,17 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
 
     // checkpoints: resume from the newest good one, then write every N steps / T seconds,
     // on a stop request, at the deadline and at the end (the realization is then done)
-    CheckpointPolicy ckpt = hooks.checkpoint;
-    const bool checkpointing = !ckpt.dir.empty();
-    if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = cavity_config_hash(cfg);
-    std::uint64_t generation = 0;
+    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return cavity_config_hash(cfg); });
+    const CheckpointPolicy& ckpt = checkpoint_files.policy();
+    const bool checkpointing = checkpoint_files.enabled();
     double wall_before = 0.0;   // wall time of the sessions before this one [s]
     bool resumed = false, finished_before = false;
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_checkpoint_of(ckpt, "cavity", realization)) {
+        if (const auto d = checkpoint_files.resume("cavity", realization)) {
             const std::string what = ckpt.dir.string();
             e.import_state(decode_engine_state(d->section("engine"), what));
             rim.load(d->section("rim"), what, e);
             load_series(d->section("series"), what, res);
-            generation = d->meta.value("generation", std::uint64_t{0}) + 1;
             wall_before = d->meta.value("wall_time_s", 0.0);
             finished_before = d->meta.value("finished", false);
             if (finished_before) res.stop_reason = d->meta.value("stop_reason", res.stop_reason);
@@ -837,8 +835,7 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
         d.sections["engine"] = encode_engine_state(e.export_state());
         d.sections["rim"] = rim.save();
         d.sections["series"] = save_series(res);
-        if (write_checkpoint(ckpt, std::move(d), generation)) {
-            ++generation;
+        if (checkpoint_files.write(std::move(d))) {
             ++res.checkpoints_written;
         } else {
             ++res.checkpoint_failures;

@@ -267,18 +267,16 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
     r.stop_reason = "max_strain";
     // checkpoints: resume from the newest good one; write at sample points every N steps /
     // T seconds, on a stop request, at the deadline and at the end (the realization is done)
-    CheckpointPolicy ckpt = hooks.checkpoint;
-    const bool checkpointing = !ckpt.dir.empty();
-    if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = tension_config_hash(c);
-    std::uint64_t generation = 0;
+    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return tension_config_hash(c); });
+    const CheckpointPolicy& ckpt = checkpoint_files.policy();
+    const bool checkpointing = checkpoint_files.enabled();
     bool resumed = false, finished_before = false;
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_checkpoint_of(ckpt, "tension", realization)) {
+        if (const auto d = checkpoint_files.resume("tension", realization)) {
             const std::string what = ckpt.dir.string();
             e.import_state(decode_engine_state(d->section("engine"), what));
             drive.load(d->section("grips"), what);
             load_curve(d->section("curve"), what, r.curve, mon);
-            generation = d->meta.value("generation", std::uint64_t{0}) + 1;
             finished_before = d->meta.value("finished", false);
             r.stop_reason = d->meta.value("stop_reason", r.stop_reason);
             resumed = true;
@@ -293,7 +291,7 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
         d.sections["engine"] = encode_engine_state(e.export_state());
         d.sections["grips"] = drive.save();
         d.sections["curve"] = save_curve(r.curve, mon);
-        if (write_checkpoint(ckpt, std::move(d), generation)) ++generation;
+        checkpoint_files.write(std::move(d));
     };
     if (!resumed) {
         r.curve.push_back(sample(e, s, k0, 0.0, 0.0, true));
@@ -374,13 +372,12 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
         1, static_cast<std::int64_t>(std::llround(c.lattice.eps_cr / (c.samples_per_eps_cr * c.qs_strain_increment))));
     // checkpoints at the sample points, as in run_dynamic; the load step's position is
     // (ε, increment, FIRE iterations so far); each relaxation starts from rest (relax_fire)
-    CheckpointPolicy ckpt = hooks.checkpoint;
-    const bool checkpointing = !ckpt.dir.empty();
-    if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = tension_config_hash(c);
-    std::uint64_t generation = 0;
+    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return tension_config_hash(c); });
+    const CheckpointPolicy& ckpt = checkpoint_files.policy();
+    const bool checkpointing = checkpoint_files.enabled();
     bool resumed = false, finished_before = false;
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_checkpoint_of(ckpt, "tension", realization)) {
+        if (const auto d = checkpoint_files.resume("tension", realization)) {
             const std::string what = ckpt.dir.string();
             e.import_state(decode_engine_state(d->section("engine"), what));
             load_curve(d->section("curve"), what, r.curve, mon);
@@ -389,7 +386,6 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
             stepn = q.i64();
             iterations = q.i64();
             q.expect_done();
-            generation = d->meta.value("generation", std::uint64_t{0}) + 1;
             finished_before = d->meta.value("finished", false);
             r.stop_reason = d->meta.value("stop_reason", r.stop_reason);
             resumed = true;
@@ -408,7 +404,7 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
         q.i64(stepn);
         q.i64(iterations);
         d.sections["load_steps"] = std::move(q.bytes());
-        if (write_checkpoint(ckpt, std::move(d), generation)) ++generation;
+        checkpoint_files.write(std::move(d));
     };
     if (!resumed) {
         r.curve.push_back(sample(e, s, k0, 0.0, 0.0, true));

@@ -334,6 +334,24 @@ std::optional<CheckpointData> load_checkpoint_of(const CheckpointPolicy& policy,
     throw CheckpointError(msg);
 }
 
+RunCheckpoints::RunCheckpoints(CheckpointPolicy policy, const std::function<std::uint64_t()>& hash)
+    : policy_(std::move(policy)) {
+    if (enabled() && policy_.scene_hash == 0) policy_.scene_hash = hash();
+}
+
+std::optional<CheckpointData> RunCheckpoints::resume(const std::string& experiment, std::optional<std::uint64_t> realization) {
+    if (!enabled() || !policy_.resume) return std::nullopt;
+    auto d = load_checkpoint_of(policy_, experiment, realization);
+    if (d) generation_ = d->meta.value("generation", std::uint64_t{0}) + 1;
+    return d;
+}
+
+bool RunCheckpoints::write(CheckpointData d) {
+    if (!write_checkpoint(policy_, std::move(d), generation_)) return false;
+    ++generation_;
+    return true;
+}
+
 SamplePointCheckpoints::SamplePointCheckpoints(const CheckpointPolicy& policy, std::function<bool()> stop_requested,
                                                std::int64_t counter)
     : policy_(policy), stop_requested_(std::move(stop_requested)), last_(std::chrono::steady_clock::now()),

@@ -275,18 +275,16 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const fs
     // checkpoints, as in the tension test (Tension.cpp): resume from the newest good one;
     // write at sample points every N steps / T seconds, on a stop request, at the deadline
     // and at the end.  The rollers hold no state; the loop position is e.step_count().
-    CheckpointPolicy ckpt = hooks.checkpoint;
-    const bool checkpointing = !ckpt.dir.empty();
-    if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = concrete_config_hash(c);
-    std::uint64_t generation = 0;
+    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return concrete_config_hash(c); });
+    const CheckpointPolicy& ckpt = checkpoint_files.policy();
+    const bool checkpointing = checkpoint_files.enabled();
     bool resumed = false, finished_before = false;
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_checkpoint_of(ckpt, "concrete_impact")) {
+        if (const auto d = checkpoint_files.resume("concrete_impact")) {
             const std::string what = ckpt.dir.string();
             e.import_state(decode_engine_state(d->section("engine"), what));
             r.history = load_history(d->section("history"), what);
             if (r.history.empty()) throw CheckpointError(what + " [history]: empty");
-            generation = d->meta.value("generation", std::uint64_t{0}) + 1;
             finished_before = d->meta.value("finished", false);
             resumed = true;
             r.resumed_from_step = e.step_count();
@@ -300,7 +298,7 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const fs
                   {"sections", {"engine", "history"}}};
         d.sections["engine"] = encode_engine_state(e.export_state());
         d.sections["history"] = save_history(r.history);
-        if (write_checkpoint(ckpt, std::move(d), generation)) ++generation;
+        checkpoint_files.write(std::move(d));
     };
     if (!resumed) {
         e.compute_forces();

@@ -152,18 +152,16 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
     // checkpoints, as in the tension test (Tension.cpp): resume from the newest good one
     // (L0, W0 and area0 above are of the initial lattice); write at sample points every N
     // steps / T seconds, on a stop request, at the deadline and at the end
-    CheckpointPolicy ckpt = hooks.checkpoint;
-    const bool checkpointing = !ckpt.dir.empty();
-    if (checkpointing && ckpt.scene_hash == 0) ckpt.scene_hash = elastic_transition_config_hash(c);
-    std::uint64_t generation = 0;
+    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return elastic_transition_config_hash(c); });
+    const CheckpointPolicy& ckpt = checkpoint_files.policy();
+    const bool checkpointing = checkpoint_files.enabled();
     bool resumed = false, finished_before = false;
     if (checkpointing && ckpt.resume) {
-        if (const auto d = load_checkpoint_of(ckpt, "elastic_transition")) {
+        if (const auto d = checkpoint_files.resume("elastic_transition")) {
             const std::string what = ckpt.dir.string();
             e.import_state(decode_engine_state(d->section("engine"), what));
             drive.load(d->section("grips"), what);
             r.history = load_history(d->section("history"), what);
-            generation = d->meta.value("generation", std::uint64_t{0}) + 1;
             finished_before = d->meta.value("finished", false);
             resumed = true;
             r.resumed_from_step = e.step_count();
@@ -178,7 +176,7 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
         d.sections["engine"] = encode_engine_state(e.export_state());
         d.sections["grips"] = drive.save();
         d.sections["history"] = save_history(r.history);
-        if (write_checkpoint(ckpt, std::move(d), generation)) ++generation;
+        checkpoint_files.write(std::move(d));
     };
     if (!resumed) {
         e.compute_forces();

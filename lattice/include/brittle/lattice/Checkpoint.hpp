@@ -139,6 +139,26 @@ Engine::State decode_engine_state(std::string_view bytes, const std::string& wha
 std::optional<CheckpointData> load_checkpoint_of(const CheckpointPolicy& policy, const std::string& experiment,
                                                  std::optional<std::uint64_t> realization = std::nullopt);
 
+/// One run's checkpoint bookkeeping: the policy with the scene hash filled in (from `hash`,
+/// called only when checkpointing and the caller left policy.scene_hash at 0) and the
+/// generation of the next write (after a resume: the one after the loaded checkpoint).
+class RunCheckpoints {
+public:
+    RunCheckpoints(CheckpointPolicy policy, const std::function<std::uint64_t()>& hash);
+    /// True when the policy names a folder.
+    bool enabled() const { return !policy_.dir.empty(); }
+    const CheckpointPolicy& policy() const { return policy_; }
+    /// With policy.resume: load_checkpoint_of(policy, experiment, realization), and the next
+    /// write follows it; empty when not resuming or there is none.
+    std::optional<CheckpointData> resume(const std::string& experiment, std::optional<std::uint64_t> realization = std::nullopt);
+    /// write_checkpoint as the next generation; false (the last good one kept) when it failed.
+    bool write(CheckpointData d);
+
+private:
+    CheckpointPolicy policy_;
+    std::uint64_t generation_ = 0;
+};
+
 /// The stop-and-checkpoint decision of a run that polls at its sample points (dynamic and
 /// quasi-static tension, the concrete impact, the Appendix D transition): a stop request
 /// (SIGINT/SIGTERM) or the passed wall-time deadline stops the run after a checkpoint;
