@@ -14,9 +14,13 @@
 namespace fs = std::filesystem;
 
 namespace {
+// `<temp>/brittle_test_writers_<pid>/<name>`, with no file of that name in it: a pid
+// is reused (a container's pids are small), so a file left by an earlier run must
+// not look like one this run wrote.
 fs::path scratch(const std::string& name) {
     const fs::path dir = fs::temp_directory_path() / ("brittle_test_writers_" + std::to_string(::getpid()));
     fs::create_directories(dir);
+    fs::remove_all(dir / name);
     return dir / name;
 }
 using brittle::testing::slurp;
