@@ -71,6 +71,23 @@ public:
     void for_each_pair(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& gx,
                        const std::vector<double>& gy, double rc, F&& f) const;
 
+    // ---- checkpoints (docs/scenes/lattice_checkpoint.md) ----
+    /// What the list was last built from (positions and cell) and the rebuild count.  The
+    /// list is a function of these alone, so restore() rebuilds the very list the run had
+    /// (the same pairs in the same order): a resumed run sums the forces as the uninterrupted one.
+    struct Reference {
+        bool built = false;
+        int rebuilds = 0;
+        std::vector<double> x, y;
+        Box box;
+    };
+    Reference reference() const { return {built_, rebuilds_, x0_, y0_, box0_}; }
+    void restore(const Reference& r) {
+        if (r.built) build(r.x, r.y, r.box);
+        else built_ = false;
+        rebuilds_ = r.rebuilds;
+    }
+
 private:
     double rc_, skin_;
     int rebuilds_ = 0;
@@ -118,6 +135,9 @@ public:
     /// Pair virial W_αβ = Σ_pairs (f/r) d_α d_β over pairs within r_c (d = r_j − r_i),
     /// {xx, yy, xy} [energy]; the stress (2.10) of the whole cell is −W/Ω (tension +).
     std::array<double, 3> virial(const Engine& e) const;
+    /// The list's reference for a checkpoint, and its restore (VerletList::Reference; the cell: box / set_box).
+    VerletList::Reference list_reference() const { return list_.reference(); }
+    void restore_list(const VerletList::Reference& r) { list_.restore(r); }
 
 private:
     void refresh(const Engine& e) const;  ///< rebuilds the list if the criterion says so
