@@ -127,13 +127,7 @@ int main(int argc, char** argv) {
             // checkpoints and --resume (issue 10): checkpoint/CavityRun.cpp
             if (experiment == "tension") return run_scene_checkpointed(scene, co, experiment, run_tension_scene);
             if (experiment == "biaxial") return run_scene_checkpointed(scene, co, experiment, run_biaxial_scene);
-            if (experiment == "concrete_impact") return run_scene_checkpointed(scene, co, experiment, run_concrete_impact_scene);
-            if (experiment == "elastic_transition") return run_scene_checkpointed(scene, co, experiment, run_elastic_transition_scene);
-            if (!resume_dir.empty()) throw Error("lattice: --resume covers the cavity, tension, biaxial, concrete_impact and elastic_transition experiments only (this run is '" + experiment + "')");
-            StopRequest stop_test;
-            const SceneRunOptions opts{out_dir, realizations, threads, quick, [&stop_test] { return stop_test.requested(); }};
-            if (is_experiment(experiment)) return run_experiment_scene(experiment, scene, opts);
-            return experiment == "tension" ? run_tension_scene(scene, opts) : run_biaxial_scene(scene, opts);
+            return run_scene_checkpointed(scene, co, experiment, experiment_runner(experiment));  // the issue-5 book tests
         }
         return run_cavity_scene(scene, co);  // the cavity experiment (§3.4), with checkpoints
     });

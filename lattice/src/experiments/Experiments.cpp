@@ -4,12 +4,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <fmt/format.h>
 
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
 #include "brittle/lattice/experiments/ElasticTransition.hpp"
 #include "brittle/lattice/experiments/LjTests.hpp"
@@ -38,11 +41,13 @@ RunInfo base_info(const Scene& scene, std::uint64_t seed, double wall) {
     return info;
 }
 
-/// What every runner does before it runs: the output folder and its scene.resolved.toml.
+/// What every runner does before it runs: the output folder and its scene.resolved.toml
+/// (kept on --resume: the interrupted run's, which the resumed one read).
 fs::path prepare_output(const Scene& scene, const SceneRunOptions& o) {
     const fs::path out(o.out);
     fs::create_directories(out);
-    scene.write_resolved(out / "scene.resolved.toml");
+    const bool resuming = o.checkpoint_for && o.checkpoint_for(0).resume;
+    if (!resuming || !fs::exists(out / "scene.resolved.toml")) scene.write_resolved(out / "scene.resolved.toml");
     return out;
 }
 
@@ -59,6 +64,8 @@ TensionHooks resumable_hooks(const SceneRunOptions& o) {
 void write_run_json(const fs::path& out, const Scene& scene, std::uint64_t seed, std::int64_t realization, double wall,
                     nlohmann::json summary, bool quick) {
     RunInfo info = base_info(scene, seed, wall);
+    std::ifstream resolved(out / "scene.resolved.toml");  // prepare_output's: the same text on --resume
+    if (resolved) info.scene_toml.assign(std::istreambuf_iterator<char>(resolved), std::istreambuf_iterator<char>());
     info.realization = realization;
     info.extra = std::move(summary);
     info.extra["quick"] = quick;
@@ -132,7 +139,8 @@ int run_taylor_scene(Scene& scene, const SceneRunOptions& o) {
     if (o.quick) c = quick_taylor(c);
     c.md.threads = o.threads;
     const fs::path out = prepare_output(scene, o);
-    const TaylorResult r = run_taylor(c, out);
+    const TaylorResult r = run_taylor(c, out, resumable_hooks(o));
+    if (stopped_for_resume(r.stop_reason)) return static_cast<int>(ExitCode::interrupted);  // outputs on --resume
     write_run_json(out, scene, 0, kNoRealization, r.wall_time_s, taylor_summary_json(c, r), o.quick);
     fmt::print("brittle-lattice taylor: {} x {} at {:.4g} C_L: L1/L0 {:.4g}, {} fragments (largest {}), disturbance velocity {:.4g} "
                "(C_L = 9), energy drift {:.2g}, {:.2f} s -> {}\n",
@@ -147,7 +155,8 @@ int run_plate_scene(Scene& scene, const SceneRunOptions& o) {
     if (o.quick) c = quick_plate_impact(c);
     c.md.threads = o.threads;
     const fs::path out = prepare_output(scene, o);
-    const PlateImpactResult r = run_plate_impact(c, out);
+    const PlateImpactResult r = run_plate_impact(c, out, resumable_hooks(o));
+    if (stopped_for_resume(r.stop_reason)) return static_cast<int>(ExitCode::interrupted);  // outputs on --resume
     const nlohmann::json summary = plate_summary_json(c, r);
     write_run_json(out, scene, 0, kNoRealization, r.wall_time_s, summary, o.quick);
     fmt::print("brittle-lattice plate_impact: {} m/s: peak sigma_y P1 {:.4g} GPa, p_m {:.4g} GPa, shock velocity {:.4g} m/s, "
@@ -164,7 +173,7 @@ namespace {
 /// The book tests a scene's `experiment` key can name, with their runners.
 struct ExperimentRunner {
     const char* name;
-    int (*run)(Scene&, const SceneRunOptions&);
+    SceneRunner run;
 };
 constexpr ExperimentRunner kExperiments[] = {{"elastic_transition", run_elastic_transition_scene},
                                              {"concrete_impact", run_concrete_impact_scene},
@@ -183,10 +192,12 @@ bool is_experiment(const std::string& name) {
     return std::any_of(std::begin(kExperiments), std::end(kExperiments), [&](const ExperimentRunner& e) { return name == e.name; });
 }
 
-int run_experiment_scene(const std::string& name, Scene& scene, const SceneRunOptions& o) {
+SceneRunner experiment_runner(const std::string& name) {
     for (const auto& e : kExperiments)
-        if (name == e.name) return e.run(scene, o);
+        if (name == e.name) return e.run;
     throw Error("lattice: unknown experiment " + name);
 }
+
+int run_experiment_scene(const std::string& name, Scene& scene, const SceneRunOptions& o) { return experiment_runner(name)(scene, o); }
 
 }  // namespace brittle::lattice

@@ -16,6 +16,7 @@
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/lattice/Cavity.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/Output.hpp"
 #include "brittle/lattice/experiments/Defects.hpp"
@@ -89,7 +90,100 @@ void write_snapshot(std::unique_ptr<SnapshotWriter>& w, const Engine& e) {
     if (w) w->write(Frame{e.step_count(), e.time(), e, 0.0});
 }
 
+// ---- checkpoints (docs/scenes/lattice_checkpoint.md) ------------------------------------
+/// The series of a run (section name, rows; null: not kept, as without an output folder).
+using Series = std::vector<std::pair<std::string, CsvRows*>>;
+
+/// What both MD runs save besides the engine: the pair list, the snapshot frames, the series.
+void save_md_run(StepLoopCheckpoints::Sections& s, const md::PairTerm& pair, const SnapshotWriter* snaps, const Series& series) {
+    s["pairs"] = encode_pair_list(pair);
+    if (snaps) s["frames"] = encode_frames(*snaps);
+    for (const auto& [name, rows] : series)
+        if (rows) s[name] = rows->save();
+}
+void load_md_run(const CheckpointData& d, const std::string& what, md::PairTerm& pair, SnapshotWriter* snaps, const Series& series) {
+    restore_pair_list(pair, d.section("pairs"), what);
+    if (snaps) restore_frames(*snaps, d.section("frames"), what);
+    for (const auto& [name, rows] : series)
+        if (rows) rows->load(d.section(name), what + " [" + name + "]");
+}
+
+void put_f64s(ByteWriter& w, std::initializer_list<double> v) {
+    for (double x : v) w.f64(x);
+}
+
+void hash_common(ByteWriter& w, const LjCommon& m) {
+    put_f64s(w, {m.cutoff, m.dt, m.bond_cutoff});
+    w.u8(m.tungsten);
+}
+
+/// The Taylor loop's accumulators: arrivals, t_rest, the field count and maximum, the
+/// Maxwell–Boltzmann tests and the defect frames.
+std::string save_taylor_progress(const TaylorResult& r, int field_no) {
+    ByteWriter w;
+    w.vec(r.arrival);
+    put_f64s(w, {r.t_rest, r.max_temperature});
+    w.i64(field_no);
+    w.u64(r.mb.size());
+    for (const auto& m : r.mb) {
+        put_f64s(w, {m.time, m.v_mean, m.temperature, m.chi2, m.p_value});
+        w.u64(m.atoms);
+        w.i64(m.dof);
+        w.u8(m.tested);
+        w.u8(m.consistent);
+    }
+    w.vec(r.defect_times);
+    w.vec(r.defect_counts);
+    w.vec(r.dislocation_counts);
+    return std::move(w.bytes());
+}
+void load_taylor_progress(std::string_view bytes, const std::string& what, TaylorResult& r, int& field_no) {
+    ByteReader b(bytes, what + " [taylor]");
+    const auto arrival = b.vec<double>();
+    if (arrival.size() != r.arrival.size()) throw CheckpointError(what + " [taylor]: another number of gauges");
+    r.arrival = arrival;
+    r.t_rest = b.f64();
+    r.max_temperature = b.f64();
+    field_no = static_cast<int>(b.i64());
+    r.mb.resize(b.u64());
+    for (auto& m : r.mb) {
+        for (double* v : {&m.time, &m.v_mean, &m.temperature, &m.chi2, &m.p_value}) *v = b.f64();
+        m.atoms = b.u64();
+        m.dof = static_cast<int>(b.i64());
+        m.tested = b.u8() != 0;
+        m.consistent = b.u8() != 0;
+    }
+    r.defect_times = b.vec<double>();
+    r.defect_counts = b.vec<std::int64_t>();
+    r.dislocation_counts = b.vec<std::int64_t>();
+    b.expect_done();
+}
+
 }  // namespace
+
+std::uint64_t taylor_config_hash(const TaylorConfig& c) {
+    ByteWriter w;
+    w.str("taylor");
+    hash_common(w, c.md);
+    for (int v : {c.nx, c.ny, c.samples, c.snapshots, c.mb_samples, c.defect_frames}) w.i64(v);
+    put_f64s(w, {c.v_over_CL, c.t_end_over_transit, c.stop_at_eroded, c.gauge_radius, c.arrival_fraction, c.field_radius,
+                 c.field_spacing, c.mb_center_over_L0, c.mb_region_radius, c.mb_radius, c.defect_cutoff});
+    w.u8(c.stop_at_rest);
+    w.u8(c.gauges);
+    w.vec(c.temperature_radii);
+    w.vec(c.field_times_over_transit);
+    return fnv1a64(w.bytes());
+}
+
+std::uint64_t plate_config_hash(const PlateImpactConfig& c) {
+    ByteWriter w;
+    w.str("plate_impact");
+    hash_common(w, c.md);
+    for (int v : {c.flyer_nx, c.flyer_ny, c.target_nx, c.target_ny, c.support_atoms, c.samples}) w.i64(v);
+    put_f64s(w, {c.v_m_s, c.gauge_radius, c.t_end_over_transit});
+    w.vec(c.gauge_depths);
+    return fnv1a64(w.bytes());
+}
 
 TaylorConfig read_taylor_config(Scene& s) {
     TaylorConfig c;
@@ -157,7 +251,7 @@ PlateImpactConfig quick_plate_impact(PlateImpactConfig c) {
     return c;
 }
 
-TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
+TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const TensionHooks& hooks) {
     const auto wall0 = std::chrono::steady_clock::now();
     TaylorResult r;
     Geometry g;
@@ -190,15 +284,14 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
     const std::int64_t snap_every = c.snapshots > 0 ? std::max<std::int64_t>(1, nsteps / (c.snapshots + 1)) : 0;
     std::unique_ptr<SnapshotWriter> snaps;
     if (!out.empty()) snaps = std::make_unique<SnapshotWriter>(out / "snapshots");
-    write_snapshot(snaps, e);
-    std::unique_ptr<CsvWriter> hist, gcsv, tcsv;
+    // the series are held in memory (CsvRows) until the end, so that a checkpoint holds them
+    std::unique_ptr<CsvRows> hist, gcsv, tcsv;
     if (!out.empty()) {
-        hist = std::make_unique<CsvWriter>(out / "history.csv",
-                                           std::vector<std::string>{"time", "v_mean", "kinetic", "potential", "wall_force"});
+        hist = std::make_unique<CsvRows>(std::vector<std::string>{"time", "v_mean", "kinetic", "potential", "wall_force"});
         if (c.gauges) {
             std::vector<std::string> cols{"time"};
             for (int k = 1; k <= 6; ++k) cols.push_back(fmt::format("M{}_vy", k));
-            gcsv = std::make_unique<CsvWriter>(out / "gauges.csv", cols);
+            gcsv = std::make_unique<CsvRows>(cols);
         }
         if (!c.temperature_radii.empty()) {
             std::vector<std::string> cols{"time"};
@@ -206,7 +299,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
             for (double R : c.temperature_radii) cols.push_back(fmt::format("T_R{}", R));
             if (c.md.tungsten)
                 for (double R : c.temperature_radii) cols.push_back(fmt::format("T_R{}_K", R));
-            tcsv = std::make_unique<CsvWriter>(out / "temperature.csv", cols);
+            tcsv = std::make_unique<CsvRows>(cols);
         }
     }
     std::vector<double> field_steps;
@@ -254,7 +347,6 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
         }
         return vm;
     };
-    sample();
     const std::int64_t mb_every = c.mb_samples > 0 ? std::max<std::int64_t>(1, nsteps / c.mb_samples) : 0;
     auto mb_test = [&]() {
         // Fig. 3.5: velocities of the atoms in the proximal area against the 2D Maxwell–Boltzmann law
@@ -301,7 +393,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
     };
     // Fig. 3.8: defect atoms (interior atoms with coordination ≠ 6, Defects.hpp, M11)
     const std::int64_t defect_every = c.defect_frames > 0 ? std::max<std::int64_t>(1, nsteps / c.defect_frames) : 0;
-    std::unique_ptr<CsvWriter> dcsv, dncsv, bcsv;
+    std::unique_ptr<CsvRows> dcsv, dncsv, bcsv;
     if (!out.empty() && defect_every > 0) {
         std::vector<std::string> cols{"frame", "time"};
         if (c.md.tungsten) cols.push_back("time_ps");
@@ -310,9 +402,9 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
         cols_n.insert(cols_n.end(), {"defects", "dislocations", "closed_regions", "open_regions", "max_rotation_deg"});
         cols_b.insert(cols_b.end(), {"x", "y", "n1", "n2", "bx", "by", "bx_lab", "by_lab", "glide_deg", "rotation_deg", "triangles",
                                      "circuit_bonds", "corner_distance", "height"});
-        dcsv = std::make_unique<CsvWriter>(out / "defects.csv", cols);
-        dncsv = std::make_unique<CsvWriter>(out / "defect_counts.csv", cols_n);
-        bcsv = std::make_unique<CsvWriter>(out / "dislocations.csv", cols_b);
+        dcsv = std::make_unique<CsvRows>(cols);
+        dncsv = std::make_unique<CsvRows>(cols_n);
+        bcsv = std::make_unique<CsvRows>(cols_b);
     }
     // the nose corners: the first and last atom of row 0 (append_block's order), followed as they move
     const std::array<std::size_t, 2> corners{0, static_cast<std::size_t>(c.nx - 1)};
@@ -355,7 +447,26 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
             dcsv->row(row);
         }
     };
-    for (std::int64_t k = 1; k <= nsteps; ++k) {
+    // checkpoints (docs/scenes/lattice_checkpoint.md): what the loop accumulated, the pair
+    // list and the series; the gauges, corners and E0 above are of the initial state
+    const std::vector<std::pair<std::string, CsvRows*>> series{{"rows.history", hist.get()},       {"rows.gauges", gcsv.get()},
+                                                               {"rows.temperature", tcsv.get()},   {"rows.defects", dcsv.get()},
+                                                               {"rows.defect_counts", dncsv.get()}, {"rows.dislocations", bcsv.get()}};
+    StepLoopCheckpoints ckpt(e, hooks.checkpoint, hooks.stop_requested, "taylor", [&] { return taylor_config_hash(c); },
+                             [&](StepLoopCheckpoints::Sections& s) {
+                                 save_md_run(s, *pair, snaps.get(), series);
+                                 s["taylor"] = save_taylor_progress(r, field_no);
+                             });
+    const bool resumed = ckpt.resume([&](const CheckpointData& d, const std::string& what) {
+        load_md_run(d, what, *pair, snaps.get(), series);
+        load_taylor_progress(d.section("taylor"), what, r, field_no);
+    });
+    if (!resumed) {
+        write_snapshot(snaps, e);
+        sample();
+    }
+    bool stopped = false;
+    for (std::int64_t k = e.step_count() + 1; !ckpt.finished_before() && k <= nsteps; ++k) {
         e.step();
         if (mb_every > 0 && k % mb_every == 0) mb_test();
         if (defect_every > 0 && k % defect_every == 0) defect_frame();
@@ -387,8 +498,20 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
                 const auto sz = fragment_sizes(fragment_labels(e, *pair, c.md.bond_cutoff));
                 if (1.0 - static_cast<double>(sz.front()) / static_cast<double>(e.size()) >= c.stop_at_eroded) break;
             }
+            if (k < nsteps && ckpt.poll(r.stop_reason)) {  // the last work of the step: resume at k + 1
+                stopped = true;
+                break;
+            }
         }
     }
+    r.resumed_from_step = ckpt.resumed_from_step();
+    r.steps = e.step_count();
+    r.atoms = e.size();
+    if (stopped) {  // no outputs: the run continues from the checkpoint
+        r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        return r;
+    }
+    ckpt.finish(r.stop_reason);
     // fragments and the final length (largest fragment's extent along y)
     const auto labels = fragment_labels(e, *pair, c.md.bond_cutoff);
     r.fragment_sizes = fragment_sizes(labels);
@@ -412,10 +535,10 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
     const Energies en1 = e.energies();
     r.energy_drift = std::abs(en1.kinetic + en1.potential - E0) / std::abs(E0);
     if (!out.empty()) {
-        if (hist) hist->commit();
-        if (gcsv) gcsv->commit();
-        if (tcsv) tcsv->commit();
-        if (dcsv) dcsv->commit(), dncsv->commit(), bcsv->commit();
+        hist->write(out / "history.csv");
+        if (gcsv) gcsv->write(out / "gauges.csv");
+        if (tcsv) tcsv->write(out / "temperature.csv");
+        if (dcsv) dcsv->write(out / "defects.csv"), dncsv->write(out / "defect_counts.csv"), bcsv->write(out / "dislocations.csv");
         std::vector<double> m, n;
         cumulative_distribution(r.fragment_sizes, m, n);
         CsvWriter f(out / "fragments.csv", {"size", "cumulative_count"});
@@ -432,8 +555,6 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out) {
             mc.commit();
         }
     }
-    r.steps = e.step_count();
-    r.atoms = e.size();
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return r;
 }
@@ -496,7 +617,7 @@ nlohmann::json taylor_summary_json(const TaylorConfig& c, const TaylorResult& r)
     return j;
 }
 
-PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const fs::path& out) {
+PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const fs::path& out, const TensionHooks& hooks) {
     const auto wall0 = std::chrono::steady_clock::now();
     PlateImpactResult r;
     Geometry g;
@@ -549,13 +670,47 @@ PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const fs::path& o
     };
     std::unique_ptr<SnapshotWriter> snaps;
     if (!out.empty()) snaps = std::make_unique<SnapshotWriter>(out / "snapshots");
-    write_snapshot(snaps, e);
-    sample();
-    for (std::int64_t k = 1; k <= nsteps; ++k) {
-        e.step(&drive);
-        if (k % every == 0 || k == nsteps) sample();
-        if (snaps && k == nsteps / 2) write_snapshot(snaps, e);
+    // checkpoints (docs/scenes/lattice_checkpoint.md): the σ_y series, the pair list and the
+    // frames; the supports, gauges and bonds above are of the initial state
+    StepLoopCheckpoints ckpt(e, hooks.checkpoint, hooks.stop_requested, "plate_impact", [&] { return plate_config_hash(c); },
+                             [&](StepLoopCheckpoints::Sections& s) {
+                                 save_md_run(s, *pair, snaps.get(), {});
+                                 ByteWriter w;
+                                 w.vec(times);
+                                 for (const auto& g : sig) w.vec(g);
+                                 s["plate"] = std::move(w.bytes());
+                             });
+    const bool resumed = ckpt.resume([&](const CheckpointData& d, const std::string& what) {
+        load_md_run(d, what, *pair, snaps.get(), {});
+        ByteReader b(d.section("plate"), what + " [plate]");
+        times = b.vec<double>();
+        for (auto& g : sig)
+            if ((g = b.vec<double>()).size() != times.size()) throw CheckpointError(what + " [plate]: series of unequal length");
+        b.expect_done();
+    });
+    if (!resumed) {
+        write_snapshot(snaps, e);
+        sample();
     }
+    bool stopped = false;
+    for (std::int64_t k = e.step_count() + 1; !ckpt.finished_before() && k <= nsteps; ++k) {
+        e.step(&drive);
+        const bool sampled = k % every == 0 || k == nsteps;
+        if (sampled) sample();
+        if (snaps && k == nsteps / 2) write_snapshot(snaps, e);
+        if (sampled && k < nsteps && ckpt.poll(r.stop_reason)) {  // the last work of the step: resume at k + 1
+            stopped = true;
+            break;
+        }
+    }
+    r.resumed_from_step = ckpt.resumed_from_step();
+    r.steps = e.step_count();
+    r.atoms = n;
+    if (stopped) {  // no outputs: the run continues from the checkpoint
+        r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        return r;
+    }
+    ckpt.finish(r.stop_reason);
     // the first compressive pulse at each gauge: from the first interaction (the faces enter the
     // cutoff, t_c; the attraction then pulls them together) until the first reflection can
     // arrive — from the target's free surface or the flyer's rear, at C_L (M8)
@@ -609,8 +764,6 @@ PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const fs::path& o
         write_snapshot(snaps, e);
         snaps->finish();
     }
-    r.steps = e.step_count();
-    r.atoms = n;
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return r;
 }

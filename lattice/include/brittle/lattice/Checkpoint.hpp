@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <string>
@@ -28,9 +29,15 @@
 #include <nlohmann/json.hpp>
 
 #include "brittle/common/Error.hpp"
+#include "brittle/common/Writers.hpp"
 #include "brittle/lattice/Engine.hpp"
 
 namespace brittle::lattice {
+
+namespace md {
+class PairTerm;
+}
+class SnapshotWriter;
 
 /// Format version of the checkpoint file; bump on any change of a section's layout.
 constexpr std::uint32_t kCheckpointFormatVersion = 1;
@@ -182,5 +189,73 @@ private:
 
 /// True when `stop_reason` is one that poll() sets: the run stopped early and continues from its checkpoint.
 bool stopped_for_resume(const std::string& stop_reason);
+
+// ---- step-loop runs (the LJ Taylor and planar-impact tests, issue 5) ---------------------
+
+/// Rows of a CSV kept in memory until the run finishes, so that a checkpoint can hold them
+/// (a CsvWriter streams into its temporary file, which a stopped run discards).  write()
+/// gives the file a CsvWriter would have written from the same rows, byte for byte.
+class CsvRows {
+public:
+    explicit CsvRows(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+    void row(std::vector<CsvCell> cells);                 ///< checked against the header
+    void row(std::initializer_list<CsvCell> cells) { row(std::vector<CsvCell>(cells)); }
+    void row(const std::vector<double>& values) { row(std::vector<CsvCell>(values.begin(), values.end())); }
+    std::size_t rows() const { return rows_.size(); }
+    void write(const std::filesystem::path& file) const;  ///< atomic (CsvWriter)
+    std::string save() const;                             ///< the rows as a checkpoint section
+    void load(std::string_view bytes, const std::string& what);  ///< replaces the rows; CheckpointError when malformed
+
+private:
+    std::vector<std::string> columns_;
+    std::vector<std::vector<CsvCell>> rows_;
+};
+
+/// The md pair term's Verlet-list reference (md::VerletList::Reference) and cell as a
+/// checkpoint section, and back: the restored list is the one the run had, pair for pair.
+std::string encode_pair_list(const md::PairTerm& pair);
+void restore_pair_list(md::PairTerm& pair, std::string_view bytes, const std::string& what);
+/// A SnapshotWriter's frame list as a section, and back (SnapshotWriter::resume_frames).
+std::string encode_frames(const SnapshotWriter& w);
+void restore_frames(SnapshotWriter& w, std::string_view bytes, const std::string& what);
+
+/// The checkpoints of a run that steps one Engine and decides at its sample points: the
+/// policy's files (RunCheckpoints), the decision (SamplePointCheckpoints), the "engine"
+/// section, and the run's own sections (what it accumulated) through `save` and `load`.
+/// Usage: build the run as a fresh one (everything derived from the initial state), then
+/// resume(load); loop from engine.step_count() + 1 unless finished_before(); poll() at
+/// each sample point (stop when it says so, writing no outputs); finish() at the end.
+class StepLoopCheckpoints {
+public:
+    using Sections = std::map<std::string, std::string>;
+    StepLoopCheckpoints(Engine& engine, const CheckpointPolicy& policy, std::function<bool()> stop_requested,
+                        std::string experiment, const std::function<std::uint64_t()>& hash,
+                        std::function<void(Sections&)> save);
+    StepLoopCheckpoints(const StepLoopCheckpoints&) = delete;  // the poller refers to the policy inside
+    StepLoopCheckpoints& operator=(const StepLoopCheckpoints&) = delete;
+    /// With policy.resume and a checkpoint of `experiment` in the folder (another scene's is
+    /// a CheckpointError): the engine state imported, the checkpoint given to `load`; true then.
+    bool resume(const std::function<void(const CheckpointData&, const std::string& what)>& load);
+    bool finished_before() const { return finished_before_; }
+    /// Step of the checkpoint this session continued (-1: a fresh run).
+    std::int64_t resumed_from_step() const { return resumed_from_step_; }
+    /// At a sample point: writes a checkpoint when one is due; true (and `stop_reason` set)
+    /// when the run must stop now.
+    bool poll(std::string& stop_reason);
+    /// The run finished in this session: the last checkpoint, marked finished (a --resume
+    /// after it writes the outputs without stepping again).
+    void finish(const std::string& stop_reason);
+
+private:
+    void write(bool finished, const std::string& stop_reason);
+    Engine& e_;
+    RunCheckpoints files_;
+    std::function<void(Sections&)> save_;
+    std::string experiment_;
+    std::function<bool()> stop_requested_;
+    std::optional<SamplePointCheckpoints> poller_;  ///< from the step the session starts at
+    bool finished_before_ = false;
+    std::int64_t resumed_from_step_ = -1;
+};
 
 }  // namespace brittle::lattice

@@ -4,6 +4,7 @@
 /// text + dump local for links, VTU + PVD), and the damage picture (gnuplot).
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "brittle/lattice/Cavity.hpp"
@@ -29,6 +30,10 @@ public:
     explicit SnapshotWriter(std::filesystem::path dir);
     void write(const Frame& f);
     void finish();
+    /// The frames written so far (time, file) for a checkpoint; resume_frames puts them back
+    /// after a resume, so that finish() lists the earlier session's frames too.
+    const std::vector<std::pair<double, std::string>>& frames() const { return frames_; }
+    void resume_frames(std::vector<std::pair<double, std::string>> f) { frames_ = std::move(f); }
 
 private:
     std::filesystem::path dir_;

@@ -19,12 +19,15 @@ namespace brittle::lattice {
 std::vector<std::string> experiment_names();
 /// Whether `name` is one of experiment_names().
 bool is_experiment(const std::string& name);
-/// Reads the scene of experiment `name`, runs it and writes its outputs into o.out.
-/// Returns the exit code.
-int run_experiment_scene(const std::string& name, Scene& scene, const SceneRunOptions& o);
-/// The concrete plate impact and the Appendix D transition (what run_experiment_scene
-/// calls); with o.checkpoint_for they write checkpoints and resume (issue 10,
+/// A runner: reads the scene, runs it, writes its outputs into o.out; returns the exit code.
+/// Every one of them, given o.checkpoint_for, writes checkpoints and resumes (issue 10,
 /// docs/scenes/lattice_checkpoint.md); a stopped run writes no outputs and returns 130.
+using SceneRunner = int (*)(Scene&, const SceneRunOptions&);
+/// The runner of experiment `name` (Error when it is none of experiment_names()).
+SceneRunner experiment_runner(const std::string& name);
+/// experiment_runner(name)(scene, o).
+int run_experiment_scene(const std::string& name, Scene& scene, const SceneRunOptions& o);
+/// The concrete plate impact and the Appendix D transition (what run_experiment_scene calls).
 int run_concrete_impact_scene(Scene& scene, const SceneRunOptions& o);
 int run_elastic_transition_scene(Scene& scene, const SceneRunOptions& o);
 

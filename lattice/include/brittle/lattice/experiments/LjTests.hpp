@@ -18,6 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "brittle/lattice/Tension.hpp"
+
 namespace brittle {
 class Scene;
 }
@@ -85,6 +87,8 @@ struct TaylorResult {
     std::vector<double> defect_times;     ///< Fig. 3.8: instants of the defect frames [t0]
     std::vector<std::int64_t> defect_counts;  ///< defect atoms at each frame [-]
     std::vector<std::int64_t> dislocation_counts;  ///< closed defect regions with b ≠ 0 at each frame (Burgers circuits, M12) [-]
+    std::string stop_reason = "finished";  ///< or "interrupted" / "max walltime reached" (a checkpoint to resume from)
+    std::int64_t resumed_from_step = -1;   ///< step of the checkpoint it continued (-1: a fresh run)
 };
 
 struct PlateImpactConfig {
@@ -112,6 +116,8 @@ struct PlateImpactResult {
     double wall_time_s = 0;
     std::int64_t steps = 0;
     std::size_t atoms = 0;
+    std::string stop_reason = "finished";  ///< or "interrupted" / "max walltime reached" (a checkpoint to resume from)
+    std::int64_t resumed_from_step = -1;   ///< step of the checkpoint it continued (-1: a fresh run)
 };
 
 TaylorConfig read_taylor_config(Scene& scene);
@@ -119,11 +125,19 @@ PlateImpactConfig read_plate_impact_config(Scene& scene);
 TaylorConfig quick_taylor(TaylorConfig c);
 PlateImpactConfig quick_plate_impact(PlateImpactConfig c);
 
+/// Hash of every configuration value that changes the run's results (not threads): the
+/// scene hash of its checkpoints.
+std::uint64_t taylor_config_hash(const TaylorConfig& c);
+std::uint64_t plate_config_hash(const PlateImpactConfig& c);
+
 /// Runs the test and writes its files into `out` (if not empty): history.csv, gauges.csv,
 /// fragments.csv, temperature.csv, field_K.csv, defects.csv, defect_counts.csv, snapshots/ (Taylor); stress.csv,
-/// damage_profile.csv, snapshots/ (plate impact).
-TaylorResult run_taylor(const TaylorConfig& c, const std::filesystem::path& out = {});
-PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const std::filesystem::path& out = {});
+/// damage_profile.csv, snapshots/ (plate impact).  With hooks.checkpoint (docs/scenes/lattice_checkpoint.md)
+/// it writes checkpoints at its sample points and resumes from one bit-identically; a stop
+/// request or the deadline ends it after a checkpoint with stop_reason "interrupted" /
+/// "max walltime reached" and no outputs (field_K.csv and snapshot frames written so far stay).
+TaylorResult run_taylor(const TaylorConfig& c, const std::filesystem::path& out = {}, const TensionHooks& hooks = {});
+PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const std::filesystem::path& out = {}, const TensionHooks& hooks = {});
 nlohmann::json taylor_summary_json(const TaylorConfig& c, const TaylorResult& r);
 nlohmann::json plate_summary_json(const PlateImpactConfig& c, const PlateImpactResult& r);
 
