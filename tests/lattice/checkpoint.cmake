@@ -5,9 +5,10 @@ brittle_add_test(lattice_checkpoint_tests
   LIBS brittle::lattice nlohmann_json::nlohmann_json
   LABELS lattice)
 add_dependencies(lattice_checkpoint_tests brittle-lattice)
-# ... and of the issue-5 experiments on the Engine's state (concrete impact, Appendix D)
+# ... and of the issue-5 experiments on the Engine's state (concrete impact, Appendix D, the LJ Taylor and plate runs)
 brittle_add_test(lattice_checkpoint_experiment_tests
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/checkpoint/test_checkpoint_experiments.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/checkpoint/test_checkpoint_md.cpp
   LIBS brittle::lattice nlohmann_json::nlohmann_json
   LABELS lattice)
 add_dependencies(lattice_checkpoint_experiment_tests brittle-lattice)

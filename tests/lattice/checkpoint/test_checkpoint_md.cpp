@@ -1,0 +1,229 @@
+// Checkpoints of the LJ molecular-dynamics runs (issue 5; docs/scenes/lattice_checkpoint.md):
+// the Taylor bar (§3.1) and the planar impact (§3.2), stopped twice at seeded sample points
+// and resumed, give every output file of the uninterrupted run byte for byte; a checkpoint
+// of another configuration is refused; the md pair list restored from a checkpoint is the
+// uninterrupted run's list, pair for pair; the binary continues a Taylor scene stopped at
+// --max-walltime.  Tiny sizes (well under a second each in Release).
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "TestFiles.hpp"
+#include "brittle/common/Random.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
+#include "brittle/lattice/experiments/LjTests.hpp"
+#include "brittle/lattice/md/PairTerm.hpp"
+#include "brittle/lattice/md/Potentials.hpp"
+#include "brittle/lattice/md/System.hpp"
+
+namespace fs = std::filesystem;
+using namespace brittle;
+using namespace brittle::lattice;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) { return brittle::testing::fresh_dir("brittle_checkpoint_md_test_", name); }
+using brittle::testing::slurp;
+
+/// A 7 × 41 tungsten bar at 700 m/s with everything the run accumulates switched on: the
+/// gauges, the temperature probe and two field maps, snapshots, Maxwell–Boltzmann tests and
+/// defect frames (about 2000 steps, 40 sample points).
+TaylorConfig tiny_taylor() {
+    TaylorConfig c;
+    c.md.tungsten = true;
+    c.nx = 7;
+    c.ny = 41;
+    c.v_over_CL = 0.15;
+    c.t_end_over_transit = 2.0;
+    c.temperature_radii = {2.0, 3.0};
+    c.field_times_over_transit = {0.5, 1.5};
+    c.samples = 40;
+    c.snapshots = 3;
+    c.mb_samples = 4;
+    c.mb_region_radius = 6.0;
+    c.defect_frames = 3;
+    return c;
+}
+
+/// A 15 × 7 flyer at 700 m/s onto a 15 × 25 target (about 1800 steps, 40 sample points).
+PlateImpactConfig tiny_plate() {
+    PlateImpactConfig c;
+    c.md.tungsten = true;
+    c.flyer_nx = 15;
+    c.flyer_ny = 7;
+    c.target_nx = 15;
+    c.target_ny = 25;
+    c.gauge_radius = 1.5;
+    c.samples = 40;
+    return c;
+}
+
+/// Two sample points drawn from a fixed seed: the first session stops at poll `first`, the
+/// resumed one at its poll `second` (both away from the ends of a series of n).
+std::pair<int, int> seeded_stops(int n, std::uint64_t entity) {
+    RandomStream rs(20261213, 5, entity);
+    const int first = 2 + static_cast<int>(rs.uniform() * (n / 2 - 4));
+    const int second = 2 + static_cast<int>(rs.uniform() * (n / 2 - 4));
+    return {first, second};
+}
+
+/// Hooks that stop the run at its poll number `at` (0: never), checkpoints in `dir`.
+TensionHooks stop_at(const fs::path& dir, int at, bool resume, int& polls) {
+    TensionHooks h;
+    h.checkpoint.dir = dir;
+    h.checkpoint.every_steps = 200;  // periodic checkpoints between the stops as well
+    h.checkpoint.resume = resume;
+    h.checkpoint.note = [](const std::string&) {};
+    polls = 0;
+    h.stop_requested = [&polls, at] { return ++polls == at; };
+    return h;
+}
+
+/// Every file below `full` has a byte-identical twin below `other`, and no file is extra.
+void check_same_tree(const fs::path& full, const fs::path& other) {
+    std::size_t files = 0;
+    for (const auto& f : fs::recursive_directory_iterator(full)) {
+        if (!f.is_regular_file()) continue;
+        const fs::path rel = fs::relative(f.path(), full);
+        INFO(rel.string());
+        CHECK(slurp(other / rel) == slurp(f.path()));
+        ++files;
+    }
+    std::size_t others = 0;
+    for (const auto& f : fs::recursive_directory_iterator(other)) others += f.is_regular_file();
+    CHECK(others == files);
+    REQUIRE(files > 0);
+    std::cout << "lattice checkpoint md test: " << files << " files byte-identical in " << other.string() << "\n";
+}
+
+/// Runs `run(hooks)` stopped at two seeded polls, resumed after each; returns the last result.
+template <class Run>
+auto stopped_twice(const fs::path& ckpt, std::pair<int, int> stops, Run&& run) {
+    int polls = 0;
+    const auto part = run(stop_at(ckpt, stops.first, false, polls));
+    REQUIRE(part.stop_reason == "interrupted");
+    const auto part2 = run(stop_at(ckpt, stops.second, true, polls));
+    REQUIRE(part2.stop_reason == "interrupted");
+    CHECK(part2.resumed_from_step == part.steps);
+    const auto resumed = run(stop_at(ckpt, 0, true, polls));
+    CHECK(resumed.resumed_from_step == part2.steps);
+    CHECK(resumed.stop_reason == "finished");
+    return resumed;
+}
+
+}  // namespace
+
+TEST_CASE("lattice checkpoint: a Taylor bar stopped twice at seeded sample points resumes with every output byte-identical",
+          "[lattice][checkpoint][md]") {
+    const TaylorConfig c = tiny_taylor();
+    const fs::path d = fresh_dir("taylor");
+    const TaylorResult full = run_taylor(c, d / "full");
+    REQUIRE(full.mb.size() == 4);
+    REQUIRE(full.defect_times.size() == 3);
+    const auto stops = seeded_stops(c.samples, 0);
+    std::cout << "lattice checkpoint md test: Taylor stopped at polls " << stops.first << " and " << stops.second << "\n";
+    fs::create_directories(d / "resumed");
+    const TaylorResult resumed = stopped_twice(d / "ckpt", stops, [&](const TensionHooks& h) {
+        const TaylorResult r = run_taylor(c, d / "resumed", h);
+        if (r.stop_reason != "finished") CHECK_FALSE(fs::exists(d / "resumed" / "history.csv"));  // a stopped run writes no outputs
+        return r;
+    });
+    CHECK(resumed.steps == full.steps);
+    check_same_tree(d / "full", d / "resumed");
+    for (auto f : {&TaylorResult::L1, &TaylorResult::t_rest, &TaylorResult::c_disturbance, &TaylorResult::energy_drift,
+                   &TaylorResult::max_temperature})
+        CHECK(std::memcmp(&(resumed.*f), &(full.*f), sizeof(double)) == 0);
+    // another configuration does not take this checkpoint (scene hash)
+    TaylorConfig other = c;
+    other.t_end_over_transit = 3.0;
+    TensionHooks again;
+    again.checkpoint.dir = d / "ckpt";
+    again.checkpoint.resume = true;
+    CHECK_THROWS_WITH(run_taylor(other, {}, again), Catch::Contains("written for another scene"));
+    CHECK_THROWS_AS(run_plate_impact(tiny_plate(), {}, again), CheckpointError);  // another experiment
+}
+
+TEST_CASE("lattice checkpoint: a planar impact stopped twice at seeded sample points resumes with every output byte-identical",
+          "[lattice][checkpoint][md]") {
+    const PlateImpactConfig c = tiny_plate();
+    const fs::path d = fresh_dir("plate");
+    const PlateImpactResult full = run_plate_impact(c, d / "full");
+    const auto stops = seeded_stops(c.samples, 1);
+    std::cout << "lattice checkpoint md test: planar impact stopped at polls " << stops.first << " and " << stops.second << "\n";
+    fs::create_directories(d / "resumed");
+    const PlateImpactResult resumed =
+        stopped_twice(d / "ckpt", stops, [&](const TensionHooks& h) { return run_plate_impact(c, d / "resumed", h); });
+    CHECK(resumed.steps == full.steps);
+    check_same_tree(d / "full", d / "resumed");
+    for (int k = 0; k < 5; ++k) CHECK(std::memcmp(&resumed.peak_sigma_y[k], &full.peak_sigma_y[k], sizeof(double)) == 0);
+    PlateImpactConfig other = c;
+    other.v_m_s = 800.0;
+    TensionHooks again;
+    again.checkpoint.dir = d / "ckpt";
+    again.checkpoint.resume = true;
+    CHECK_THROWS_WITH(run_plate_impact(other, {}, again), Catch::Contains("written for another scene"));
+}
+
+TEST_CASE("lattice checkpoint: the md pair list restored from a checkpoint is the uninterrupted run's list, pair for pair",
+          "[lattice][checkpoint][md]") {
+    // a periodic 12 × 12 LJ crystal at T = 0.3 (ghost pairs across both edges; the list is
+    // rebuilt every few tens of steps): one engine runs 300 steps; another is rebuilt fresh,
+    // given the first one's state and list after 150, and runs the rest
+    auto start = [] {
+        auto cr = md::triangular_crystal(12, 12, 1.0, true, true);
+        auto e = std::make_unique<Engine>(cr.geometry, md::md_params(), 0.005);
+        md::thermalize(*e, 0.3, 11);
+        auto pair = md::attach_pair_term(*e, md::LennardJones{}, md::kLammpsLjCutoff, cr.box);
+        return std::make_pair(std::move(e), pair);
+    };
+    auto [a, pa] = start();
+    for (int s = 0; s < 150; ++s) a->step();
+    const Engine::State mid = a->export_state();
+    const std::string list = encode_pair_list(*pa);
+    for (int s = 0; s < 150; ++s) a->step();
+    REQUIRE(pa->list().rebuilds() > 2);
+    REQUIRE(pa->list().ghosts() > 0);
+    auto [b, pb] = start();
+    b->import_state(mid);
+    restore_pair_list(*pb, list, "test");
+    for (int s = 0; s < 150; ++s) b->step();
+    CHECK(pb->list().rebuilds() == pa->list().rebuilds());
+    CHECK(pb->list().start() == pa->list().start());
+    CHECK(pb->list().partners() == pa->list().partners());
+    CHECK(pb->list().ghost_source() == pa->list().ghost_source());
+    CHECK(std::memcmp(b->x().data(), a->x().data(), a->size() * sizeof(double)) == 0);
+    CHECK(std::memcmp(b->vy().data(), a->vy().data(), a->size() * sizeof(double)) == 0);
+    CHECK_THROWS_AS(restore_pair_list(*pb, list.substr(0, list.size() / 2), "test"), CheckpointError);  // truncated
+}
+
+TEST_CASE("lattice checkpoint: brittle-lattice run --resume continues a Taylor scene stopped at --max-walltime",
+          "[lattice][checkpoint][md]") {
+    const fs::path exe = brittle::testing::program_path("brittle-lattice");
+    REQUIRE(fs::exists(exe));
+    const fs::path d = fresh_dir("taylor_cli");
+    std::string scene = "'";  // built by appending (GCC 12 warns falsely on "literal" + string)
+    scene.append((fs::path(BRITTLE_SOURCE_DIR) / "scenes" / "taylor_wave_speed.toml").string())
+        .append("' --set taylor.nx=5 --set taylor.ny=41 --set output.samples=30 --set output.snapshots=1");
+    auto run = [&](const std::string& args, const char* log) { return brittle::testing::run_program(exe, args, d / log); };
+    REQUIRE(run("run " + scene + " --out '" + (d / "full").string() + "'", "full.log") == 0);
+    const fs::path part = d / "part";
+    // 1e-9 s: the stop comes at the first sample point after the start of each session
+    REQUIRE(run("run " + scene + " --out '" + part.string() + "' --max-walltime 1e-9", "part.log") == 130);
+    REQUIRE(fs::exists(part / "checkpoint" / "realization_000"));
+    CHECK_FALSE(fs::exists(part / "history.csv"));
+    REQUIRE(run("run --resume '" + part.string() + "' --max-walltime 1e-9", "part2.log") == 130);
+    REQUIRE(run("run --resume '" + part.string() + "'", "resume.log") == 0);
+    CHECK_FALSE(fs::exists(part / "checkpoint"));
+    for (const char* f : {"history.csv", "gauges.csv", "fragments.csv", "scene.resolved.toml", "snapshots/lattice.pvd"}) {
+        INFO(f);
+        CHECK(slurp(part / f) == slurp(d / "full" / f));
+    }
+    // run.json: the same but for the wall time, the moment it was written and the scene file the session read
+    auto a = nlohmann::json::parse(slurp(d / "full" / "run.json")), b = nlohmann::json::parse(slurp(part / "run.json"));
+    for (const char* k : {"wall_time_s", "written_utc", "scene_name"}) a.erase(k), b.erase(k);
+    CHECK(a == b);
+}
