@@ -129,12 +129,10 @@ std::string save_taylor_progress(const TaylorResult& r, int field_no) {
         put_f64s(w, {m.time, m.v_mean, m.temperature, m.chi2, m.p_value});
         w.u64(m.atoms);
         w.i64(m.dof);
-        w.u8(m.tested);
-        w.u8(m.consistent);
+        for (bool b : {m.tested, m.consistent}) w.u8(b);
     }
     w.vec(r.defect_times);
-    w.vec(r.defect_counts);
-    w.vec(r.dislocation_counts);
+    for (const auto* v : {&r.defect_counts, &r.dislocation_counts}) w.vec(*v);
     return std::move(w.bytes());
 }
 void load_taylor_progress(std::string_view bytes, const std::string& what, TaylorResult& r, int& field_no) {
@@ -150,12 +148,10 @@ void load_taylor_progress(std::string_view bytes, const std::string& what, Taylo
         for (double* v : {&m.time, &m.v_mean, &m.temperature, &m.chi2, &m.p_value}) *v = b.f64();
         m.atoms = b.u64();
         m.dof = static_cast<int>(b.i64());
-        m.tested = b.u8() != 0;
-        m.consistent = b.u8() != 0;
+        for (bool* f : {&m.tested, &m.consistent}) *f = b.u8() != 0;
     }
     r.defect_times = b.vec<double>();
-    r.defect_counts = b.vec<std::int64_t>();
-    r.dislocation_counts = b.vec<std::int64_t>();
+    for (auto* v : {&r.defect_counts, &r.dislocation_counts}) *v = b.vec<std::int64_t>();
     b.expect_done();
 }
 

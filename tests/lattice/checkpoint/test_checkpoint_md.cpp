@@ -33,33 +33,14 @@ using brittle::testing::slurp;
 /// gauges, the temperature probe and two field maps, snapshots, Maxwell–Boltzmann tests and
 /// defect frames (about 2000 steps, 40 sample points).
 TaylorConfig tiny_taylor() {
-    TaylorConfig c;
-    c.md.tungsten = true;
-    c.nx = 7;
-    c.ny = 41;
-    c.v_over_CL = 0.15;
-    c.t_end_over_transit = 2.0;
-    c.temperature_radii = {2.0, 3.0};
-    c.field_times_over_transit = {0.5, 1.5};
-    c.samples = 40;
-    c.snapshots = 3;
-    c.mb_samples = 4;
-    c.mb_region_radius = 6.0;
-    c.defect_frames = 3;
-    return c;
+    return {.md = {.tungsten = true}, .nx = 7, .ny = 41, .v_over_CL = 0.15, .t_end_over_transit = 2.0,
+            .temperature_radii = {2.0, 3.0}, .field_times_over_transit = {0.5, 1.5}, .samples = 40, .snapshots = 3,
+            .mb_samples = 4, .mb_region_radius = 6.0, .defect_frames = 3};
 }
 
 /// A 15 × 7 flyer at 700 m/s onto a 15 × 25 target (about 1800 steps, 40 sample points).
 PlateImpactConfig tiny_plate() {
-    PlateImpactConfig c;
-    c.md.tungsten = true;
-    c.flyer_nx = 15;
-    c.flyer_ny = 7;
-    c.target_nx = 15;
-    c.target_ny = 25;
-    c.gauge_radius = 1.5;
-    c.samples = 40;
-    return c;
+    return {.md = {.tungsten = true}, .flyer_nx = 15, .flyer_ny = 7, .target_nx = 15, .target_ny = 25, .gauge_radius = 1.5, .samples = 40};
 }
 
 /// Two sample points drawn from a fixed seed: the first session stops at poll `first`, the
@@ -83,6 +64,14 @@ TensionHooks stop_at(const fs::path& dir, int at, bool resume, int& polls) {
     return h;
 }
 
+/// Hooks that resume from the checkpoints in `dir`.
+TensionHooks resume_from(const fs::path& dir) {
+    TensionHooks h;
+    h.checkpoint.dir = dir;
+    h.checkpoint.resume = true;
+    return h;
+}
+
 /// Every file below `full` has a byte-identical twin below `other`, and no file is extra.
 void check_same_tree(const fs::path& full, const fs::path& other) {
     std::size_t files = 0;
@@ -100,72 +89,54 @@ void check_same_tree(const fs::path& full, const fs::path& other) {
     std::cout << "lattice checkpoint md test: " << files << " files byte-identical in " << other.string() << "\n";
 }
 
-/// Runs `run(hooks)` stopped at two seeded polls, resumed after each; returns the last result.
-template <class Run>
-auto stopped_twice(const fs::path& ckpt, std::pair<int, int> stops, Run&& run) {
+/// The uninterrupted run of `c` (`run(config, out, hooks)`) into DIR/full, and the run
+/// stopped at two seeded polls and resumed after each into DIR/resumed: every file of the
+/// two folders byte-identical; then the checkpoint refused to `c` changed by `change`
+/// (another scene).  Returns (uninterrupted, resumed) results.
+template <class Config, class Change, class Run>
+auto full_and_resumed(const std::string& name, std::uint64_t entity, const Config& c, Change&& change, Run&& run) {
+    const fs::path d = fresh_dir(name), ckpt = d / "ckpt";
+    const auto full = run(c, d / "full", TensionHooks{});
+    const auto stops = seeded_stops(c.samples, entity);
+    std::cout << "lattice checkpoint md test: " << name << " stopped at polls " << stops.first << " and " << stops.second << "\n";
+    fs::create_directories(d / "resumed");
     int polls = 0;
-    const auto part = run(stop_at(ckpt, stops.first, false, polls));
+    const auto part = run(c, d / "resumed", stop_at(ckpt, stops.first, false, polls));
     REQUIRE(part.stop_reason == "interrupted");
-    const auto part2 = run(stop_at(ckpt, stops.second, true, polls));
+    for (const char* f : {"history.csv", "stress.csv"}) CHECK_FALSE(fs::exists(d / "resumed" / f));  // a stopped run writes no series
+    const auto part2 = run(c, d / "resumed", stop_at(ckpt, stops.second, true, polls));
     REQUIRE(part2.stop_reason == "interrupted");
     CHECK(part2.resumed_from_step == part.steps);
-    const auto resumed = run(stop_at(ckpt, 0, true, polls));
+    const auto resumed = run(c, d / "resumed", stop_at(ckpt, 0, true, polls));
     CHECK(resumed.resumed_from_step == part2.steps);
     CHECK(resumed.stop_reason == "finished");
-    return resumed;
+    CHECK(resumed.steps == full.steps);
+    check_same_tree(d / "full", d / "resumed");
+    Config other = c;
+    change(other);
+    CHECK_THROWS_WITH(run(other, {}, resume_from(ckpt)), Catch::Contains("written for another scene"));
+    return std::make_pair(full, resumed);
 }
 
 }  // namespace
 
 TEST_CASE("lattice checkpoint: a Taylor bar stopped twice at seeded sample points resumes with every output byte-identical",
           "[lattice][checkpoint][md]") {
-    const TaylorConfig c = tiny_taylor();
-    const fs::path d = fresh_dir("taylor");
-    const TaylorResult full = run_taylor(c, d / "full");
-    REQUIRE(full.mb.size() == 4);
-    REQUIRE(full.defect_times.size() == 3);
-    const auto stops = seeded_stops(c.samples, 0);
-    std::cout << "lattice checkpoint md test: Taylor stopped at polls " << stops.first << " and " << stops.second << "\n";
-    fs::create_directories(d / "resumed");
-    const TaylorResult resumed = stopped_twice(d / "ckpt", stops, [&](const TensionHooks& h) {
-        const TaylorResult r = run_taylor(c, d / "resumed", h);
-        if (r.stop_reason != "finished") CHECK_FALSE(fs::exists(d / "resumed" / "history.csv"));  // a stopped run writes no outputs
-        return r;
-    });
-    CHECK(resumed.steps == full.steps);
-    check_same_tree(d / "full", d / "resumed");
+    const auto [full, resumed] = full_and_resumed("taylor", 0, tiny_taylor(), [](TaylorConfig& o) { o.t_end_over_transit = 3.0; }, run_taylor);
+    CHECK((full.mb.size() == 4 && full.defect_times.size() == 3));  // every accumulator is in use
     for (auto f : {&TaylorResult::L1, &TaylorResult::t_rest, &TaylorResult::c_disturbance, &TaylorResult::energy_drift,
                    &TaylorResult::max_temperature})
         CHECK(std::memcmp(&(resumed.*f), &(full.*f), sizeof(double)) == 0);
-    // another configuration does not take this checkpoint (scene hash)
-    TaylorConfig other = c;
-    other.t_end_over_transit = 3.0;
-    TensionHooks again;
-    again.checkpoint.dir = d / "ckpt";
-    again.checkpoint.resume = true;
-    CHECK_THROWS_WITH(run_taylor(other, {}, again), Catch::Contains("written for another scene"));
-    CHECK_THROWS_AS(run_plate_impact(tiny_plate(), {}, again), CheckpointError);  // another experiment
+    CHECK(run_taylor(tiny_taylor(), {}, resume_from(fresh_dir("taylor_none"))).resumed_from_step == -1);  // no checkpoint there: a fresh run
 }
 
 TEST_CASE("lattice checkpoint: a planar impact stopped twice at seeded sample points resumes with every output byte-identical",
           "[lattice][checkpoint][md]") {
-    const PlateImpactConfig c = tiny_plate();
-    const fs::path d = fresh_dir("plate");
-    const PlateImpactResult full = run_plate_impact(c, d / "full");
-    const auto stops = seeded_stops(c.samples, 1);
-    std::cout << "lattice checkpoint md test: planar impact stopped at polls " << stops.first << " and " << stops.second << "\n";
-    fs::create_directories(d / "resumed");
-    const PlateImpactResult resumed =
-        stopped_twice(d / "ckpt", stops, [&](const TensionHooks& h) { return run_plate_impact(c, d / "resumed", h); });
-    CHECK(resumed.steps == full.steps);
-    check_same_tree(d / "full", d / "resumed");
+    const auto [full, resumed] = full_and_resumed("plate", 1, tiny_plate(), [](PlateImpactConfig& o) { o.v_m_s = 800.0; }, run_plate_impact);
     for (int k = 0; k < 5; ++k) CHECK(std::memcmp(&resumed.peak_sigma_y[k], &full.peak_sigma_y[k], sizeof(double)) == 0);
-    PlateImpactConfig other = c;
-    other.v_m_s = 800.0;
-    TensionHooks again;
-    again.checkpoint.dir = d / "ckpt";
-    again.checkpoint.resume = true;
-    CHECK_THROWS_WITH(run_plate_impact(other, {}, again), Catch::Contains("written for another scene"));
+    // a Taylor run does not take the planar impact's checkpoint (another experiment)
+    CHECK_THROWS_AS(run_taylor(tiny_taylor(), {}, resume_from(fs::temp_directory_path() / "brittle_checkpoint_md_test_plate" / "ckpt")),
+                    CheckpointError);
 }
 
 TEST_CASE("lattice checkpoint: the md pair list restored from a checkpoint is the uninterrupted run's list, pair for pair",
