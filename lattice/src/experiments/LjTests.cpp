@@ -445,9 +445,9 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
     };
     // checkpoints (docs/scenes/lattice_checkpoint.md): what the loop accumulated, the pair
     // list and the series; the gauges, corners and E0 above are of the initial state
-    const std::vector<std::pair<std::string, CsvRows*>> series{{"rows.history", hist.get()},       {"rows.gauges", gcsv.get()},
-                                                               {"rows.temperature", tcsv.get()},   {"rows.defects", dcsv.get()},
-                                                               {"rows.defect_counts", dncsv.get()}, {"rows.dislocations", bcsv.get()}};
+    const Series series{{"rows.history", hist.get()},         {"rows.gauges", gcsv.get()},  {"rows.temperature", tcsv.get()},
+                        {"rows.defects", dcsv.get()},         {"rows.defect_counts", dncsv.get()},
+                        {"rows.dislocations", bcsv.get()}};
     StepLoopCheckpoints ckpt(e, hooks.checkpoint, hooks.stop_requested, "taylor", [&] { return taylor_config_hash(c); },
                              [&](StepLoopCheckpoints::Sections& s) {
                                  save_md_run(s, *pair, snaps.get(), series);
