@@ -133,10 +133,10 @@ PlateImpactConfig read_plate_impact_config(Scene& s) {
     PlateImpactConfig c;
     c.md = read_common(s);
     c.md.tungsten = true;  // the planar impact is posed in SI (tungsten, §3.2)
-    c.flyer_nx = static_cast<int>(s.integer("flyer.nx", 51, 2, 100000));
-    c.flyer_ny = static_cast<int>(s.integer("flyer.ny", 21, 2, 100000));
-    c.target_nx = static_cast<int>(s.integer("target.nx", 51, 2, 100000));
-    c.target_ny = static_cast<int>(s.integer("target.ny", 41, 3, 100000));
+    c.flyer_nx = static_cast<int>(s.integer("flyer.nx", c.flyer_nx, 2, 100000));
+    c.flyer_ny = static_cast<int>(s.integer("flyer.ny", c.flyer_ny, 2, 100000));
+    c.target_nx = static_cast<int>(s.integer("target.nx", c.target_nx, 2, 100000));
+    c.target_ny = static_cast<int>(s.integer("target.ny", c.target_ny, 3, 100000));
     c.v_m_s = s.number("flyer.v_m_s", 700.0, Range::positive(), "m/s");
     c.support_atoms = static_cast<int>(s.integer("target.support_atoms", 2, 0, 1000));
     if (2 * c.support_atoms > c.target_nx) throw s.error("target.support_atoms", "at most target.nx / 2 atoms per corner");

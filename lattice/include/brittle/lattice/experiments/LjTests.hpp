@@ -89,8 +89,8 @@ struct TaylorResult {
 
 struct PlateImpactConfig {
     LjCommon md;
-    int flyer_nx = 51, flyer_ny = 21;     ///< book (a): 51 × 21 (as the issue reads the sizes)
-    int target_nx = 51, target_ny = 41;   ///< book (a): 51 × 41
+    int flyer_nx = 351, flyer_ny = 21;    ///< book (a): 351 × 21 (printed "21351×"; docs/scenes/md_experiments.md)
+    int target_nx = 351, target_ny = 41;  ///< book (a): 351 × 41 (printed "41351×")
     double v_m_s = 700.0;                 ///< impact velocity [m/s] (tungsten preset)
     int support_atoms = 2;                ///< atoms held in y at each far corner of the target
     std::vector<double> gauge_depths = {1.0 / 6, 2.0 / 6, 3.0 / 6, 4.0 / 6, 5.0 / 6};  ///< P1–P5: depth / target thickness from the impact face
