@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 
+#include <boost/pending/disjoint_sets.hpp>
 #include <fmt/format.h>
 
 #include "brittle/common/Error.hpp"
@@ -83,6 +84,35 @@ std::vector<ConcreteImpactSample> load_history(std::string_view bytes, const std
     }
     r.expect_done();
     return h;
+}
+
+
+/// Whether the target still holds together from its free surface (row 0) to its impact
+/// face (row ny_t − 1) through intact links, and the share of its particles joined to the
+/// free surface (docs/equations/md_experiments.md P5: a spall crack transects the target
+/// and leaves a scab of about h_f; a crushed target falls apart everywhere).
+struct TargetSeparation {
+    bool transected = false;   ///< no intact-link path from the free surface to the impact face
+    double scab_fraction = 0;  ///< target particles joined to the free-surface row / all target particles
+};
+
+TargetSeparation target_separation(const Engine& e, int nx, int ny_target) {
+    const std::size_t nt = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny_target);
+    boost::disjoint_sets_with_storage<> parts(nt);
+    for (std::size_t l = 0; l < e.links(); ++l) {
+        const auto i = static_cast<std::size_t>(e.link_i(l)), j = static_cast<std::size_t>(e.link_j(l));
+        if (i < nt && j < nt && e.link_state(l) == LinkState::intact) parts.union_set(i, j);
+    }
+    std::vector<char> joined_to_surface(nt, 0);  // by component representative
+    for (std::size_t i = 0; i < static_cast<std::size_t>(nx); ++i) joined_to_surface[parts.find_set(i)] = 1;
+    TargetSeparation t;
+    t.transected = true;
+    for (std::size_t i = nt - static_cast<std::size_t>(nx); i < nt; ++i)
+        if (joined_to_surface[parts.find_set(i)]) t.transected = false;
+    std::size_t scab = 0;
+    for (std::size_t i = 0; i < nt; ++i) scab += joined_to_surface[parts.find_set(i)] != 0;
+    t.scab_fraction = static_cast<double>(scab) / static_cast<double>(nt);
+    return t;
 }
 
 }  // namespace
@@ -360,6 +390,9 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const fs
     int used = 0;
     while (used < nb && total > 0.0 && acc < kBandShare * total) acc += sorted[used++];
     r.damaged_band_fraction = total > 0.0 ? static_cast<double>(used) / nb : 0.0;
+    const TargetSeparation sep = target_separation(e, c.lattice.nx, c.ny_target);
+    r.transected = sep.transected;
+    r.scab_thickness = sep.scab_fraction * r.target_thickness;
     if (!out.empty()) {
         CsvWriter hc(out / "history.csv", {"time", "kinetic", "potential", "broken_energy", "broken_links", "broken_target",
                                            "broken_flyer", "momentum_y", "v_flyer", "v_target"});
@@ -407,7 +440,9 @@ nlohmann::json concrete_summary_json(const ConcreteImpactConfig& c, const Concre
             {"flyer_thickness", r.flyer_thickness},
             {"target_thickness", r.target_thickness},
             {"peak_damage_depth", r.peak_bin_depth},
-            {"damaged_band_fraction", r.damaged_band_fraction}};
+            {"damaged_band_fraction", r.damaged_band_fraction},
+            {"transected", r.transected},
+            {"scab_thickness", r.scab_thickness}};
 }
 
 }  // namespace brittle::lattice

@@ -45,6 +45,8 @@ TEST_CASE("experiments: concrete impact keeps the centre of mass at rest and bre
     // v → 0: the initial state is stress-free (the disordered faces start beyond contact), so no link breaks
     const ConcreteImpactResult still = run_concrete_impact(quick(1e-6));
     CHECK(still.broken_links == 0);
+    CHECK_FALSE(still.transected);  // nothing broken: the whole target hangs together (P5)
+    CHECK(still.scab_thickness == Approx(still.target_thickness).epsilon(1e-12));
     // §3.2 (Holian et al. 1992): flyer at 2v_P/3, target at −v_P/3 — total momentum 0
     const ConcreteImpactResult r = run_concrete_impact(quick(0.24));
     const double vP = 0.24 * ReducedConstants::make(50.0).C_L;
@@ -55,6 +57,8 @@ TEST_CASE("experiments: concrete impact keeps the centre of mass at rest and bre
     CHECK(r.broken_links > 0);
     // the high-velocity impact damages most of the target (Fig. 3.17b: crushing)
     CHECK(r.damaged_band_fraction > 0.5);
+    CHECK(r.transected);  // crushed: no intact path from the free surface to the impact face
+    CHECK(r.scab_thickness < 0.5 * r.target_thickness);
 }
 
 TEST_CASE("experiments: concrete scene rejects lattice.ny (the rows are flyer + target)", "[experiments][concrete]") {

@@ -65,6 +65,8 @@ struct ConcreteImpactResult {
     double peak_bin_depth = 0;          ///< depth (from the target's free surface) of the most damaged bin [l_c]
     double flyer_thickness = 0, target_thickness = 0;  ///< [l_c]
     double damaged_band_fraction = 0;   ///< fraction of the target thickness holding 80 % of its broken links
+    bool transected = false;            ///< no intact-link path through the target from its free surface to its impact face
+    double scab_thickness = 0;          ///< (target particles joined to the free surface / all) · target thickness [l_c]
     double dt = 0;
     std::int64_t steps = 0;
     std::size_t particles = 0;
