@@ -26,7 +26,7 @@ Progress::~Progress() { finish(); }
 
 std::string Progress::line(double done, double elapsed) const {
     const double frac = total_ > 0 ? done / total_ : 0.0;
-    const double rate = elapsed > 0 ? done / elapsed : 0.0;
+    const double rate = elapsed > 0 ? (done - done_before_) / elapsed : 0.0;
     const double eta = rate > 0 ? (total_ - done) / rate : NAN;
     return fmt::format("{}: {:5.1f}% {:.3g} {}/s elapsed {} ETA {}", label_, 100.0 * frac, rate, unit_,
                        format_duration(elapsed), format_duration(eta));
@@ -55,7 +55,7 @@ void Progress::finish() {
         return;
     }
     std::fprintf(out_, "%s%s: done, %.3g %s in %s (%.3g %s/s)\n", terminal_ ? "\r\033[K" : "", label_.c_str(), done_,
-                 unit_.c_str(), format_duration(elapsed).c_str(), elapsed > 0 ? done_ / elapsed : 0.0, unit_.c_str());
+                 unit_.c_str(), format_duration(elapsed).c_str(), elapsed > 0 ? (done_ - done_before_) / elapsed : 0.0, unit_.c_str());
     std::fflush(out_);
 }
 

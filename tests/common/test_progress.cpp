@@ -36,3 +36,14 @@ TEST_CASE("common.progress: a non-terminal prints at its interval only", "[commo
     CHECK_THAT(out, Catch::Contains("x:  50.0%"));
     CHECK_THAT(out, Catch::Contains("x: 100.0%"));
 }
+
+TEST_CASE("common.progress: work done before the session counts in the percent, not in the rate", "[common][progress]") {
+    brittle::Progress p("resumed", 1000, "steps", nullptr);
+    p.add_done_before(500);  // a resumed run at 50 %
+    const std::string l = p.line(750, 10.0);
+    CHECK_THAT(l, Catch::Contains("75.0%"));
+    CHECK_THAT(l, Catch::Contains("25 steps/s"));  // (750-500)/10
+    CHECK_THAT(l, Catch::Contains("ETA 10 s"));    // (1000-750)/25
+    p.set_total(2000);
+    CHECK_THAT(p.line(750, 10.0), Catch::Contains("37.5%"));
+}

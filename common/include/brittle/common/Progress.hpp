@@ -22,6 +22,11 @@ public:
     void update(double done);
     /// Final line (rate over the whole run); called by the destructor if not before.
     void finish();
+    /// Work done before this session (a resumed run's): counted in the percent, not in
+    /// the rate and ETA.  Adds to what earlier calls gave.
+    void add_done_before(double done) { done_before_ += done; }
+    /// A new total (work discovered while running).
+    void set_total(double total) { total_ = total; }
     /// Force terminal / non-terminal behaviour (tests).
     void set_terminal(bool is_terminal) { terminal_ = is_terminal; }
     /// The text a line would show at `done` after `elapsed_s` seconds (tests).
@@ -36,6 +41,7 @@ private:
     bool terminal_;
     bool finished_ = false;
     double done_ = 0.0;
+    double done_before_ = 0.0;  ///< add_done_before: not in the rate
     clock::time_point start_, last_print_;
 };
 
