@@ -1,6 +1,6 @@
 // brittle-lattice: the particle-dynamics lattice and its cavity-expansion virtual experiment.
 //   brittle-lattice run SCENE.toml --out DIR [--set k=v]... [--realizations N] [--threads T] [--quick]
-//                       [--checkpoint-every-steps N] [--checkpoint-every-seconds T] [--max-walltime T]
+//                       [--checkpoint-every-steps N] [--checkpoint-every-seconds T] [--max-walltime T] [--no-progress]
 //   brittle-lattice run --resume DIR        (docs/scenes/lattice_checkpoint.md)
 //   brittle-lattice sweep TABLE.csv --out DIR [--scene BASE.toml] [--workers N] [--row K] [--threads T] [--quick]
 //   brittle-lattice collect DIR
@@ -38,13 +38,14 @@ int main(int argc, char** argv) {
         std::string scene_path, out_dir;
         std::vector<std::string> sets;
         int realizations = 1, threads = 1;
-        bool quick = false;
+        bool quick = false, no_progress = false;
         run->add_option("scene", scene_path, "scene file (TOML); not with --resume");
         run->add_option("--out", out_dir, "output folder (required unless --resume)");
         run->add_option("--set", sets, "override a scene key: table.key=value");
         auto* realizations_opt = run->add_option("--realizations", realizations, "number of realizations (seeded by (seed, index))")->check(CLI::Range(1, 100000));
         run->add_option("--threads", threads, "OpenMP threads")->check(CLI::Range(1, 1024));
         auto* quick_flag = run->add_flag("--quick", quick, "shrink the scene to a few seconds' run");
+        run->add_flag("--no-progress", no_progress, "no progress line on stderr (percent, rate, ETA)");
         // checkpoints and --resume (issue 10): docs/scenes/lattice_checkpoint.md
         CheckpointOptions ckpt;
         std::string resume_dir;
@@ -119,6 +120,7 @@ int main(int argc, char** argv) {
         co.quick = quick;
         co.quick_given = quick_flag->count() > 0;
         co.checkpoint = ckpt;
+        co.progress = !no_progress;
         // top-level `experiment` picks the virtual test (default: the cavity, §3.4)
         std::vector<std::string> experiments{"cavity", "tension", "biaxial"};
         for (const auto& n : experiment_names()) experiments.push_back(n);  // issue 5 book tests

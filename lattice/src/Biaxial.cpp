@@ -229,6 +229,14 @@ std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c, const BiaxialHooks
             load_points(d->section("points"), ckpt.dir.string(), out, done);
         }
     }
+    // progress of realization z: its points done (one per ratio) over the ratios
+    const auto progress = [&](int z) {
+        int finished = 0;
+        for (int q = 0; q < nr; ++q) finished += done[static_cast<std::size_t>(q * nz + z)] != 0;
+        report_progress(hooks.progress, static_cast<std::uint64_t>(z), finished, nr);
+    };
+    if (hooks.progress)
+        for (int z = 0; z < nz; ++z) progress(z);  // where each starts (a resumed run: its finished points)
 #pragma omp parallel for num_threads(c.threads) if (c.threads > 1) schedule(dynamic, 1)
     for (int k = 0; k < n; ++k) {
         if (done[k]) continue;  // finished in an earlier session
@@ -239,6 +247,7 @@ std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c, const BiaxialHooks
             {
                 out[k] = p;
                 done[k] = 1;
+                if (hooks.progress) progress(k % nz);
                 if (checkpointing) {
                     std::uint64_t count = 0;
                     for (auto f : done) count += f;

@@ -851,6 +851,8 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
     const bool use_clock = checkpointing && (ckpt.every_seconds > 0.0 || ckpt.deadline);
     bool stopped = hooks.stop_requested && hooks.stop_requested() && !finished_before;
     if (stopped) res.stop_reason = "interrupted";
+    const auto progress = [&] { report_progress(hooks.progress, realization, static_cast<double>(e.step_count()), static_cast<double>(nsteps)); };
+    progress();  // where it starts: 0, the resumed step, or done
     for (std::int64_t s = e.step_count() + 1; s <= nsteps && !stopped; ++s) {
         e.step(rim_ptr.get());
         if (s % cfg.output_every == 0 || s == nsteps) {
@@ -877,6 +879,7 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
             }
         }
         stopped = stop || late;
+        progress();
     }
     if (checkpointing && !finished_before && e.step_count() >= nsteps) save(true);
     res.loop_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop0).count();

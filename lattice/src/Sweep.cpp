@@ -102,6 +102,7 @@ std::vector<std::string> sweep_row_arguments(const SweepRow& r, const SweepOptio
     a.push_back("--threads");
     a.push_back(std::to_string(o.threads));
     if (o.quick) a.push_back("--quick");
+    a.push_back("--no-progress");  // the sweep prints one line for all rows
     return a;
 }
 
@@ -115,7 +116,7 @@ std::optional<std::vector<std::string>> sweep_resume_arguments(const fs::path& r
     for (fs::recursive_directory_iterator it(ck, ec), end; !ec && it != end; it.increment(ec))
         if (it->is_regular_file() && it->path().extension() == ".bin") any = true;
     if (!any) return std::nullopt;
-    return std::vector<std::string>{"run", "--resume", row_dir.string(), "--threads", std::to_string(o.threads)};
+    return std::vector<std::string>{"run", "--resume", row_dir.string(), "--threads", std::to_string(o.threads), "--no-progress"};
 }
 
 SweepReport run_sweep(const SweepTable& table, const SweepOptions& o) {

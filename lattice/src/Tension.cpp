@@ -298,6 +298,9 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
         mon.add(r.curve.back());
     }
     SamplePointCheckpoints checkpoints(ckpt, hooks.stop_requested, e.step_count());
+    // progress: the strain reached over the largest (the run may end sooner when the specimen fails)
+    const auto progress = [&](double eps_now) { report_progress(hooks.progress, realization, eps_now, c.max_strain); };
+    progress(finished_before ? c.max_strain : rate * e.time());
     for (; !finished_before;) {
         for (std::int64_t k = 0; k < every; ++k) e.step(&drive);
         const double eps = rate * e.time();
@@ -324,8 +327,10 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
             break;
         }
         if (checkpoints.poll(e.step_count(), r.stop_reason, [&] { save(false); })) break;
+        progress(eps);
     }
     if (checkpointing && !finished_before && !stopped_for_resume(r.stop_reason)) save(true);
+    if (!stopped_for_resume(r.stop_reason)) progress(c.max_strain);  // done (failed, or at max_strain)
     if (c.setup == TensionSetup::natural && r.stop_reason == "failed") {
         // time of the peak in wave transits
         const double t_peak = mon.eps_peak / rate;
@@ -411,6 +416,9 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
         mon.add(r.curve.back());
     }
     SamplePointCheckpoints checkpoints(ckpt, hooks.stop_requested, stepn);
+    // progress: the strain reached (load increments done) over the largest, as in run_dynamic
+    const auto progress = [&](double eps_now) { report_progress(hooks.progress, realization, eps_now, c.max_strain); };
+    progress(finished_before ? c.max_strain : eps);
     while (!finished_before) {
         ++stepn;
         const double eps_new = eps + c.qs_strain_increment;
@@ -438,8 +446,10 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
         }
         // every_steps counts load increments here
         if (checkpoints.poll(stepn, r.stop_reason, [&] { save(false); })) break;
+        progress(eps);
     }
     if (checkpointing && !finished_before && !stopped_for_resume(r.stop_reason)) save(true);
+    if (!stopped_for_resume(r.stop_reason)) progress(c.max_strain);  // done (failed, or at max_strain)
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.steps = iterations;
     r.dt = 0.0;

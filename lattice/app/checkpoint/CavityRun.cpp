@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -16,6 +17,7 @@
 #include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Output.hpp"
+#include "brittle/lattice/RunProgress.hpp"
 #include "brittle/lattice/Tension.hpp"
 
 namespace fs = std::filesystem;
@@ -146,6 +148,13 @@ int run_scene_checkpointed(Scene& scene, const CavityRunOptions& o_in, const std
                            // --max-walltime acts as a stop request at the next sample point
                            return stop.requested() || (deadline && std::chrono::steady_clock::now() >= *deadline);
                        }};
+    std::optional<RunProgress> progress;  // one line for the whole run, in realizations
+    if (o.progress) {
+        // tension runs --realizations N; the others their own count (biaxial: biaxial.realizations,
+        // each reported at the start; the book tests: one), which raises the total from 1
+        progress.emplace("brittle-lattice " + experiment, experiment == "tension" ? o.realizations : 1);
+        so.progress = progress->hook();
+    }
     so.checkpoint_for = [&](std::uint64_t r) {
         CheckpointPolicy p;
         p.dir = experiment == "biaxial" ? checkpoint_root(o.out) / "points" : realization_dir(o.out, r);
@@ -155,6 +164,7 @@ int run_scene_checkpointed(Scene& scene, const CavityRunOptions& o_in, const std
         return p;
     };
     int rc = body(scene, so);
+    if (progress) progress->finish();
     if (rc == static_cast<int>(ExitCode::interrupted)) {
         // a stop request (or the deadline) that came only after the last piece of work: the run is complete
         bool all = true;
@@ -210,9 +220,12 @@ int run_cavity_scene(Scene& scene, const CavityRunOptions& o_in) {
         if (resuming) earlier_frames = pvd_frames(out / "snapshots" / "lattice.pvd");
         snaps = std::make_unique<SnapshotWriter>(out / "snapshots");
     }
+    std::optional<RunProgress> progress;  // one line for the whole run, in realizations
+    if (o.progress) progress.emplace("brittle-lattice cavity", realizations);
     auto hooks_for = [&](std::uint64_t r) {
         RunHooks h;
         h.stop_requested = [&stop] { return stop.requested(); };
+        if (progress) h.progress = progress->hook();
         h.checkpoint.dir = realization_dir(out, r);
         h.checkpoint.every_steps = o.checkpoint.every_steps;
         h.checkpoint.every_seconds = o.checkpoint.every_seconds;
@@ -243,6 +256,7 @@ int run_cavity_scene(Scene& scene, const CavityRunOptions& o_in) {
     } else {
         er = run_cavity_ensemble(cfg, realizations, o.threads, hooks_for);
     }
+    if (progress) progress->finish();  // before the summary on stdout (one terminal line)
     if (snaps) {
         snaps->finish();
         merge_pvd(out / "snapshots" / "lattice.pvd", earlier_frames);

@@ -31,6 +31,8 @@ struct CavityRunOptions {
     bool quick = false;
     bool quick_given = false;
     CheckpointOptions checkpoint;
+    /// The progress line on stderr (RunProgress; --no-progress: false; sweep rows pass that).
+    bool progress = true;
 };
 
 /// With --resume DIR: the scene file to load (DIR/scene.resolved.toml); refuses SCENE

@@ -337,6 +337,12 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const fs
     r.kinetic0 = r.history.front().kinetic;
     SamplePointCheckpoints checkpoints(ckpt, hooks.stop_requested, e.step_count());
     bool stopped = false;
+    constexpr std::uint64_t kRealization = 0;  // one specimen per run
+    const auto progress = [&] {  // steps done over the run's steps
+        report_progress(hooks.progress, kRealization, finished_before ? 1.0 : static_cast<double>(e.step_count()),
+                        finished_before ? 1.0 : static_cast<double>(nsteps));
+    };
+    progress();
     for (std::int64_t k = e.step_count() + 1; !finished_before && k <= nsteps; ++k) {
         e.step(&drive);
         if (k % every != 0 && k != nsteps) continue;
@@ -346,7 +352,9 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const fs
             stopped = true;
             break;
         }
+        progress();
     }
+    if (!stopped) report_progress(hooks.progress, kRealization, 1.0, 1.0);
     r.steps = e.step_count();
     r.particles = n;
     if (stopped) {  // no outputs: the run continues from the checkpoint

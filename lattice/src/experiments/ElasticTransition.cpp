@@ -185,6 +185,11 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
     const std::int64_t nsteps = static_cast<std::int64_t>(std::ceil(c.t_end_over_t0 * r.t0 / c.dt));
     SamplePointCheckpoints checkpoints(ckpt, hooks.stop_requested, e.step_count());
     bool stopped = false;
+    const auto progress = [&] {  // steps done over the run's steps
+        report_progress(hooks.progress, c.realization, finished_before ? 1.0 : static_cast<double>(e.step_count()),
+                        finished_before ? 1.0 : static_cast<double>(nsteps));
+    };
+    progress();
     for (std::int64_t k = e.step_count() + 1; !finished_before && k <= nsteps; ++k) {
         e.step(&drive);
         if (k % c.sample_every != 0 && k != nsteps) continue;
@@ -194,7 +199,9 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
             stopped = true;
             break;
         }
+        progress();
     }
+    if (!stopped) report_progress(hooks.progress, c.realization, 1.0, 1.0);
     if (stopped) {  // nothing fitted: the run continues from the checkpoint
         r.steps = e.step_count();
         r.particles = e.size();

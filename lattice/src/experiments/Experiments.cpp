@@ -56,6 +56,7 @@ fs::path prepare_output(const Scene& scene, const SceneRunOptions& o) {
 TensionHooks resumable_hooks(const SceneRunOptions& o) {
     TensionHooks hooks;
     hooks.stop_requested = o.stop_requested;
+    hooks.progress = o.progress;  // one line for the run (RunProgress.hpp)
     if (o.checkpoint_for) hooks.checkpoint = o.checkpoint_for(0);
     return hooks;
 }

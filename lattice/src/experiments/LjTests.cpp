@@ -462,6 +462,12 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
         sample();
     }
     bool stopped = false;
+    constexpr std::uint64_t kRealization = 0;  // one specimen per run
+    const auto progress = [&] {  // steps done over the run's steps (it may end sooner: at rest, eroded)
+        report_progress(hooks.progress, kRealization, ckpt.finished_before() ? 1.0 : static_cast<double>(e.step_count()),
+                        ckpt.finished_before() ? 1.0 : static_cast<double>(nsteps));
+    };
+    progress();
     for (std::int64_t k = e.step_count() + 1; !ckpt.finished_before() && k <= nsteps; ++k) {
         e.step();
         if (mb_every > 0 && k % mb_every == 0) mb_test();
@@ -498,8 +504,10 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
                 stopped = true;
                 break;
             }
+            progress();
         }
     }
+    if (!stopped) report_progress(hooks.progress, kRealization, 1.0, 1.0);
     r.resumed_from_step = ckpt.resumed_from_step();
     r.steps = e.step_count();
     r.atoms = e.size();
@@ -689,6 +697,12 @@ PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const fs::path& o
         sample();
     }
     bool stopped = false;
+    constexpr std::uint64_t kRealization = 0;  // one specimen per run
+    const auto progress = [&] {  // steps done over the run's steps
+        report_progress(hooks.progress, kRealization, ckpt.finished_before() ? 1.0 : static_cast<double>(e.step_count()),
+                        ckpt.finished_before() ? 1.0 : static_cast<double>(nsteps));
+    };
+    progress();
     for (std::int64_t k = e.step_count() + 1; !ckpt.finished_before() && k <= nsteps; ++k) {
         e.step(&drive);
         const bool sampled = k % every == 0 || k == nsteps;
@@ -698,7 +712,9 @@ PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const fs::path& o
             stopped = true;
             break;
         }
+        if (sampled) progress();
     }
+    if (!stopped) report_progress(hooks.progress, kRealization, 1.0, 1.0);
     r.resumed_from_step = ckpt.resumed_from_step();
     r.steps = e.step_count();
     r.atoms = n;

@@ -17,6 +17,7 @@
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/Engine.hpp"
 #include "brittle/lattice/QuasiStatic.hpp"
+#include "brittle/lattice/RunProgress.hpp"
 
 namespace brittle {
 class Scene;
@@ -76,6 +77,8 @@ struct BiaxialHooks {
     std::function<bool()> stop_requested;  ///< polled before each point; points under way finish
     /// Checkpoint of the finished points (written after each), resume skips them.  Empty dir: none.
     CheckpointPolicy checkpoint;
+    /// Realization z's points done / ratios, at the start and after each point.
+    ProgressHook progress;
 };
 /// Every (ratio, realization), in parallel; order: ratio-major.  Bit-identical for any thread count.
 /// After a stop request only the finished points are returned (still ratio-major).

@@ -15,6 +15,7 @@
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/Engine.hpp"
+#include "brittle/lattice/RunProgress.hpp"
 
 namespace brittle {
 class Scene;
@@ -148,6 +149,7 @@ struct RunHooks {
     std::function<bool()> stop_requested;            ///< polled every step (SIGINT/SIGTERM): checkpoint, then stop
     std::function<void(const Frame&)> on_finish;     ///< once, with the final state
     std::function<void(std::int64_t)> after_step;    ///< after each step, before the stop poll (tests)
+    ProgressHook progress;                           ///< at the start, every step (steps / total steps) and at the end
     /// Checkpoints of this realization (docs/scenes/lattice_checkpoint.md); empty dir: none.
     /// With resume set, the run continues from the newest good checkpoint in the folder
     /// (a finished one: nothing is run again) and gives the uninterrupted run's results.

@@ -19,6 +19,7 @@
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/Engine.hpp"
+#include "brittle/lattice/RunProgress.hpp"
 #include "brittle/lattice/QuasiStatic.hpp"
 
 namespace brittle {
@@ -138,6 +139,9 @@ struct TensionResult {
 struct TensionHooks {
     std::function<bool()> stop_requested;
     std::function<void(const Engine&)> on_finish;
+    /// At the start, where the stop is polled and at the end: ε_y / max_strain (tension, both
+    /// methods; a failed specimen then jumps to 1), steps / total steps (the other step loops).
+    ProgressHook progress;
     /// Checkpoints of this realization (issue 10, docs/scenes/lattice_checkpoint.md), at
     /// the curve's sample points (quasi-static: every_steps counts load increments).  Empty dir: none.
     CheckpointPolicy checkpoint;
@@ -180,6 +184,8 @@ struct SceneRunOptions {
     std::function<bool()> stop_requested;
     /// Checkpoints of realization r (issue 10; tension); empty: none.
     std::function<CheckpointPolicy(std::uint64_t)> checkpoint_for = {};
+    /// Progress of each realization (RunProgress.hpp); empty: none (sweep rows, tests).
+    ProgressHook progress = {};
 };
 /// Reads the tension scene, runs it, writes DIR/strength.csv (`realization`,
 /// `sigma_m_over_E0`, …), DIR/curve.csv (realization 0; each realization in
