@@ -101,7 +101,7 @@ TEST_CASE("lattice_progress: the reporter sums the realizations of several threa
     CHECK(p.total() == kRealizations);
 }
 
-TEST_CASE("lattice_progress: a resumed position counts in the percent, not the rate; more realizations raise the total",
+TEST_CASE("lattice_progress: a resumed position counts in the percent, not the rate, and more realizations raise the total",
           "[lattice][progress]") {
     RunProgress p("test", 2, nullptr);
     p.report(0, 0.5);  // realization 0 resumed half-way
