@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 
 #include "brittle/common/Error.hpp"
@@ -213,7 +214,33 @@ void VerletList::build(const std::vector<double>& x, const std::vector<double>& 
 // ---- the force loop ------------------------------------------------------------------------
 namespace {
 
-/// Half-list forces of one potential (scalar, branch-free: the cutoff is a select).
+/// Lanes of the LJ force loop: four doubles (one AVX register), two without AVX (an SSE2
+/// register: a wider GCC vector would change the call ABI there).  Measured on the in.lj2d
+/// crystal with AVX-512 (bench/lattice/md_throughput, 2026-12-13, whole step, per CPU-s):
+/// 2 lanes 3.6e7, 4 lanes 4.1e7, 8 lanes 3.3e7 atom-steps/s, the scalar loop 3.25e7.
+#ifdef __AVX__
+constexpr int kLanes = 4;
+#else
+constexpr int kLanes = 2;
+#endif
+typedef double Lanes __attribute__((vector_size(8 * kLanes)));  // GCC vector extension
+
+/// One pair of the half-list loop: the pair's force f/r · d goes to the sum of atom i
+/// (ax, ay) and, as the reaction, to atom j.  Inlined into each loop of pair_forces.
+[[gnu::always_inline]] inline void add_pair(double fr, double dx, double dy, double& ax, double& ay,
+                                            double* __restrict fx, double* __restrict fy, std::int32_t j) {
+    ax -= fr * dx;
+    ay -= fr * dy;
+    fx[j] += fr * dx;
+    fy[j] += fr * dy;
+}
+
+/// Half-list forces of one potential (branch-free: the cutoff is a select).  For LJ the
+/// partners that are atoms go kLanes at a time: separations and f/r in vector lanes (the
+/// division too), then the sums and reactions lane by lane in list order — the same
+/// operations in the same order as the scalar loop, so the forces are bit-identical to it.
+/// The rest of the partners (fewer than kLanes, and the ghosts) and the other potentials
+/// (an exp per pair: no vector form here) take the scalar loop.
 template <class P>
 void pair_forces(const P& pot_in, double rc2, const VerletList& L, const double* __restrict xw,
                  const double* __restrict yw, const double* __restrict gx, const double* __restrict gy,
@@ -228,27 +255,34 @@ void pair_forces(const P& pot_in, double rc2, const VerletList& L, const double*
         const double xi = xw[i], yi = yw[i];
         double ax = 0.0, ay = 0.0;
         const std::int64_t k1 = hm[i], k2 = hs[i + 1];
-        for (std::int64_t k = hs[i]; k < k1; ++k) {
+        std::int64_t k = hs[i];
+        if constexpr (std::is_same_v<P, LennardJones>) {
+            for (; k + kLanes <= k1; k += kLanes) {
+                Lanes xj, yj;
+                for (int l = 0; l < kLanes; ++l) {
+                    xj[l] = xw[hj[k + l]];
+                    yj[l] = yw[hj[k + l]];
+                }
+                const Lanes dx = xj - xi, dy = yj - yi;
+                const Lanes r2 = dx * dx + dy * dy;
+                const Lanes f = pot.force_over_r(r2);
+                const Lanes fr = r2 < rc2 ? f : 0.0;
+                for (int l = 0; l < kLanes; ++l) add_pair(fr[l], dx[l], dy[l], ax, ay, fx, fy, hj[k + l]);
+            }
+        }
+        for (; k < k1; ++k) {
             const std::int32_t j = hj[k];
             const double dx = xw[j] - xi, dy = yw[j] - yi;
             const double r2 = dx * dx + dy * dy;
             const double f = pot.force_over_r(r2);
-            const double fr = r2 < rc2 ? f : 0.0;
-            ax -= fr * dx;
-            ay -= fr * dy;
-            fx[j] += fr * dx;
-            fy[j] += fr * dy;
+            add_pair(r2 < rc2 ? f : 0.0, dx, dy, ax, ay, fx, fy, j);
         }
-        for (std::int64_t k = k1; k < k2; ++k) {
-            const std::int32_t g = hj[k] - ni, j = gs[g];
+        for (; k < k2; ++k) {
+            const std::int32_t g = hj[k] - ni;
             const double dx = gx[g] - xi, dy = gy[g] - yi;
             const double r2 = dx * dx + dy * dy;
             const double f = pot.force_over_r(r2);
-            const double fr = r2 < rc2 ? f : 0.0;
-            ax -= fr * dx;
-            ay -= fr * dy;
-            fx[j] += fr * dx;
-            fy[j] += fr * dy;
+            add_pair(r2 < rc2 ? f : 0.0, dx, dy, ax, ay, fx, fy, gs[g]);
         }
         fx[i] += ax;
         fy[i] += ay;

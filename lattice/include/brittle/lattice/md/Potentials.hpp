@@ -31,11 +31,13 @@ struct LennardJones {
         const double s = r0 / r, s2 = s * s, s6 = s2 * s2 * s2;
         return epsilon * (156.0 * s6 * s6 - 84.0 * s6) / (r * r);
     }
-    /// f/r from r² (no square root): 12 ε (s¹² − s⁶)/r², s = r0/r.
-    double force_over_r(double r2) const {
-        const double ir2 = 1.0 / r2;
-        const double s2 = r0 * r0 * ir2;
-        const double s6 = s2 * s2 * s2;
+    /// f/r from r² (no square root): 12 ε (s¹² − s⁶)/r², s = r0/r.  T: double, or a GCC
+    /// vector of doubles (the lanes of PairTerm's force loop: the same arithmetic per lane).
+    template <class T>
+    T force_over_r(T r2) const {
+        const T ir2 = 1.0 / r2;
+        const T s2 = r0 * r0 * ir2;
+        const T s6 = s2 * s2 * s2;
         return 12.0 * epsilon * (s6 * s6 - s6) * ir2;
     }
 };
