@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <immintrin.h>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -224,6 +225,55 @@ constexpr int kLanes = 4;
 constexpr int kLanes = 2;
 #endif
 typedef double Lanes __attribute__((vector_size(8 * kLanes)));  // GCC vector extension
+typedef std::int64_t LaneBits __attribute__((vector_size(8 * kLanes)));
+
+/// √ and |·| per lane (the correctly rounded vector square root; |x| clears the sign bit, as std::abs).
+[[gnu::always_inline]] inline Lanes lanes_sqrt(Lanes v) {
+#ifdef __AVX__
+    return _mm256_sqrt_pd(v);
+#else
+    return _mm_sqrt_pd(v);
+#endif
+}
+[[gnu::always_inline]] inline Lanes lanes_abs(Lanes v) {
+    return reinterpret_cast<Lanes>(reinterpret_cast<LaneBits>(v) & std::numeric_limits<std::int64_t>::max());
+}
+
+/// VerletList::for_each_pair for the diagnostics of LJ, the atom partners kLanes at a time:
+/// lane(i, j[kLanes], dx, dy, r2) gets each group (lanes beyond r_c included: it masks them
+/// by r2 < rc2, as for_each_pair skips them), scalar(i, j, dx, dy, r) the rest in list order.
+template <class Lane, class Scalar>
+void for_each_pair_lanes(const VerletList& L, const double* __restrict x, const double* __restrict y,
+                         const double* __restrict gx, const double* __restrict gy, double rc, Lane&& lane,
+                         Scalar&& scalar) {
+    const double rc2 = rc * rc;
+    const std::size_t n = L.atoms();
+    const std::int64_t* hs = L.start().data();
+    const std::int64_t* hm = L.mid().data();
+    const std::int32_t* hj = L.partners().data();
+    const std::int32_t* gs = L.ghost_source().data();
+    for (std::size_t i = 0; i < n; ++i) {
+        const double xi = x[i], yi = y[i];
+        std::int64_t k = hs[i];
+        for (; k + kLanes <= hm[i]; k += kLanes) {
+            Lanes xj, yj;
+            for (int l = 0; l < kLanes; ++l) {
+                xj[l] = x[hj[k + l]];
+                yj[l] = y[hj[k + l]];
+            }
+            const Lanes dx = xj - xi, dy = yj - yi;
+            lane(static_cast<std::int32_t>(i), hj + k, dx, dy, dx * dx + dy * dy);
+        }
+        for (; k < hs[i + 1]; ++k) {  // as VerletList::for_each_pair
+            const std::size_t e = static_cast<std::size_t>(hj[k]);
+            const std::size_t j = e < n ? e : static_cast<std::size_t>(gs[e - n]);
+            const double xe = e < n ? x[e] : gx[e - n], ye = e < n ? y[e] : gy[e - n];
+            const double dx = xe - xi, dy = ye - yi;
+            const double r2 = dx * dx + dy * dy;
+            if (r2 < rc2) scalar(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), dx, dy, std::sqrt(r2));
+        }
+    }
+}
 
 /// One pair of the half-list loop: the pair's force f/r · d goes to the sum of atom i
 /// (ax, ay) and, as the reaction, to atom j.  Inlined into each loop of pair_forces.
@@ -313,7 +363,18 @@ double PairTerm::energy(const Engine& e) const {
     double v = 0.0;
     std::visit([&](const auto& p) {
         const Shifted s(p, rc_);
-        list_.for_each_pair(e.x(), e.y(), gx, gy, rc_, [&](std::int32_t, std::int32_t, double, double, double r) { v += s.energy(r); });
+        auto pair = [&](std::int32_t, std::int32_t, double, double, double r) { v += s.energy(r); };
+        if constexpr (std::is_same_v<std::decay_t<decltype(p)>, LennardJones>) {
+            const double rc2 = rc_ * rc_;
+            for_each_pair_lanes(list_, e.x().data(), e.y().data(), gx.data(), gy.data(), rc_,
+                                [&](std::int32_t, const std::int32_t*, Lanes, Lanes, Lanes r2) {
+                                    const Lanes ev = s.energy(lanes_sqrt(r2));
+                                    const Lanes in = r2 < rc2 ? ev : 0.0;  // + 0 beyond r_c: the sum unchanged
+                                    for (int l = 0; l < kLanes; ++l) v += in[l];
+                                }, pair);
+        } else {
+            list_.for_each_pair(e.x(), e.y(), gx, gy, rc_, pair);
+        }
     }, pot_);
     return v;
 }
@@ -337,11 +398,26 @@ void PairTerm::add_frequency_rows(const Engine& e, std::vector<double>& row) con
     list_.ghost_positions(e.x(), e.y(), box_, gx, gy);
     std::visit([&](const auto& p) {
         const Shifted s(p, rc_);
-        list_.for_each_pair(e.x(), e.y(), gx, gy, rc_, [&](std::int32_t i, std::int32_t j, double, double, double r) {
+        auto pair = [&](std::int32_t i, std::int32_t j, double, double, double r) {
             const double v = std::abs(s.tangent(r)) + std::abs(s.force(r)) / r;
             row[i] += v;
             row[j] += v;
-        });
+        };
+        if constexpr (std::is_same_v<std::decay_t<decltype(p)>, LennardJones>) {
+            const double rc2 = rc_ * rc_;
+            for_each_pair_lanes(list_, e.x().data(), e.y().data(), gx.data(), gy.data(), rc_,
+                                [&](std::int32_t i, const std::int32_t* j, Lanes, Lanes, Lanes r2) {
+                                    const Lanes r = lanes_sqrt(r2);
+                                    const Lanes v = lanes_abs(s.tangent(r)) + lanes_abs(s.force(r)) / r;
+                                    const Lanes in = r2 < rc2 ? v : 0.0;  // + 0 beyond r_c: the rows unchanged
+                                    for (int l = 0; l < kLanes; ++l) {
+                                        row[i] += in[l];
+                                        row[j[l]] += in[l];
+                                    }
+                                }, pair);
+        } else {
+            list_.for_each_pair(e.x(), e.y(), gx, gy, rc_, pair);
+        }
     }, pot_);
 }
 

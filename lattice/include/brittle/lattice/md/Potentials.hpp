@@ -9,9 +9,14 @@
 /// r < r_c and 0 beyond (LAMMPS `pair_modify shift yes`): the energy is continuous, the
 /// force jumps by f(r_c) at r_c (1.6e-2 ε/r0 for LJ at the LAMMPS cutoff 2.5 σ).
 #include <cmath>
+#include <type_traits>
 #include <variant>
 
 namespace brittle::lattice::md {
+
+/// The argument types of the templated members below: not an integer (a double or a GCC vector of doubles).
+template <class T>
+using IfReal = std::enable_if_t<!std::is_integral_v<T>, int>;
 
 /// Lennard-Jones 6-12 (2.5) in the book's form, r0 the equilibrium distance:
 /// V = ε [(r0/r)¹² − 2 (r0/r)⁶]  (= 4ε[(σ/r)¹² − (σ/r)⁶] with σ = 2^(−1/6) r0).
@@ -19,21 +24,25 @@ namespace brittle::lattice::md {
 struct LennardJones {
     double epsilon = 1.0;  ///< well depth ε_LJ [energy]
     double r0 = 1.0;       ///< equilibrium distance [length]
-    double energy(double r) const {
-        const double s = r0 / r, s2 = s * s, s6 = s2 * s2 * s2;
+    // T: double, or a GCC vector of doubles (the lanes of PairTerm's loops: the same
+    // arithmetic per lane, so the same bits as the scalar call).
+    template <class T, IfReal<T> = 0>
+    T energy(T r) const {
+        const T s = r0 / r, s2 = s * s, s6 = s2 * s2 * s2;
         return epsilon * (s6 * s6 - 2.0 * s6);
     }
-    double force(double r) const {
-        const double s = r0 / r, s2 = s * s, s6 = s2 * s2 * s2;
+    template <class T, IfReal<T> = 0>
+    T force(T r) const {
+        const T s = r0 / r, s2 = s * s, s6 = s2 * s2 * s2;
         return 12.0 * epsilon * (s6 * s6 - s6) / r;
     }
-    double tangent(double r) const {
-        const double s = r0 / r, s2 = s * s, s6 = s2 * s2 * s2;
+    template <class T, IfReal<T> = 0>
+    T tangent(T r) const {
+        const T s = r0 / r, s2 = s * s, s6 = s2 * s2 * s2;
         return epsilon * (156.0 * s6 * s6 - 84.0 * s6) / (r * r);
     }
-    /// f/r from r² (no square root): 12 ε (s¹² − s⁶)/r², s = r0/r.  T: double, or a GCC
-    /// vector of doubles (the lanes of PairTerm's force loop: the same arithmetic per lane).
-    template <class T>
+    /// f/r from r² (no square root): 12 ε (s¹² − s⁶)/r², s = r0/r.
+    template <class T, IfReal<T> = 0>
     T force_over_r(T r2) const {
         const T ir2 = 1.0 / r2;
         const T s2 = r0 * r0 * ir2;
@@ -87,9 +96,12 @@ struct Shifted {
     double rc;
     double vc;  ///< V(r_c)
     Shifted(P p, double cutoff) : pot(p), rc(cutoff), vc(p.energy(cutoff)) {}
-    double energy(double r) const { return r < rc ? pot.energy(r) - vc : 0.0; }
-    double force(double r) const { return r < rc ? pot.force(r) : 0.0; }
-    double tangent(double r) const { return r < rc ? pot.tangent(r) : 0.0; }
+    template <class T, IfReal<T> = 0>  // T as for LennardJones (a vector only when P has the vector form)
+    T energy(T r) const { return r < rc ? pot.energy(r) - vc : 0.0; }
+    template <class T, IfReal<T> = 0>
+    T force(T r) const { return r < rc ? pot.force(r) : 0.0; }
+    template <class T, IfReal<T> = 0>
+    T tangent(T r) const { return r < rc ? pot.tangent(r) : 0.0; }
     double force_over_r(double r2) const { return r2 < rc * rc ? pot.force_over_r(r2) : 0.0; }
 };
 
