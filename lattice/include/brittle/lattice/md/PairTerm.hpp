@@ -30,9 +30,10 @@ inline constexpr std::uint8_t kNoImage = 4;
 /// plus the wrap counts of the two atoms at the build) is a ghost — a copy x_j + h·m kept in
 /// a small side array refreshed every call — so the loop never applies an image and nothing
 /// copies the atoms.  Per atom the partners that are atoms come first ([start(i), mid(i))),
-/// ghosts after ([mid(i), start(i+1)), index atoms() + ghost, reaction to its source atom).  The loop is scalar and branch-free: measured on
-/// the in.lj2d crystal it beat AVX-512 gather/scatter variants (half list with scattered
-/// reactions, full list in chunked ELL form) by 1.3–2× per core (docs/results/md_integrators.md).
+/// ghosts after ([mid(i), start(i+1)), index atoms() + ghost, reaction to its source atom).  The loop is branch-free; for LJ it takes
+/// the atom partners four at a time in vector lanes (loads, f/r), then adds the sums and reactions
+/// lane by lane in list order: bit-identical to the scalar loop, 1.25× faster than it on the in.lj2d
+/// crystal, 2× faster than AVX-512 gather/scatter variants (docs/results/md_integrators.md).
 class VerletList {
 public:
     VerletList(double cutoff, double skin);
