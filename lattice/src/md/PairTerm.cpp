@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <immintrin.h>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 
 #include "brittle/common/Error.hpp"
@@ -213,7 +215,82 @@ void VerletList::build(const std::vector<double>& x, const std::vector<double>& 
 // ---- the force loop ------------------------------------------------------------------------
 namespace {
 
-/// Half-list forces of one potential (scalar, branch-free: the cutoff is a select).
+/// Lanes of the LJ force loop: four doubles (one AVX register), two without AVX (an SSE2
+/// register: a wider GCC vector would change the call ABI there).  Measured on the in.lj2d
+/// crystal with AVX-512 (bench/lattice/md_throughput, 2026-12-13, whole step, per CPU-s):
+/// 2 lanes 3.6e7, 4 lanes 4.1e7, 8 lanes 3.3e7 atom-steps/s, the scalar loop 3.25e7.
+#ifdef __AVX__
+constexpr int kLanes = 4;
+#else
+constexpr int kLanes = 2;
+#endif
+typedef double Lanes __attribute__((vector_size(8 * kLanes)));  // GCC vector extension
+typedef std::int64_t LaneBits __attribute__((vector_size(8 * kLanes)));
+
+/// √ and |·| per lane (the correctly rounded vector square root; |x| clears the sign bit, as std::abs).
+[[gnu::always_inline]] inline Lanes lanes_sqrt(Lanes v) {
+#ifdef __AVX__
+    return _mm256_sqrt_pd(v);
+#else
+    return _mm_sqrt_pd(v);
+#endif
+}
+[[gnu::always_inline]] inline Lanes lanes_abs(Lanes v) {
+    return reinterpret_cast<Lanes>(reinterpret_cast<LaneBits>(v) & std::numeric_limits<std::int64_t>::max());
+}
+
+/// VerletList::for_each_pair for the diagnostics of LJ, the atom partners kLanes at a time:
+/// lane(i, j[kLanes], dx, dy, r2) gets each group (lanes beyond r_c included: it masks them
+/// by r2 < rc2, as for_each_pair skips them), scalar(i, j, dx, dy, r) the rest in list order.
+template <class Lane, class Scalar>
+void for_each_pair_lanes(const VerletList& L, const double* __restrict x, const double* __restrict y,
+                         const double* __restrict gx, const double* __restrict gy, double rc, Lane&& lane,
+                         Scalar&& scalar) {
+    const double rc2 = rc * rc;
+    const std::size_t n = L.atoms();
+    const std::int64_t* hs = L.start().data();
+    const std::int64_t* hm = L.mid().data();
+    const std::int32_t* hj = L.partners().data();
+    const std::int32_t* gs = L.ghost_source().data();
+    for (std::size_t i = 0; i < n; ++i) {
+        const double xi = x[i], yi = y[i];
+        std::int64_t k = hs[i];
+        for (; k + kLanes <= hm[i]; k += kLanes) {
+            Lanes xj, yj;
+            for (int l = 0; l < kLanes; ++l) {
+                xj[l] = x[hj[k + l]];
+                yj[l] = y[hj[k + l]];
+            }
+            const Lanes dx = xj - xi, dy = yj - yi;
+            lane(static_cast<std::int32_t>(i), hj + k, dx, dy, dx * dx + dy * dy);
+        }
+        for (; k < hs[i + 1]; ++k) {  // as VerletList::for_each_pair
+            const std::size_t e = static_cast<std::size_t>(hj[k]);
+            const std::size_t j = e < n ? e : static_cast<std::size_t>(gs[e - n]);
+            const double xe = e < n ? x[e] : gx[e - n], ye = e < n ? y[e] : gy[e - n];
+            const double dx = xe - xi, dy = ye - yi;
+            const double r2 = dx * dx + dy * dy;
+            if (r2 < rc2) scalar(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), dx, dy, std::sqrt(r2));
+        }
+    }
+}
+
+/// One pair of the half-list loop: the pair's force f/r · d goes to the sum of atom i
+/// (ax, ay) and, as the reaction, to atom j.  Inlined into each loop of pair_forces.
+[[gnu::always_inline]] inline void add_pair(double fr, double dx, double dy, double& ax, double& ay,
+                                            double* __restrict fx, double* __restrict fy, std::int32_t j) {
+    ax -= fr * dx;
+    ay -= fr * dy;
+    fx[j] += fr * dx;
+    fy[j] += fr * dy;
+}
+
+/// Half-list forces of one potential (branch-free: the cutoff is a select).  For LJ the
+/// partners that are atoms go kLanes at a time: separations and f/r in vector lanes (the
+/// division too), then the sums and reactions lane by lane in list order — the same
+/// operations in the same order as the scalar loop, so the forces are bit-identical to it.
+/// The rest of the partners (fewer than kLanes, and the ghosts) and the other potentials
+/// (an exp per pair: no vector form here) take the scalar loop.
 template <class P>
 void pair_forces(const P& pot_in, double rc2, const VerletList& L, const double* __restrict xw,
                  const double* __restrict yw, const double* __restrict gx, const double* __restrict gy,
@@ -228,27 +305,34 @@ void pair_forces(const P& pot_in, double rc2, const VerletList& L, const double*
         const double xi = xw[i], yi = yw[i];
         double ax = 0.0, ay = 0.0;
         const std::int64_t k1 = hm[i], k2 = hs[i + 1];
-        for (std::int64_t k = hs[i]; k < k1; ++k) {
+        std::int64_t k = hs[i];
+        if constexpr (std::is_same_v<P, LennardJones>) {
+            for (; k + kLanes <= k1; k += kLanes) {
+                Lanes xj, yj;
+                for (int l = 0; l < kLanes; ++l) {
+                    xj[l] = xw[hj[k + l]];
+                    yj[l] = yw[hj[k + l]];
+                }
+                const Lanes dx = xj - xi, dy = yj - yi;
+                const Lanes r2 = dx * dx + dy * dy;
+                const Lanes f = pot.force_over_r(r2);
+                const Lanes fr = r2 < rc2 ? f : 0.0;
+                for (int l = 0; l < kLanes; ++l) add_pair(fr[l], dx[l], dy[l], ax, ay, fx, fy, hj[k + l]);
+            }
+        }
+        for (; k < k1; ++k) {
             const std::int32_t j = hj[k];
             const double dx = xw[j] - xi, dy = yw[j] - yi;
             const double r2 = dx * dx + dy * dy;
             const double f = pot.force_over_r(r2);
-            const double fr = r2 < rc2 ? f : 0.0;
-            ax -= fr * dx;
-            ay -= fr * dy;
-            fx[j] += fr * dx;
-            fy[j] += fr * dy;
+            add_pair(r2 < rc2 ? f : 0.0, dx, dy, ax, ay, fx, fy, j);
         }
-        for (std::int64_t k = k1; k < k2; ++k) {
-            const std::int32_t g = hj[k] - ni, j = gs[g];
+        for (; k < k2; ++k) {
+            const std::int32_t g = hj[k] - ni;
             const double dx = gx[g] - xi, dy = gy[g] - yi;
             const double r2 = dx * dx + dy * dy;
             const double f = pot.force_over_r(r2);
-            const double fr = r2 < rc2 ? f : 0.0;
-            ax -= fr * dx;
-            ay -= fr * dy;
-            fx[j] += fr * dx;
-            fy[j] += fr * dy;
+            add_pair(r2 < rc2 ? f : 0.0, dx, dy, ax, ay, fx, fy, gs[g]);
         }
         fx[i] += ax;
         fy[i] += ay;
@@ -279,7 +363,18 @@ double PairTerm::energy(const Engine& e) const {
     double v = 0.0;
     std::visit([&](const auto& p) {
         const Shifted s(p, rc_);
-        list_.for_each_pair(e.x(), e.y(), gx, gy, rc_, [&](std::int32_t, std::int32_t, double, double, double r) { v += s.energy(r); });
+        auto pair = [&](std::int32_t, std::int32_t, double, double, double r) { v += s.energy(r); };
+        if constexpr (std::is_same_v<std::decay_t<decltype(p)>, LennardJones>) {
+            const double rc2 = rc_ * rc_;
+            for_each_pair_lanes(list_, e.x().data(), e.y().data(), gx.data(), gy.data(), rc_,
+                                [&](std::int32_t, const std::int32_t*, Lanes, Lanes, Lanes r2) {
+                                    const Lanes ev = s.energy(lanes_sqrt(r2));
+                                    const Lanes in = r2 < rc2 ? ev : 0.0;  // + 0 beyond r_c: the sum unchanged
+                                    for (int l = 0; l < kLanes; ++l) v += in[l];
+                                }, pair);
+        } else {
+            list_.for_each_pair(e.x(), e.y(), gx, gy, rc_, pair);
+        }
     }, pot_);
     return v;
 }
@@ -303,11 +398,26 @@ void PairTerm::add_frequency_rows(const Engine& e, std::vector<double>& row) con
     list_.ghost_positions(e.x(), e.y(), box_, gx, gy);
     std::visit([&](const auto& p) {
         const Shifted s(p, rc_);
-        list_.for_each_pair(e.x(), e.y(), gx, gy, rc_, [&](std::int32_t i, std::int32_t j, double, double, double r) {
+        auto pair = [&](std::int32_t i, std::int32_t j, double, double, double r) {
             const double v = std::abs(s.tangent(r)) + std::abs(s.force(r)) / r;
             row[i] += v;
             row[j] += v;
-        });
+        };
+        if constexpr (std::is_same_v<std::decay_t<decltype(p)>, LennardJones>) {
+            const double rc2 = rc_ * rc_;
+            for_each_pair_lanes(list_, e.x().data(), e.y().data(), gx.data(), gy.data(), rc_,
+                                [&](std::int32_t i, const std::int32_t* j, Lanes, Lanes, Lanes r2) {
+                                    const Lanes r = lanes_sqrt(r2);
+                                    const Lanes v = lanes_abs(s.tangent(r)) + lanes_abs(s.force(r)) / r;
+                                    const Lanes in = r2 < rc2 ? v : 0.0;  // + 0 beyond r_c: the rows unchanged
+                                    for (int l = 0; l < kLanes; ++l) {
+                                        row[i] += in[l];
+                                        row[j[l]] += in[l];
+                                    }
+                                }, pair);
+        } else {
+            list_.for_each_pair(e.x(), e.y(), gx, gy, rc_, pair);
+        }
     }, pot_);
 }
 
