@@ -9,6 +9,7 @@
 namespace brittle {
 namespace {
 constexpr double kTerminalRedraw_s = 0.1;  // redraw a terminal line at most 10 times a second
+constexpr double kDoneTolerance = 1e-9;    // done ≥ (1 − this) · total counts as the whole work (sums of fractions round)
 }
 
 std::string format_duration(double s) {
@@ -54,8 +55,13 @@ void Progress::finish() {
         if (terminal_) std::fprintf(out_, "\r\033[K");
         return;
     }
-    std::fprintf(out_, "%s%s: done, %.3g %s in %s (%.3g %s/s)\n", terminal_ ? "\r\033[K" : "", label_.c_str(), done_,
-                 unit_.c_str(), format_duration(elapsed).c_str(), elapsed > 0 ? (done_ - done_before_) / elapsed : 0.0, unit_.c_str());
+    const char* clear = terminal_ ? "\r\033[K" : "";
+    if (done_ < (1.0 - kDoneTolerance) * total_)  // stopped early (a signal, a checkpoint stop, an error): say so, not "done"
+        std::fprintf(out_, "%s%s: stopped at %.1f%% (%.3g of %.3g %s) after %s\n", clear, label_.c_str(),
+                     total_ > 0 ? 100.0 * done_ / total_ : 0.0, done_, total_, unit_.c_str(), format_duration(elapsed).c_str());
+    else
+        std::fprintf(out_, "%s%s: done, %.3g %s in %s (%.3g %s/s)\n", clear, label_.c_str(), done_, unit_.c_str(),
+                     format_duration(elapsed).c_str(), elapsed > 0 ? (done_ - done_before_) / elapsed : 0.0, unit_.c_str());
     std::fflush(out_);
 }
 

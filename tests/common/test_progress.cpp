@@ -47,3 +47,20 @@ TEST_CASE("common.progress: work done before the session counts in the percent, 
     p.set_total(2000);
     CHECK_THAT(p.line(750, 10.0), Catch::Contains("37.5%"));
 }
+
+TEST_CASE("common.progress: a run that ends short of its total says it stopped, not done", "[common][progress]") {
+    std::FILE* f = std::tmpfile();
+    REQUIRE(f);
+    {
+        brittle::Progress p("x", 10, "realizations", f, /*interval_s*/ 0.0);
+        p.set_terminal(false);
+        p.update(4);
+    }  // the destructor's final line: 4 of 10
+    std::rewind(f);
+    char buf[512] = {0};
+    const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+    std::fclose(f);
+    const std::string out(buf, n);
+    CHECK_THAT(out, Catch::Contains("x: stopped at 40.0% (4 of 10 realizations)"));
+    CHECK_THAT(out, !Catch::Contains("done"));
+}
