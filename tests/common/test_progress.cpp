@@ -4,6 +4,25 @@
 
 #include "brittle/common/Progress.hpp"
 
+namespace {
+/// What a non-terminal Progress("x", total, unit, interval 0) printed while `use` ran on it
+/// and when it was destroyed.
+template <class Use> std::string printed(double total, const char* unit, Use use) {
+    std::FILE* f = std::tmpfile();
+    REQUIRE(f);
+    {
+        brittle::Progress p("x", total, unit, f, /*interval_s*/ 0.0);
+        p.set_terminal(false);
+        use(p);
+    }
+    std::rewind(f);
+    char buf[512] = {0};
+    const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+    std::fclose(f);
+    return std::string(buf, n);
+}
+}  // namespace
+
 TEST_CASE("common.progress: line shows percent, rate, elapsed and ETA", "[common][progress]") {
     brittle::Progress p("cavity", 1000, "steps", nullptr);
     const std::string l = p.line(250, 10.0);
@@ -20,19 +39,10 @@ TEST_CASE("common.progress: durations", "[common][progress]") {
 }
 
 TEST_CASE("common.progress: a non-terminal prints at its interval only", "[common][progress]") {
-    std::FILE* f = std::tmpfile();
-    REQUIRE(f);
-    {
-        brittle::Progress p("x", 10, "rows", f, /*interval_s*/ 0.0);
-        p.set_terminal(false);
+    const std::string out = printed(10, "rows", [](brittle::Progress& p) {
         p.update(5);
         p.update(10);
-    }
-    std::rewind(f);
-    char buf[512] = {0};
-    const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
-    std::fclose(f);
-    const std::string out(buf, n);
+    });
     CHECK_THAT(out, Catch::Contains("x:  50.0%"));
     CHECK_THAT(out, Catch::Contains("x: 100.0%"));
 }
@@ -49,18 +59,7 @@ TEST_CASE("common.progress: work done before the session counts in the percent, 
 }
 
 TEST_CASE("common.progress: a run that ends short of its total says it stopped, not done", "[common][progress]") {
-    std::FILE* f = std::tmpfile();
-    REQUIRE(f);
-    {
-        brittle::Progress p("x", 10, "realizations", f, /*interval_s*/ 0.0);
-        p.set_terminal(false);
-        p.update(4);
-    }  // the destructor's final line: 4 of 10
-    std::rewind(f);
-    char buf[512] = {0};
-    const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
-    std::fclose(f);
-    const std::string out(buf, n);
+    const std::string out = printed(10, "realizations", [](brittle::Progress& p) { p.update(4); });  // final line: 4 of 10
     CHECK_THAT(out, Catch::Contains("x: stopped at 40.0% (4 of 10 realizations)"));
     CHECK_THAT(out, !Catch::Contains("done"));
 }
