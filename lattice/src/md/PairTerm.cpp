@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
 #include <immintrin.h>
+#endif
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -217,7 +219,7 @@ namespace {
 
 /// Lanes of the LJ force loop: four doubles (one AVX register), two without AVX (an SSE2
 /// register: a wider GCC vector would change the call ABI there).  Measured on the in.lj2d
-/// crystal with AVX-512 (bench/lattice/md_throughput, 2026-12-13, whole step, per CPU-s):
+/// crystal with AVX-512 (bench/md_throughput, 2026-12-13, whole step, per CPU-s):
 /// 2 lanes 3.6e7, 4 lanes 4.1e7, 8 lanes 3.3e7 atom-steps/s, the scalar loop 3.25e7.
 #ifdef __AVX__
 constexpr int kLanes = 4;
@@ -229,10 +231,13 @@ typedef std::int64_t LaneBits __attribute__((vector_size(8 * kLanes)));
 
 /// √ and |·| per lane (the correctly rounded vector square root; |x| clears the sign bit, as std::abs).
 [[gnu::always_inline]] inline Lanes lanes_sqrt(Lanes v) {
-#ifdef __AVX__
+#if defined(__AVX__)
     return _mm256_sqrt_pd(v);
-#else
+#elif defined(__SSE2__)
     return _mm_sqrt_pd(v);
+#else  // not x86: lane by lane (std::sqrt is correctly rounded too: the same values)
+    for (int l = 0; l < kLanes; ++l) v[l] = std::sqrt(v[l]);
+    return v;
 #endif
 }
 [[gnu::always_inline]] inline Lanes lanes_abs(Lanes v) {
