@@ -7,13 +7,13 @@ brittle_add_module(lattice
   PUBLIC_LIBS brittle::common
   PRIVATE_LIBS OpenMP::OpenMP_CXX fmt::fmt)
 # Areas in their own folders add their sources to brittle_lattice (target_sources) in
-# src/<area>/sources.cmake: md (issue 5 toolbox), experiments (issue 5 tests of the book), periodic (issue 5 lateral periodicity),
-# checkpoint (issue 10), lammps (issue 10 export).  The app may add files in app/<area>.cmake.
-foreach(area md experiments checkpoint lammps periodic)
+# src/<area>/sources.cmake: md (the molecular-dynamics toolbox), experiments (the tests of the book),
+# checkpoint (checkpoints and resume), lammps (the LAMMPS export).  The app may add files in app/<area>.cmake.
+foreach(area md experiments checkpoint lammps)
   include(${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/sources.cmake OPTIONAL)
 endforeach()
 brittle_add_executable(brittle-lattice SOURCES app/main.cpp LIBS brittle::lattice CLI11::CLI11 fmt::fmt)
-foreach(area md experiments checkpoint lammps periodic)
+foreach(area md experiments checkpoint lammps)
   include(${CMAKE_CURRENT_SOURCE_DIR}/app/${area}.cmake OPTIONAL)
 endforeach()
 # The force loop is the hot spot: let the compiler use the build machine's vector

@@ -1,4 +1,4 @@
-# brittle::validation — the harness that cross-checks the modules (issue 9).  It links
+# brittle::validation — the harness that cross-checks the modules.  It links
 # each physics module only when that module's target exists, and compiles the code of a
 # case that needs a module only then (BRITTLE_VALIDATION_HAVE_<MODULE>), so the tree
 # builds whatever is present; a case without its module reports "not available".

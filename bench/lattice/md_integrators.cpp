@@ -1,4 +1,4 @@
-// md_integrators: work-precision of every MD integrator (issue 5) on a 2D LJ crystal and on the
+// md_integrators: work-precision of every MD integrator on a 2D LJ crystal and on the
 // elastic lattice (the Engine with links): energy error and trajectory error against wall time
 // over δt, and whether the run stayed stable.  Writes the CSV named by --out with columns
 // integrator,system,dt,energy_error,trajectory_error,wall_s,stable and, after it, a summary file

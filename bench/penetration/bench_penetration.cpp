@@ -14,7 +14,7 @@
 namespace bp = brittle::penetration;
 
 namespace {
-constexpr int kVelocities = 1500;   // the curve size
+constexpr int kVelocities = 1500;   // striking velocities per curve
 constexpr double kVmin = 100.0, kVmax = 1500.0, kMu = 0.2;
 
 struct Timing {

@@ -24,7 +24,7 @@ std::vector<std::string> apply_material_json(const std::filesystem::path& file, 
     } catch (const std::exception& e) {
         throw ConfigError(file.string(), 0, "material.json", file.string(), std::string("valid JSON: ") + e.what());
     }
-    // Schema of docs/results/material_parameters.json (issue 4, written by the lattice
+    // Schema of docs/results/material_parameters.json (written by the lattice
     // tension/biaxial tests): each key is an object {value, uncertainty, scene}; a
     // bare number is accepted too.  Keys not listed here (notes, provenance) are
     // ignored.

@@ -1,3 +1,3 @@
-# The cavity `run` path with checkpoints and --resume (issue 10): docs/scenes/lattice_checkpoint.md.
+# The cavity `run` path with checkpoints and --resume: docs/scenes/lattice_checkpoint.md.
 target_sources(brittle-lattice PRIVATE ${CMAKE_CURRENT_LIST_DIR}/checkpoint/CavityRun.cpp)
 target_include_directories(brittle-lattice PRIVATE ${CMAKE_CURRENT_LIST_DIR})

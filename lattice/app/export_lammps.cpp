@@ -1,5 +1,5 @@
 // brittle-lattice export-lammps SCENE.toml --out DIR [--set k=v]... [--realization R] ...
-// The hand-off to LAMMPS (issue 10): docs/scenes/lattice_lammps.md.
+// The hand-off to LAMMPS: docs/scenes/lattice_lammps.md.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 

@@ -27,7 +27,7 @@ using namespace brittle;
 using namespace brittle::lattice;
 
 namespace brittle::lattice {
-CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run);  // app/export_lammps.cpp (issue 10)
+CLI::App* add_export_lammps(CLI::App& app, std::function<int()>& run);  // app/export_lammps.cpp
 }
 
 int main(int argc, char** argv) {
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
         run->add_option("--threads", threads, "OpenMP threads")->check(CLI::Range(1, 1024));
         auto* quick_flag = run->add_flag("--quick", quick, "shrink the scene to a few seconds' run");
         run->add_flag("--no-progress", no_progress, "no progress line on stderr (percent, rate, ETA)");
-        // checkpoints and --resume (issue 10): docs/scenes/lattice_checkpoint.md
+        // checkpoints and --resume: docs/scenes/lattice_checkpoint.md
         CheckpointOptions ckpt;
         std::string resume_dir;
         run->add_option("--resume", resume_dir, "continue the interrupted run in DIR (appends to its outputs)");
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
         run->add_option("--max-walltime", ckpt.max_walltime_s, "checkpoint and stop (exit 130) after T s of wall time")->check(CLI::NonNegativeNumber);
         run->add_flag("--keep-checkpoints", ckpt.keep, "keep DIR/checkpoint after the run finished");
         run->add_option("--test-sigterm-at-step", ckpt.test_sigterm_at_step, "")->group("");  // tests: SIGTERM after step K
-        // sweeps (issue 10): docs/scenes/lattice_sweep.md
+        // sweeps: docs/scenes/lattice_sweep.md
         auto* sweep = app.add_subcommand("sweep", "run one lattice run per row of a parameter table (CSV)");
         std::string table_path, sweep_out, base_scene;
         int workers = 1, sweep_row = -1, sweep_threads = 1;
@@ -123,13 +123,13 @@ int main(int argc, char** argv) {
         co.progress = !no_progress;
         // top-level `experiment` picks the virtual test (default: the cavity, §3.4)
         std::vector<std::string> experiments{"cavity", "tension", "biaxial"};
-        for (const auto& n : experiment_names()) experiments.push_back(n);  // issue 5 book tests
+        for (const auto& n : experiment_names()) experiments.push_back(n);  // the tests of the book
         const std::string experiment = scene.string("experiment", "cavity", experiments);
         if (experiment != "cavity") {
-            // checkpoints and --resume (issue 10): checkpoint/CavityRun.cpp
+            // checkpoints and --resume: checkpoint/CavityRun.cpp
             if (experiment == "tension") return run_scene_checkpointed(scene, co, experiment, run_tension_scene);
             if (experiment == "biaxial") return run_scene_checkpointed(scene, co, experiment, run_biaxial_scene);
-            return run_scene_checkpointed(scene, co, experiment, experiment_runner(experiment));  // the issue-5 book tests
+            return run_scene_checkpointed(scene, co, experiment, experiment_runner(experiment));  // the tests of the book
         }
         return run_cavity_scene(scene, co);  // the cavity experiment (§3.4), with checkpoints
     });

@@ -154,7 +154,7 @@ BiaxialPoint run_biaxial_point(const BiaxialConfig& c, double ratio, std::uint64
     return pt;
 }
 
-// ---- checkpoints (issue 10; docs/scenes/lattice_checkpoint.md) ----------------------------
+// ---- checkpoints (docs/scenes/lattice_checkpoint.md) --------------------------------------
 std::uint64_t biaxial_config_hash(const BiaxialConfig& c) {
     // every value that changes the results (not threads), in a fixed order
     ByteWriter w;

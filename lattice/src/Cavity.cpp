@@ -663,7 +663,7 @@ CavityConfig quick_variant(CavityConfig c) {
     return c;
 }
 
-// ---- checkpoints (issue 10; docs/scenes/lattice_checkpoint.md) --------------------------------
+// ---- checkpoints (docs/scenes/lattice_checkpoint.md) ------------------------------------------
 std::uint64_t cavity_config_hash(const CavityConfig& c) {
     // every value that changes the outputs (not threads, not snapshot_every), in a fixed order
     ByteWriter w;
@@ -687,8 +687,8 @@ std::uint64_t cavity_config_hash(const CavityConfig& c) {
     w.f64(c.region_outer_radius.value_or(0.0));
     w.f64(c.min_region_width);
     w.u64(c.seed);
-    // keys added later: hashed only when not at their defaults, so that the checkpoints of
-    // default (kinematic, n/N >= 1/2) runs written before them still resume
+    // the rim law and the comminuted fraction are hashed only when not at their defaults
+    // (kinematic, 1/2): a run at the defaults has the hash of the fields above alone
     if (c.rim != RimLaw::kinematic) {
         w.str("rim");
         w.u8(static_cast<std::uint8_t>(c.rim));

@@ -409,7 +409,7 @@ std::size_t Engine::active_contacts() const {
 void Engine::compute_forces() {
     if (slots_dirty_) compact_slots();
     if (p_.contacts && 2.0 * list_travel_ >= p_.contact_skin) rebuild_contacts();
-    if (links() == 0 && !p_.contacts) {  // md (issue 5): atoms only — the force terms below do the work
+    if (links() == 0 && !p_.contacts) {  // MD: atoms only — the force terms below do the work
         std::fill(fx_.begin(), fx_.end(), 0.0);
         std::fill(fy_.begin(), fy_.end(), 0.0);
     } else if (p_.compression == CompressionKind::born_mayer) {
@@ -422,7 +422,7 @@ void Engine::compute_forces() {
         else stencil_ ? compute_forces_stencil(laws) : compute_forces_impl(laws, NoImage{});
     }
     apply_breaks();
-    for (auto& t : terms_) t->add_forces(*this, fx_, fy_);  // md (issue 5): extra force terms
+    for (auto& t : terms_) t->add_forces(*this, fx_, fy_);  // extra force terms (e.g. md/PairTerm.hpp)
 }
 
 namespace {
@@ -838,7 +838,7 @@ void Engine::for_pairs(F&& visit) const {
 
 void Engine::visit_pairs(const std::function<void(const PairView&)>& visit) const {
     for_pairs(visit);
-    for (const auto& t : terms_) t->visit_pairs(*this, visit);  // md (issue 5)
+    for (const auto& t : terms_) t->visit_pairs(*this, visit);  // and the extra force terms' pairs
 }
 
 double Engine::kinetic_energy() const {
@@ -850,7 +850,7 @@ double Engine::kinetic_energy() const {
 double Engine::potential_energy() const {
     double v = 0.0;
     for_pairs([&](const PairView& p) { v += p.energy; });
-    for (const auto& t : terms_) v += t->energy(*this);  // md (issue 5)
+    for (const auto& t : terms_) v += t->energy(*this);  // and the extra force terms' energy
     return v;
 }
 
@@ -871,7 +871,7 @@ double Engine::max_frequency_bound() const {
         row[p.i] += s;
         row[p.j] += s;
     });
-    for (const auto& t : terms_) t->add_frequency_rows(*this, row);  // md (issue 5)
+    for (const auto& t : terms_) t->add_frequency_rows(*this, row);  // and the extra force terms' rows
     double m = 0.0;
     for (std::size_t i = 0; i < size(); ++i)
         if (!removed_[i]) m = std::max(m, row[i]);
@@ -921,7 +921,7 @@ void Engine::check(const char* where) {
     }
 }
 
-// ==== md (issue 5): extra force terms ======================================================
+// ==== extra force terms ====================================================================
 void Engine::add_force_term(std::shared_ptr<ForceTerm> term) {
     if (!term) throw Error("lattice: add_force_term: null term");
     terms_.push_back(std::move(term));
@@ -929,7 +929,7 @@ void Engine::add_force_term(std::shared_ptr<ForceTerm> term) {
 }
 // ==== end md ================================================================================
 
-// ---- state export / import (checkpoints, issue 10; docs/scenes/lattice_checkpoint.md) ----
+// ---- state export / import (checkpoints; docs/scenes/lattice_checkpoint.md) --------------
 Engine::State Engine::export_state() const {
     State s;
     s.dt = dt_;

@@ -154,7 +154,7 @@ void finish_result(TensionResult& r, const Monitor& m) {
     r.damage_at_peak = m.damage_peak;
 }
 
-// ---- checkpoints (issue 10; docs/scenes/lattice_checkpoint.md) ----------------------------
+// ---- checkpoints (docs/scenes/lattice_checkpoint.md) --------------------------------------
 /// The curve so far and the peak bookkeeping, field by field.
 std::string save_curve(const std::vector<TensionSample>& curve, const Monitor& m) {
     ByteWriter w;

@@ -58,7 +58,7 @@ int run_tension_scene(Scene& scene, const SceneRunOptions& o) {
         TensionHooks h;
         h.stop_requested = o.stop_requested;
         h.progress = o.progress;  // one line for the run (RunProgress.hpp)
-        if (o.checkpoint_for) h.checkpoint = o.checkpoint_for(r);  // issue 10: docs/scenes/lattice_checkpoint.md
+        if (o.checkpoint_for) h.checkpoint = o.checkpoint_for(r);  // docs/scenes/lattice_checkpoint.md
         if (r == first) h.on_finish = [&](const Engine& e) { write_damage_segments(o.out / "damage.dat", e); };
         return h;
     };
@@ -126,7 +126,7 @@ int run_biaxial_scene(Scene& scene, const SceneRunOptions& o) {
     c.validate(&scene);
     fs::create_directories(o.out);
     scene.write_resolved(o.out / "scene.resolved.toml");
-    BiaxialHooks bh;  // issue 10: stop requests and checkpoints (docs/scenes/lattice_checkpoint.md)
+    BiaxialHooks bh;  // stop requests and checkpoints (docs/scenes/lattice_checkpoint.md)
     bh.stop_requested = o.stop_requested;
     bh.progress = o.progress;
     if (o.checkpoint_for) bh.checkpoint = o.checkpoint_for(0);

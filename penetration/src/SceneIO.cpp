@@ -10,7 +10,6 @@
 #include <fmt/format.h>
 
 #include "brittle/common/CsvRead.hpp"
-#include "brittle/common/Writers.hpp"
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/penetration/Depth.hpp"

@@ -26,7 +26,7 @@ foreach(spec "brittle-kromm|" "brittle-cavity|" "brittle-penetrate|" "brittle-la
   endif()
 endforeach()
 
-# Numerical hostility (issue 10): a lattice run whose time step would go unstable ends in
+# Numerical hostility: a lattice run whose time step would go unstable ends in
 # NumericalError (exit 3) naming the integrator, and leaves no CSV, no sidecar, no temp
 # file — only the complete files written before the run starts: scene.resolved.toml and
 # the checkpoint's run descriptor checkpoint/run.json (lattice checkpoints); in a sweep the

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# expect_clean.sh CODE TEXT OUT ALLOWED COMMAND... : numerical hostility (issue 10).
+# expect_clean.sh CODE TEXT OUT ALLOWED COMMAND... : numerical hostility.
 # COMMAND, writing into the folder OUT (removed first), must end in a named error:
 # exit status CODE (2 ConfigError, 3 NumericalError, 4 ValidityError) with one clear
 # message on stderr that contains TEXT (expect_exit.sh) — and leave nothing

@@ -1,4 +1,4 @@
-// The generic sweep machinery (common/Sweep.hpp, issue 10) on its own: the rows are
+// The generic sweep machinery (common/Sweep.hpp) on its own: the rows are
 // /bin/sh one-liners, so no module is needed.  Workers, a failed row that does not
 // stop the others, done markers that make a restart skip a row, --row K, collect
 // with a module's columns, and the checks for deterministic models.

@@ -5,7 +5,7 @@ brittle_add_test(test_continuum
   LABELS "unit;continuum")
 add_dependencies(test_continuum brittle-cavity)
 
-# Numerical hostility (issue 10): a parameter set whose fronts xD, xC do not converge
+# Numerical hostility: a parameter set whose fronts xD, xC do not converge
 # ends in a named error — NumericalError (exit 3) for the iteration cap, ValidityError
 # (exit 4) when no admissible damage front exists or no rate of a curve converges —
 # and nothing is written (brittle-cavity computes before it writes; expect_clean.sh).
@@ -28,7 +28,7 @@ if(TARGET brittle-cavity)
                        continuum.cli.hostile.curve_none_converged PROPERTIES LABELS "cli;continuum")
 endif()
 
-# `brittle-cavity sweep TABLE --out DIR` / `collect DIR` (issue 10, docs/scenes/sweeps.md): the
+# `brittle-cavity sweep TABLE --out DIR` / `collect DIR` (docs/scenes/sweeps.md): the
 # shipped rate sweep (its 0.03 row below the range: exit 4) and a table whose row 1 does not
 # converge (exit 3); each fails alone, a restart skips the finished rows, --row K.
 if(TARGET brittle-cavity)

@@ -1,4 +1,4 @@
-// The continuum's part of `brittle-cavity sweep`/`collect` (issue 10): the table refuses
+// The continuum's part of `brittle-cavity sweep`/`collect`: the table refuses
 // seed/realizations (a deterministic model), the row's command line, and the summary
 // line of a done row (from run.json) and of a failed row (converged = 0, no numbers).
 #include <catch2/catch.hpp>

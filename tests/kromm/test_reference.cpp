@@ -36,7 +36,7 @@ TEST_CASE("kromm: reference reproduces the exact properties", "[kromm][reference
 
 TEST_CASE("kromm: Volterra solution agrees with the Laplace-inversion reference to 1e-6 (t <= 10, r/a = 1, 2.5, 4)",
           "[kromm][reference]") {
-    // Issue 7: agreement to 1e-6 in rho C_L a_dot on t <= 10 at the three radii.  The
+    // Required: agreement to 1e-6 in rho C_L a_dot on t <= 10 at the three radii.  The
     // quadratic rule at h = 0.02 is ~2e-7 off (tests/kromm/test_schemes.cpp measures its order).
     for (Medium m : {Medium{Formulation::plane_strain, 0.25}, Medium{Formulation::plane_stress, 0.3}}) {
         SolveOptions o;

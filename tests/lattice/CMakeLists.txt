@@ -3,7 +3,7 @@ brittle_add_test(lattice_tests
           test_progress.cpp
   LIBS brittle::lattice
   LABELS lattice)
-# Sweeps (issue 10): the rows run the brittle-lattice binary, so build it first.
+# Sweeps: the rows run the brittle-lattice binary, so build it first.
 brittle_add_test(lattice_sweep_tests
   SOURCES test_sweep.cpp
   LIBS brittle::lattice nlohmann_json::nlohmann_json fmt::fmt

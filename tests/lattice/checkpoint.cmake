@@ -1,11 +1,11 @@
-# Checkpoints of lattice runs (issue 10): the library API and the brittle-lattice binary
+# Checkpoints of lattice runs: the library API and the brittle-lattice binary
 # (SIGTERM + --resume), so the binary is built first.
 brittle_add_test(lattice_checkpoint_tests
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/checkpoint/test_checkpoint.cpp
   LIBS brittle::lattice nlohmann_json::nlohmann_json
   LABELS lattice)
 add_dependencies(lattice_checkpoint_tests brittle-lattice)
-# ... and of the issue-5 experiments on the Engine's state (concrete impact, Appendix D, the LJ Taylor and plate runs)
+# ... and of the book's experiments on the Engine's state (concrete impact, Appendix D, the LJ Taylor and plate runs)
 brittle_add_test(lattice_checkpoint_experiment_tests
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/checkpoint/test_checkpoint_experiments.cpp
           ${CMAKE_CURRENT_LIST_DIR}/checkpoint/test_checkpoint_md.cpp

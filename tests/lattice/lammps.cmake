@@ -1,4 +1,4 @@
-# The hand-off to LAMMPS (issue 10): docs/scenes/lattice_lammps.md.
+# The hand-off to LAMMPS: docs/scenes/lattice_lammps.md.
 #  1. lattice_lammps_tests: the exporter's files (Catch2, always run).
 #  2. test_lattice_lmp: Debian's `lmp` runs the exported deck.  Registered with add_test (not
 #     brittle_add_test) for SKIP_RETURN_CODE: without lmp a test exits 77 and ctest shows it

@@ -1,4 +1,4 @@
-// Lateral periodicity of the lattice engine (issue 5, §3.2 c; docs/equations/lattice_periodic.md
+// Lateral periodicity of the lattice engine (§3.2 c; docs/equations/lattice_periodic.md
 // PB1–PB5): stress-free start, seam links, minimum-image contacts, translation invariance,
 // plane-wave uniformity, momentum, checkpoints, the periodic concrete impact and the
 // validation of the width.

@@ -1,4 +1,4 @@
-// Sweeps of lattice runs (issue 10): table reader, restart skips finished rows, a bad
+// Sweeps of lattice runs: table reader, restart skips finished rows, a bad
 // row fails alone with its message, --row K runs only row K, collect's columns.
 // Rows run the real brittle-lattice binary with --quick (under a second each).
 #include <catch2/catch.hpp>

@@ -113,7 +113,7 @@ TEST_CASE("lattice_tension: a thermal background adds N kT of kinetic energy (T1
 TEST_CASE("lattice_tension: upper plateau near the affine strength E_eps eps_cr / E0 (Table 3.1, 1e7 /s)", "[lattice][tension]") {
     // At 1e7 /s the specimen fails in 0.01 reduced time, far below one wave transit:
     // the response is affine and the peak sits at ε_y ≈ ε_cr (book: σ_m/E0 = 1.07e-3
-    // = ε_cr/(1 − ν0²)).  Tolerance 15 % (the issue's).
+    // = ε_cr/(1 − ν0²)).  Tolerance 15 % (the acceptance bound set for this comparison).
     const TensionResult r = run_tension(small(1e7), 0);
     CHECK(r.sigma_m_over_E0 == Approx(1.07e-3).epsilon(0.15));
     CHECK(r.eps_at_peak == Approx(1e-3).epsilon(0.1));

@@ -48,7 +48,7 @@ if(TARGET brittle-penetrate)
   set_tests_properties(penetration.cli.table_law PROPERTIES LABELS "cli;penetration")
 endif()
 
-# Numerical hostility (issue 10): a resistance table with nan (a continuum rate that did
+# Numerical hostility: a resistance table with nan (a continuum rate that did
 # not converge), inf, a negative rate, or a non-monotone rate is refused with file, line
 # and column (ConfigError, exit 2), and nothing is written (expect_clean.sh).
 if(TARGET brittle-penetrate)
@@ -61,7 +61,7 @@ if(TARGET brittle-penetrate)
   endforeach()
 endif()
 
-# `brittle-penetrate sweep TABLE --out DIR` / `collect DIR` (issue 10, docs/scenes/sweeps.md):
+# `brittle-penetrate sweep TABLE --out DIR` / `collect DIR` (docs/scenes/sweeps.md):
 # row 1 fails alone (exit 2), a restart skips the finished rows, the summary has the depths,
 # --row K makes only row K.
 if(TARGET brittle-penetrate)

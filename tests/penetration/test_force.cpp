@@ -21,7 +21,7 @@ const OgiveNose& ogive(const Projectile& p) { return dynamic_cast<const OgiveNos
 }  // namespace
 
 TEST_CASE("penetration.force.bilinear_closed_form_vs_quadrature", "[penetration]") {
-    // The issue asks 1e-10 relative agreement; quadrature requested at 1e-13.
+    // Required: 1e-10 relative agreement; quadrature requested at 1e-13.
     for (const Case& c : {concrete(), limestone()}) {
         auto law = std::make_shared<BilinearLaw>(bilinear_law(c.target));
         for (double mu : {0.0, 0.1, 0.2, 0.5}) {

@@ -1,4 +1,4 @@
-// Hostile resistance tables (issue 10): nan, inf, a negative rate or traction, a
+// Hostile resistance tables: nan, inf, a negative rate or traction, a
 // single row — each one ConfigError naming file, line and column, never a depth from
 // a nan.  And the pieces of `brittle-penetrate sweep` that are not common's: the
 // table refuses seed/realizations, the row's command line, collect's lines.

@@ -71,7 +71,7 @@ TEST_CASE("validation: case globs select by shell pattern", "[validation][harnes
     CHECK_THROWS_AS(select_cases("no_such_case"), brittle::ConfigError);
 }
 
-TEST_CASE("validation: the registry lists the six cases of issue 9 in chain order", "[validation][harness]") {
+TEST_CASE("validation: the registry lists the six cases in chain order", "[validation][harness]") {
     const auto cases = all_cases();
     REQUIRE(cases.size() == 6);
     CHECK(cases[0]->name() == "lattice_kromm_elastic");

@@ -8,7 +8,7 @@
 
 namespace brittle::validation::cases {
 
-std::unique_ptr<Case> make_lattice_kromm_elastic();   // issue 9 case 1 (Fig. 3.37)
+std::unique_ptr<Case> make_lattice_kromm_elastic();   // case 1: the elastic cavity, lattice vs Kromm (Fig. 3.37)
 std::unique_ptr<Case> make_lattice_peak();            // case 2: peak traction vs (3.6)/(4.17) and Kromm
 std::unique_ptr<Case> make_saturation();              // case 3: lattice vs continuum saturation (Fig. 4.4)
 std::unique_ptr<Case> make_resistance_curve();        // case 4: the resistance curve (Fig. 3.39)

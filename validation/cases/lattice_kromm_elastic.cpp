@@ -27,7 +27,7 @@ namespace brittle::validation::cases {
 namespace {
 
 #if BRITTLE_VALIDATION_HAVE_LATTICE && BRITTLE_VALIDATION_HAVE_KROMM
-/// Initial cavity radius of the elastic case [l_c] (issue 9; §3.4, Fig. 3.38b).
+/// Initial cavity radius of the elastic case [l_c] (§3.4, Fig. 3.38b).
 constexpr double kA0 = 15.0;
 /// Expansion rate [C_L].
 constexpr double kRate = 0.135;

@@ -6,7 +6,7 @@
 namespace brittle::validation {
 
 std::vector<std::unique_ptr<Case>> all_cases() {
-    // The explicit list, in the chain order of issue 9 (one line per case).
+    // The explicit list, in chain order, lattice → continuum → penetration, then work-precision (one line per case).
     std::vector<std::unique_ptr<Case>> v;
     v.push_back(cases::make_lattice_kromm_elastic());
     v.push_back(cases::make_lattice_peak());

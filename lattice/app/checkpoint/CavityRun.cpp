@@ -1,5 +1,5 @@
 // `brittle-lattice run` for the cavity experiment: outputs, ensembles, checkpoints and
-// --resume (issue 10; docs/scenes/lattice_checkpoint.md).
+// --resume (docs/scenes/lattice_checkpoint.md).
 #include "checkpoint/CavityRun.hpp"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #pragma once
 /// \file CavityRun.hpp
 /// `brittle-lattice run` for the cavity experiment (§3.4): outputs, ensembles,
-/// checkpoints and `--resume DIR` (issue 10, docs/scenes/lattice_checkpoint.md).
+/// checkpoints and `--resume DIR` (docs/scenes/lattice_checkpoint.md).
 #include <cstdint>
 #include <filesystem>
 #include <string>

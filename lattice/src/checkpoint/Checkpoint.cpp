@@ -1,4 +1,4 @@
-// Checkpoint files of lattice runs (issue 10): encoding, checks, two generations.
+// Checkpoint files of lattice runs: encoding, checks, two generations.
 // Format and guarantees: docs/scenes/lattice_checkpoint.md.
 #include "brittle/lattice/Checkpoint.hpp"
 

@@ -1,4 +1,4 @@
-// Checkpoints of the step-loop runs (the LJ Taylor and planar-impact tests, issue 5):
+// Checkpoints of the step-loop runs (the LJ Taylor and planar-impact tests):
 // CSV rows held for a checkpoint, the md pair list and snapshot frames as sections, and
 // StepLoopCheckpoints (docs/scenes/lattice_checkpoint.md).
 #include <type_traits>

@@ -62,7 +62,7 @@ private:
     std::vector<double> x0_;
 };
 
-// ---- checkpoints (issue 10; docs/scenes/lattice_checkpoint.md) ----------------------------
+// ---- checkpoints (docs/scenes/lattice_checkpoint.md) --------------------------------------
 /// The history so far, field by field (the loop position is the engine's step count).
 std::string save_history(const std::vector<ConcreteImpactSample>& h) {
     ByteWriter w;
@@ -127,7 +127,7 @@ std::uint64_t concrete_config_hash(const ConcreteImpactConfig& c) {
                      c.t_end_over_transit, c.courant})
         w.f64(v);
     w.u8(c.rollers);
-    if (c.lattice.periodic_x) w.str("periodic_x");  // absent for the non-periodic runs: their hashes are unchanged
+    if (c.lattice.periodic_x) w.str("periodic_x");  // hashed only when set: a non-periodic run has the hash of the other fields alone
     w.u64(static_cast<std::uint64_t>(c.samples));
     w.u64(static_cast<std::uint64_t>(c.profile_bins));
     w.u64(c.seed);

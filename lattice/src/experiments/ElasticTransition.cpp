@@ -32,7 +32,7 @@ double mean_of(const std::vector<double>& v, const std::vector<std::int32_t>& id
     return idx.empty() ? 0.0 : s / static_cast<double>(idx.size());
 }
 
-// ---- checkpoints (issue 10; docs/scenes/lattice_checkpoint.md) ----------------------------
+// ---- checkpoints (docs/scenes/lattice_checkpoint.md) --------------------------------------
 /// The history so far, field by field (the loop position is the engine's step count).
 std::string save_history(const std::vector<ElasticTransitionSample>& h) {
     ByteWriter w;

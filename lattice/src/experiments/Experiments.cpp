@@ -1,4 +1,4 @@
-// Dispatch of the issue-5 book tests (`experiment = ...` in a scene) and their outputs.
+// Dispatch of the tests of the book (`experiment = ...` in a scene) and their outputs.
 #include "brittle/lattice/experiments/Experiments.hpp"
 
 #include <algorithm>
@@ -51,7 +51,7 @@ fs::path prepare_output(const Scene& scene, const SceneRunOptions& o) {
     return out;
 }
 
-/// The stop request and the checkpoint policy of realization 0 (issue 10:
+/// The stop request and the checkpoint policy of realization 0 (see
 /// docs/scenes/lattice_checkpoint.md) for the runs that can resume.
 TensionHooks resumable_hooks(const SceneRunOptions& o) {
     TensionHooks hooks;

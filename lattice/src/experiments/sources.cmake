@@ -1,4 +1,4 @@
-# Issue 5, the tests of the monograph (§3.1, §3.2, Appendix D): experiments on the lattice engine.
+# The tests of the monograph (§3.1, §3.2, Appendix D): experiments on the lattice engine.
 target_sources(brittle_lattice PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/Experiments.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ElasticTransition.cpp

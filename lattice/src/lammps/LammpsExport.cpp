@@ -1,4 +1,4 @@
-// The hand-off to LAMMPS (issue 10): data file, input deck and tables of one cavity
+// The hand-off to LAMMPS: data file, input deck and tables of one cavity
 // realization.  Mapping and inexactness: docs/scenes/lattice_lammps.md.
 #include "brittle/lattice/LammpsExport.hpp"
 

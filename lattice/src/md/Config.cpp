@@ -1,4 +1,4 @@
-// md: the [md] scene table (issue 5).
+// md: the [md] scene table.
 #include "brittle/lattice/md/Config.hpp"
 
 #include "brittle/lattice/md/Integrators.hpp"

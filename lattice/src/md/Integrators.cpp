@@ -1,4 +1,4 @@
-// md: the integrators of §2.1 behind the lattice Integrator interface (issue 5).
+// md: the integrators of §2.1 behind the lattice Integrator interface.
 #include "brittle/lattice/md/Integrators.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// md pair term: Verlet list over a cell list, and the half-list force loop (issue 5).
+// md pair term: Verlet list over a cell list, and the half-list force loop.
 #include "brittle/lattice/md/PairTerm.hpp"
 
 #include <algorithm>

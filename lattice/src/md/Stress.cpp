@@ -1,4 +1,4 @@
-// md: stress (2.10) and stiffness (2.11) of an averaging region (issue 5).
+// md: stress (2.10) and stiffness (2.11) of an averaging region.
 #include "brittle/lattice/md/Stress.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// md: building an MD system on the lattice Engine (issue 5).
+// md: building an MD system on the lattice Engine.
 #include "brittle/lattice/md/System.hpp"
 
 #include <cmath>

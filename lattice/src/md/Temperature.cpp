@@ -1,4 +1,4 @@
-// md: temperature fields (2.13)–(2.14) and the Maxwell–Boltzmann χ² test (issue 5).
+// md: temperature fields (2.13)–(2.14) and the Maxwell–Boltzmann χ² test.
 #include "brittle/lattice/md/Temperature.hpp"
 
 #include <gsl/gsl_cdf.h>

@@ -1,4 +1,4 @@
-// md: Nosé–Hoover thermostat (2.18)–(2.19) as an Integrator decorator (issue 5).
+// md: Nosé–Hoover thermostat (2.18)–(2.19) as an Integrator decorator.
 #include "brittle/lattice/md/Thermostat.hpp"
 
 #include <cmath>

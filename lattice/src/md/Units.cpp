@@ -1,4 +1,4 @@
-// md: SI conversion of the reduced MD units (issue 5).
+// md: SI conversion of the reduced MD units.
 #include "brittle/lattice/md/Units.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// md: Parrinello–Rahman and Li–Johnson variable-cell dynamics (Appendix C, C1–C7; issue 5).
+// md: Parrinello–Rahman and Li–Johnson variable-cell dynamics (Appendix C, C1–C7).
 #include "brittle/lattice/md/VariableCell.hpp"
 
 #include <cmath>

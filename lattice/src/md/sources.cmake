@@ -1,4 +1,4 @@
-# md (issue 5): the molecular-dynamics toolbox on the lattice Engine.
+# md: the molecular-dynamics toolbox on the lattice Engine.
 target_sources(brittle_lattice PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/PairTerm.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Integrators.cpp

@@ -1,4 +1,4 @@
-// Checkpoints of lattice runs (issue 10; docs/scenes/lattice_checkpoint.md): a run stopped
+// Checkpoints of lattice runs (docs/scenes/lattice_checkpoint.md): a run stopped
 // by SIGTERM at a random step and resumed gives the uninterrupted run's outputs bit for bit;
 // a corrupt or truncated newest checkpoint is refused and the previous one used; another
 // format version is refused by name; a failing write leaves the last good checkpoint

@@ -1,4 +1,4 @@
-// Checkpoints of the issue-5 experiments that run on the Engine's own state (issue 10;
+// Checkpoints of the book's experiments that run on the Engine's own state (see
 // docs/scenes/lattice_checkpoint.md): the §3.2 concrete plate impact and the Appendix D
 // elastic transition, stopped at a seeded sample point and resumed, give the uninterrupted
 // run's outputs bit for bit; a checkpoint of another configuration is refused; the binary

@@ -1,4 +1,4 @@
-// Checkpoints of the LJ molecular-dynamics runs (issue 5; docs/scenes/lattice_checkpoint.md):
+// Checkpoints of the LJ molecular-dynamics runs (docs/scenes/lattice_checkpoint.md):
 // the Taylor bar (§3.1) and the planar impact (§3.2), stopped twice at seeded sample points
 // and resumed, give every output file of the uninterrupted run byte for byte; a checkpoint
 // of another configuration is refused; the md pair list restored from a checkpoint is the

@@ -87,7 +87,7 @@ TEST_CASE("experiments: planar impact peak stress obeys the Rankine-Hugoniot jum
 }
 
 TEST_CASE("experiments: planar impact spalls only when the plates are wide enough", "[experiments][md]") {
-    // docs/results/md.md (§3.2 spall study): at 700 m/s 51-wide plates (the issue's reading of the sizes) show
+    // docs/results/md.md (§3.2 spall study): at 700 m/s 51-wide plates (our reading of the book's sizes) show
     // no spall plane, 151 and wider do.  Half size here: flyer 11 rows onto a 21-row target
     // (h_f = 8.66 r0): 51 wide no row loses 25 % of its bonds; 101 wide a row at 10.8 r0 from the
     // free surface (1.25 h_f) does.  Tolerance: the plane within [1, 1.5] h_f.

@@ -1,4 +1,4 @@
-// brittle-lattice export-lammps (issue 10): the files the exporter writes — counts against
+// brittle-lattice export-lammps: the files the exporter writes — counts against
 // the Engine, a round trip of positions and rest lengths, the bond tables (monotonic,
 // F = −dE/dr), the stated quantisation error, the refusals.  The runs of the deck by
 // `lmp` are in test_lmp.cpp (skipped when lmp is absent).

@@ -1,4 +1,4 @@
-// Debian 12's LAMMPS runs what brittle-lattice export-lammps writes (issue 10).  Each
+// Debian 12's LAMMPS runs what brittle-lattice export-lammps writes.  Each
 // test exits 77 (ctest: skipped, SKIP_RETURN_CODE in tests/lattice/lammps.cmake) when
 // `lmp` is not installed; BRITTLE_LMP / BRITTLE_MPIRUN name other executables.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// md (issue 5): Appendix C — under hydrostatic load the plain Parrinello–Rahman cell picks up a
+// md: Appendix C — under hydrostatic load the plain Parrinello–Rahman cell picks up a
 // net rotation and a spurious shear, the Li–Johnson cell does not.
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// md (issue 5): the [md] scene table; stress (2.10) and stiffness (2.11) of a region.
+// md: the [md] scene table; stress (2.10) and stiffness (2.11) of a region.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// md (issue 5): integrators behind the lattice Integrator interface — measured order,
+// md: integrators behind the lattice Integrator interface — measured order,
 // stability limit (and the engine's refusal beyond it), energy behaviour on an LJ crystal.
 #include <catch2/catch.hpp>
 
@@ -68,7 +68,7 @@ TEST_CASE("md integrators: measured order under dt halving on the harmonic oscil
             const int steps = static_cast<int>(std::lround(4.0 / dt));
             for (int s = 0; s < steps; ++s) o.e->step();
             const double t = o.e->time();
-            err[k] = std::hypot(o.e->x()[0] - 0.01 * std::cos(t), o.e->y()[1] - 5.0 * 0 - 0.01 * std::sin(t) - 0.0 * t);
+            err[k] = std::hypot(o.e->x()[0] - 0.01 * std::cos(t), o.e->y()[1] - 0.01 * std::sin(t));
         }
         const double p1 = std::log2(err[0] / err[1]), p2 = std::log2(err[1] / err[2]);
         INFO(name << ": errors " << err[0] << " " << err[1] << " " << err[2] << ", slopes " << p1 << " " << p2);

@@ -1,4 +1,4 @@
-// md (issue 5): Verlet list over the cell list against the O(N²) reference; MD on the Engine.
+// md: Verlet list over the cell list against the O(N²) reference; MD on the Engine.
 #include <catch2/catch.hpp>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// md (issue 5): pair potentials (2.5)–(2.7), the shifted cutoff, the tungsten preset.
+// md: pair potentials (2.5)–(2.7), the shifted cutoff, the tungsten preset.
 #include <catch2/catch.hpp>
 
 #include <cmath>

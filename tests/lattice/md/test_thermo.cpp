@@ -1,4 +1,4 @@
-// md (issue 5): Nosé–Hoover decorator (2.18)–(2.19), temperature fields (2.13)–(2.14) and
+// md: Nosé–Hoover decorator (2.18)–(2.19), temperature fields (2.13)–(2.14) and
 // the Maxwell–Boltzmann test (Fig. 3.5).
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file Sweep.hpp
-/// The machinery every parameter sweep of brittle shares (issue 10): a CSV table, one
+/// The machinery every parameter sweep of brittle shares: a CSV table, one
 /// row per run; each row run as its own child process (the module's own executable)
 /// in its own folder `DIR/row_KKKK/`, on N workers with one progress line, or one row
 /// at a time (`--row K`, a cluster job array).  A row that finished is marked by

@@ -41,7 +41,7 @@ struct CavityScene {
 CavityScene read_cavity_scene(Scene& scene, const std::filesystem::path& base_dir = {});
 
 /// Keys read from material_parameters.json when present (all optional, dimensionless;
-/// the schema of issue 4, written by the lattice tension/biaxial tests — each an object
+/// the schema written by the lattice tension/biaxial tests — each an object
 /// {"value", "uncertainty", "scene"} or a bare number): "sigma_m_over_K0",
 /// "tau0_over_K0", "m0", "tau0_damaged_over_K0", "m0_damaged", "Ec_over_E0"
 /// (comminuted E over E0), and also "nu0", "E_damaged_over_E0".

@@ -1,6 +1,6 @@
 #pragma once
 /// \file Sweep.hpp
-/// Rate sweeps (and any other parameter sweep) of the continuum cavity model (issue 10):
+/// Rate sweeps (and any other parameter sweep) of the continuum cavity model:
 /// `brittle-cavity sweep TABLE.csv --out DIR`, one `brittle-cavity SCENE --out
 /// DIR/row_KKKK --set key=value ...` child process per row (typically a column
 /// `cavity.rate_over_CL`), and `brittle-cavity collect DIR` → `DIR/summary.csv` with one

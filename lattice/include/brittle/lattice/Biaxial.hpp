@@ -72,7 +72,7 @@ struct BiaxialPoint {
 /// ("lattice.biaxial") when no link stretches under this ratio (it is all compression)
 /// and NumericalError when the search does not converge.
 BiaxialPoint run_biaxial_point(const BiaxialConfig& c, double ratio, std::uint64_t realization);
-/// Optional hooks of run_biaxial (issue 10, docs/scenes/lattice_checkpoint.md).
+/// Optional hooks of run_biaxial (docs/scenes/lattice_checkpoint.md).
 struct BiaxialHooks {
     std::function<bool()> stop_requested;  ///< polled before each point; points under way finish
     /// Checkpoint of the finished points (written after each), resume skips them.  Empty dir: none.

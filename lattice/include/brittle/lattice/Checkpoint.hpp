@@ -1,6 +1,6 @@
 #pragma once
 /// \file Checkpoint.hpp
-/// Checkpoints of lattice runs (issue 10): a versioned, self-describing binary file per
+/// Checkpoints of lattice runs: a versioned, self-describing binary file per
 /// realization that holds everything the next step depends on, so that a run stopped by
 /// SIGINT/SIGTERM, by `--max-walltime` or by a crash continues bit-identically
 /// (`brittle-lattice run --resume DIR`).  File format, what is saved and the guarantees:
@@ -190,7 +190,7 @@ private:
 /// True when `stop_reason` is one that poll() sets: the run stopped early and continues from its checkpoint.
 bool stopped_for_resume(const std::string& stop_reason);
 
-// ---- step-loop runs (the LJ Taylor and planar-impact tests, issue 5) ---------------------
+// ---- step-loop runs (the LJ Taylor and planar-impact tests) ------------------------------
 
 /// Rows of a CSV kept in memory until the run finishes, so that a checkpoint can hold them
 /// (a CsvWriter streams into its temporary file, which a stopped run discards).  write()

@@ -111,7 +111,7 @@ struct Energies {
 
 class Engine;
 
-// ==== md (issue 5): extra force terms ====================================================
+// ==== extra force terms ==================================================================
 /// A force contribution that the engine evaluates after its links and contacts, e.g. a
 /// pair potential over a Verlet list (md/PairTerm.hpp).  The engine adds its forces in
 /// compute_forces(), its energy to potential_energy(), its pairs to visit_pairs() (so the
@@ -164,14 +164,14 @@ public:
     void step(Engine& engine, Driver* driver) override;
 };
 
-/// Run-time guards (§ Integrator in the issue): a step that exceeds the stability
+/// Run-time guards: a step that exceeds the stability
 /// limit, produces NaN, or whose energy error passes the threshold throws NumericalError.
 struct Guards {
     double max_energy_error = 0.02;    ///< |ΔE_total| / E_scale allowed [-]
     double energy_floor = 1e-9;        ///< E_scale = max(work_in, initial K+V, energy_floor)
     int check_every = 100;             ///< steps between frequency and energy checks
     double max_step_displacement = 0.1;///< |v| δt larger than this [l_c] is an instability
-    bool allow_unstable = false;       ///< md (issue 5): run on beyond the linear stability limit (scene key md.run_anyway)
+    bool allow_unstable = false;       ///< MD: run on beyond the linear stability limit (scene key md.run_anyway)
 };
 
 class Engine {
@@ -267,13 +267,13 @@ public:
     int threads() const { return threads_; }
     void set_threads(int t) { threads_ = t < 1 ? 1 : t; }
 
-    // ==== md (issue 5): extra force terms (see ForceTerm) ===========================
+    // ==== extra force terms (see ForceTerm) =========================================
     /// Adds a term and recomputes the forces (so the state stays consistent).
     void add_force_term(std::shared_ptr<ForceTerm> term);
     const std::vector<std::shared_ptr<ForceTerm>>& force_terms() const { return terms_; }
     // ==== end md =====================================================================
 
-    // ---- state export / import (checkpoints, issue 10; docs/scenes/lattice_checkpoint.md) ----
+    // ---- state export / import (checkpoints; docs/scenes/lattice_checkpoint.md) --------------
     /// Everything the next step depends on that is not given by the constructor's
     /// arguments: particle and link state, forces, the contact candidate list with its
     /// travel counter, the energy accumulators and the guard's reference.  Derived arrays
@@ -315,7 +315,7 @@ public:
     // ---- end of state export / import ----------------------------------------------------
 
 private:
-    std::vector<std::shared_ptr<ForceTerm>> terms_;  ///< md (issue 5): evaluated after links and contacts
+    std::vector<std::shared_ptr<ForceTerm>> terms_;  ///< extra force terms, evaluated after links and contacts
     template <class Law, class Image> void compute_forces_impl(const Law& laws, const Image& image);
     void build_slots();   ///< per-particle CSR link slots from the link arrays
     void rebuild_contacts();

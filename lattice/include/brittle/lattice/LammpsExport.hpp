@@ -1,6 +1,6 @@
 #pragma once
 /// \file LammpsExport.hpp
-/// The hand-off to LAMMPS (issue 10): one realization of a cavity or dynamic tension scene written as a
+/// The hand-off to LAMMPS: one realization of a cavity or dynamic tension scene written as a
 /// LAMMPS `read_data` file and an input deck that Debian 12's LAMMPS (29 Sep 2021)
 /// runs as `lmp -in in.lammps` from the output folder.  What maps to what, and what
 /// the export cannot express exactly: docs/scenes/lattice_lammps.md.

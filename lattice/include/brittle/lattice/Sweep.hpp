@@ -1,6 +1,6 @@
 #pragma once
 /// \file Sweep.hpp
-/// Parameter sweeps of lattice runs (issue 10): a CSV table, one row per run, each
+/// Parameter sweeps of lattice runs: a CSV table, one row per run, each
 /// row run as its own `brittle-lattice run` process in its own folder
 /// `DIR/row_NNNN/`, on N workers or one row at a time (`--row K`, for a cluster job
 /// array).  A row that finished is marked by `done.json` (written atomically, last)

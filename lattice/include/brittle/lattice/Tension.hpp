@@ -142,7 +142,7 @@ struct TensionHooks {
     /// At the start, where the stop is polled and at the end: ε_y / max_strain (tension, both
     /// methods; a failed specimen then jumps to 1), steps / total steps (the other step loops).
     ProgressHook progress;
-    /// Checkpoints of this realization (issue 10, docs/scenes/lattice_checkpoint.md), at
+    /// Checkpoints of this realization (docs/scenes/lattice_checkpoint.md), at
     /// the curve's sample points (quasi-static: every_steps counts load increments).  Empty dir: none.
     CheckpointPolicy checkpoint;
 };
@@ -182,7 +182,7 @@ struct SceneRunOptions {
     int threads = 1;
     bool quick = false;
     std::function<bool()> stop_requested;
-    /// Checkpoints of realization r (issue 10; tension); empty: none.
+    /// Checkpoints of realization r (tension); empty: none.
     std::function<CheckpointPolicy(std::uint64_t)> checkpoint_for = {};
     /// Progress of each realization (RunProgress.hpp); empty: none (sweep rows, tests).
     ProgressHook progress = {};

@@ -1,6 +1,6 @@
 #pragma once
 /// \file Sweep.hpp
-/// Parameter sweeps of penetration runs (issue 10): `brittle-penetrate sweep TABLE.csv
+/// Parameter sweeps of penetration runs: `brittle-penetrate sweep TABLE.csv
 /// --out DIR`, one `brittle-penetrate SCENE --out DIR/row_KKKK --set key=value ...`
 /// child process per row, and `brittle-penetrate collect DIR` → `DIR/summary.csv` with
 /// one line per depth of every row (its depth.csv).  The table, row folders, markers

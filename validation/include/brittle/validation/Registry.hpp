@@ -1,7 +1,7 @@
 #pragma once
 /// \file Registry.hpp
 /// The explicit list of validation cases (validation/src/Registry.cpp: one line per
-/// case, in the chain order; no static-initialisation tricks).  A case whose
+/// case, in chain order; no static-initialisation tricks).  A case whose
 /// module is not built is still listed: it reports "not available: ..." when run.
 #include <memory>
 #include <string>

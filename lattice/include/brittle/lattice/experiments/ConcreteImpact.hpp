@@ -72,7 +72,7 @@ struct ConcreteImpactResult {
     std::size_t particles = 0;
     double wall_time_s = 0;
     /// "finished", or "interrupted" / "max walltime reached" (a checkpoint was written,
-    /// no outputs: the run continues with --resume; issue 10)
+    /// no outputs: the run continues with --resume)
     std::string stop_reason = "finished";
     std::int64_t resumed_from_step = -1; ///< step of the checkpoint it continued (-1: a fresh run)
 };
@@ -97,7 +97,7 @@ ConcreteGeometry make_concrete_geometry(const ConcreteImpactConfig& c, std::uint
 std::uint64_t concrete_config_hash(const ConcreteImpactConfig& c);
 
 /// Runs the impact; writes history.csv, profile.csv, particles.csv and broken_links.csv into `out`
-/// when `out` is not empty (and the run was not stopped).  Checkpoints (issue 10,
+/// when `out` is not empty (and the run was not stopped).  Checkpoints (see
 /// docs/scenes/lattice_checkpoint.md) through hooks.checkpoint at the history's sample
 /// points: the engine state and the history so far; hooks.stop_requested is polled there.
 ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const std::filesystem::path& out = {},

@@ -52,7 +52,7 @@ struct ElasticTransitionResult {
     std::size_t particles = 0;
     double work_in = 0;       ///< work done by the driven rows at the end (Engine energies) [reduced]
     /// "finished", or "interrupted" / "max walltime reached" (a checkpoint was written and
-    /// nothing fitted: the run continues with --resume; issue 10)
+    /// nothing fitted: the run continues with --resume)
     std::string stop_reason = "finished";
     std::int64_t resumed_from_step = -1; ///< step of the checkpoint it continued (-1: a fresh run)
 };
@@ -61,7 +61,7 @@ ElasticTransitionConfig read_elastic_transition_config(Scene& scene);
 /// Hash of every configuration value that changes the results (not threads): the
 /// checkpoints' scene hash.
 std::uint64_t elastic_transition_config_hash(const ElasticTransitionConfig& c);
-/// Runs the test.  Checkpoints (issue 10, docs/scenes/lattice_checkpoint.md) through
+/// Runs the test.  Checkpoints (docs/scenes/lattice_checkpoint.md) through
 /// hooks.checkpoint at the sample points: the engine state, the driven rows' work-rate
 /// accumulator and the history so far; hooks.stop_requested is polled there.
 ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c, const TensionHooks& hooks = {});

@@ -1,6 +1,6 @@
 #pragma once
 /// \file Experiments.hpp
-/// The tests of the monograph of issue 5 (§3.1 Taylor test, §3.2 planar impact,
+/// The tests of the monograph on the lattice engine (§3.1 Taylor test, §3.2 planar impact,
 /// §3.2 "concrete" plate impact, Appendix D elastic transition), each one scene
 /// experiment of `brittle-lattice run`.  Scene keys: docs/scenes/md_experiments.md;
 /// equations: docs/equations/md_experiments.md.
@@ -20,7 +20,7 @@ std::vector<std::string> experiment_names();
 /// Whether `name` is one of experiment_names().
 bool is_experiment(const std::string& name);
 /// A runner: reads the scene, runs it, writes its outputs into o.out; returns the exit code.
-/// Every one of them, given o.checkpoint_for, writes checkpoints and resumes (issue 10,
+/// Every one of them, given o.checkpoint_for, writes checkpoints and resumes (see
 /// docs/scenes/lattice_checkpoint.md); a stopped run writes no outputs and returns 130.
 using SceneRunner = int (*)(Scene&, const SceneRunOptions&);
 /// The runner of experiment `name` (Error when it is none of experiment_names()).

@@ -32,8 +32,7 @@ inline constexpr std::uint8_t kNoImage = 4;
 /// copies the atoms.  Per atom the partners that are atoms come first ([start(i), mid(i))),
 /// ghosts after ([mid(i), start(i+1)), index atoms() + ghost, reaction to its source atom).  The loop is branch-free; for LJ it takes
 /// the atom partners four at a time in vector lanes (loads, f/r), then adds the sums and reactions
-/// lane by lane in list order: bit-identical to the scalar loop, 1.25× faster than it on the in.lj2d
-/// crystal, 2× faster than AVX-512 gather/scatter variants (docs/results/md_integrators.md).
+/// lane by lane in list order, so that the result is bit-identical to the scalar loop.
 class VerletList {
 public:
     VerletList(double cutoff, double skin);
