@@ -12,6 +12,8 @@ foreach(module common lattice continuum kromm penetration validation)
   endif()
 endforeach()
 
+add_subdirectory(scenes)
+
 # docs/equations.md and docs/scenes.md are assembled from the per-module parts.
 add_test(NAME docs.assembled_up_to_date COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gen-docs --check)
 set_tests_properties(docs.assembled_up_to_date PROPERTIES LABELS "docs")
