@@ -11,6 +11,7 @@ foreach(module common lattice continuum kromm penetration validation)
     add_subdirectory(${module})
   endif()
 endforeach()
+add_subdirectory(studies)
 
 # docs/equations.md and docs/scenes.md are assembled from the per-module parts.
 add_test(NAME docs.assembled_up_to_date COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gen-docs --check)
