@@ -272,42 +272,6 @@ std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c, const BiaxialHooks
     return finished;
 }
 
-LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
-    LineFit f;
-    f.n = static_cast<int>(x.size());
-    if (x.size() != y.size() || f.n < 2) throw Error("fit_line: need at least two (x, y) points of equal count");
-    double mx = 0, my = 0;
-    for (int i = 0; i < f.n; ++i) {
-        mx += x[i];
-        my += y[i];
-    }
-    mx /= f.n;
-    my /= f.n;
-    double sxx = 0, sxy = 0, syy = 0;
-    for (int i = 0; i < f.n; ++i) {
-        sxx += (x[i] - mx) * (x[i] - mx);
-        sxy += (x[i] - mx) * (y[i] - my);
-        syy += (y[i] - my) * (y[i] - my);
-    }
-    if (!(sxx > 0.0)) throw Error("fit_line: all x are equal");
-    f.slope = sxy / sxx;
-    f.intercept = my - f.slope * mx;
-    double rss = 0;
-    for (int i = 0; i < f.n; ++i) {
-        const double r = y[i] - f.intercept - f.slope * x[i];
-        rss += r * r;
-    }
-    f.r2 = syy > 0 ? 1.0 - rss / syy : 1.0;
-    if (f.n > 2) {
-        const double s2 = rss / (f.n - 2);
-        f.slope_se = std::sqrt(s2 / sxx);
-        double sx2 = 0;
-        for (double v : x) sx2 += v * v;
-        f.intercept_se = std::sqrt(s2 * sx2 / (f.n * sxx));
-    }
-    return f;
-}
-
 LineFit fit_failure_line(const std::vector<BiaxialPoint>& points) {
     std::vector<double> p, t;
     for (const auto& q : points) {

@@ -1,6 +1,6 @@
 brittle_add_test(test_common
   SOURCES test_scene.cpp test_csvread.cpp test_writers.cpp test_random.cpp test_progress.cpp test_errors.cpp
-          test_sweep.cpp
+          test_sweep.cpp test_stats.cpp
   LIBS brittle::common OpenMP::OpenMP_CXX
   LABELS "unit;common")
 

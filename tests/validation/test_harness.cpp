@@ -105,7 +105,7 @@ TEST_CASE("validation: metrics (interpolation, window norm, fits, orders)", "[va
     CHECK_THAT(c[2], WithinAbs(0.5, 1e-12));
     CHECK_THAT(observed_order({0.1, 0.05, 0.025}, {3e-2, 7.5e-3, 1.875e-3}), WithinAbs(2.0, 1e-12));
     CHECK_THAT(mean({1, 2, 3}), WithinAbs(2.0, 1e-15));
-    CHECK_THAT(sample_std({1, 2, 3}), WithinAbs(1.0, 1e-15));
+    CHECK_THAT(sample_sd({1, 2, 3}), WithinAbs(1.0, 1e-15));
 }
 
 TEST_CASE("validation: closed forms reproduce the numbers the monograph prints", "[validation][analytic]") {

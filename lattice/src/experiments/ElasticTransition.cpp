@@ -9,6 +9,7 @@
 
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
+#include "brittle/common/Stats.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/QuasiStatic.hpp"
@@ -65,18 +66,7 @@ std::uint64_t elastic_transition_config_hash(const ElasticTransitionConfig& c) {
 }
 
 double fit_slope(const std::vector<double>& x, const std::vector<double>& y, double a, double b) {
-    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (std::size_t k = 0; k < x.size(); ++k) {
-        if (x[k] < a || x[k] > b) continue;
-        n += 1;
-        sx += x[k];
-        sy += y[k];
-        sxx += x[k] * x[k];
-        sxy += x[k] * y[k];
-    }
-    const double d = n * sxx - sx * sx;
-    if (n < 2 || !(d > 0)) return std::numeric_limits<double>::quiet_NaN();
-    return (n * sxy - sx * sy) / d;
+    return stats::slope_in_window(x, y, a, b);
 }
 
 ElasticTransitionConfig read_elastic_transition_config(Scene& s) {

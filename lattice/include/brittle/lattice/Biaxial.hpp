@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "brittle/common/Stats.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/Engine.hpp"
@@ -86,15 +87,10 @@ std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c, const BiaxialHooks
 /// Hash of every configuration value of a biaxial test that changes its results (not threads).
 std::uint64_t biaxial_config_hash(const BiaxialConfig& c);
 
-/// Least-squares straight line y = a + b x with standard errors (T10).
-struct LineFit {
-    double intercept = 0, slope = 0;
-    double intercept_se = 0, slope_se = 0;  ///< standard errors (0 for n = 2)
-    double r2 = 0;
-    int n = 0;
-};
-/// Throws Error for fewer than two points or all x equal.
-LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
+/// Least-squares straight line y = a + b x with standard errors (T10); throws Error for
+/// fewer than two points or all x equal.
+using LineFit = stats::LineFit;
+using stats::fit_line;
 /// τ_f = τ0 + m0 p_f over the points.
 LineFit fit_failure_line(const std::vector<BiaxialPoint>& points);
 

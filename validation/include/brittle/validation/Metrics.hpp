@@ -1,9 +1,11 @@
 #pragma once
 /// \file Metrics.hpp
-/// Norms and fits used by the cases: series interpolation, error norms over a
-/// window, sample statistics, least squares, convergence orders.
+/// Norms used by the cases: series interpolation and error norms over a window; the
+/// statistics and fits they use are brittle::stats, named here.
 #include <cstddef>
 #include <vector>
+
+#include "brittle/common/Stats.hpp"
 
 namespace brittle::validation {
 
@@ -23,17 +25,11 @@ struct WindowError {
 WindowError window_error(const std::vector<double>& xa, const std::vector<double>& ya,
                          const std::vector<double>& xb, const std::vector<double>& yb, double lo, double hi);
 
-double mean(const std::vector<double>& v);
-/// Sample standard deviation (n − 1); 0 for fewer than two values.
-double sample_std(const std::vector<double>& v);
-
-/// Least-squares polynomial coefficients c0 + c1 x + ... + c_d x^d (normal equations
-/// solved by Householder QR in Eigen).  Throws Error if the system is underdetermined.
-std::vector<double> polyfit(const std::vector<double>& x, const std::vector<double>& y, int degree);
-/// Least squares y ≈ Σ c_k f_k(x) for given basis values (rows: points, cols: basis).
-std::vector<double> least_squares(const std::vector<std::vector<double>>& basis_rows, const std::vector<double>& y);
-
-/// Slope of log(err) against log(h): the observed convergence order (least squares).
-double observed_order(const std::vector<double>& h, const std::vector<double>& err);
+// Sample statistics and fits: brittle::stats (common/include/brittle/common/Stats.hpp).
+using stats::least_squares;
+using stats::mean;
+using stats::observed_order;
+using stats::polyfit;
+using stats::sample_sd;
 
 }  // namespace brittle::validation
