@@ -3,7 +3,7 @@
 # case that needs a module only then (BRITTLE_VALIDATION_HAVE_<MODULE>), so the tree
 # builds whatever is present; a case without its module reports "not available".
 brittle_add_module(validation
-  SOURCES src/Case.cpp src/Metrics.cpp src/Registry.cpp src/Report.cpp src/Answers.cpp
+  SOURCES src/Case.cpp src/DataDir.cpp src/Metrics.cpp src/Registry.cpp src/Report.cpp src/Answers.cpp
           cases/lattice_kromm_elastic.cpp cases/lattice_peak.cpp cases/saturation.cpp
           cases/resistance_curve.cpp cases/penetration.cpp cases/work_precision.cpp cases/Shared.cpp
   PUBLIC_LIBS brittle::common nlohmann_json::nlohmann_json
@@ -18,10 +18,26 @@ foreach(module lattice continuum kromm penetration)
   endif()
 endforeach()
 
-# Cases read docs/results/*.json of the source tree (our own measured parameters).
-target_compile_definitions(brittle_validation PRIVATE BRITTLE_VALIDATION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 brittle_add_executable(brittle-validate SOURCES app/validate.cpp LIBS brittle::validation CLI11::CLI11 fmt::fmt)
 if(GNUPLOT_EXECUTABLE)
   target_compile_definitions(brittle-validate PRIVATE BRITTLE_GNUPLOT="${GNUPLOT_EXECUTABLE}")
 endif()
+
+# The suite's measured data (data/: material_parameters.json) beside the executables, where
+# brittle-validate looks when no --data DIR is given: build/share/brittle/data, and the same
+# path relative to bin/ when installed.
+set(_brittle_data_files ${PROJECT_SOURCE_DIR}/data/material_parameters.json ${PROJECT_SOURCE_DIR}/data/README.md)
+set(_brittle_data_out)
+foreach(f ${_brittle_data_files})
+  get_filename_component(n ${f} NAME)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/share/brittle/data/${n}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${f} ${CMAKE_BINARY_DIR}/share/brittle/data/${n}
+                     DEPENDS ${f} COMMENT "data/${n} beside the executables")
+  list(APPEND _brittle_data_out ${CMAKE_BINARY_DIR}/share/brittle/data/${n})
+endforeach()
+add_custom_target(brittle-data ALL DEPENDS ${_brittle_data_out})
+add_dependencies(brittle-validate brittle-data)
+include(GNUInstallDirs)
+install(TARGETS brittle-validate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${_brittle_data_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/brittle/data)

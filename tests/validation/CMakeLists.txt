@@ -52,3 +52,13 @@ add_custom_target(update-validation-answers
   DEPENDS brittle-validate
   COMMENT "Regenerating tests/reference/validation/*.json from brittle-validate --quick"
   VERBATIM)
+
+# The data folder is found at run time (--data DIR), never through a compiled-in source path.
+add_test(NAME validation.data_dir.option
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_data_dir.sh $<TARGET_FILE:brittle-validate>
+                 ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/data_dir_check)
+set_tests_properties(validation.data_dir.option PROPERTIES LABELS "cli;validation")
+# Without --data: the copy beside the executables (build/share/brittle/data).
+add_test(NAME validation.data_dir.beside_executables
+         COMMAND bash -c "test -f $<TARGET_FILE_DIR:brittle-validate>/../share/brittle/data/material_parameters.json")
+set_tests_properties(validation.data_dir.beside_executables PROPERTIES LABELS "cli;validation")

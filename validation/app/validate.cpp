@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -17,6 +18,7 @@
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/validation/Answers.hpp"
+#include "brittle/validation/DataDir.hpp"
 #include "brittle/validation/Registry.hpp"
 #include "brittle/validation/Report.hpp"
 
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
         CLI::App app{"brittle-validate: simulated against analytical tractions, one report"};
         std::string scene_file, out_dir, case_glob, gnuplot;
         std::string answers_dir;
+        std::optional<std::filesystem::path> data_dir;
         bool quick = false, full = false, list = false, estimate = false, require_all = false;
         std::vector<std::string> overrides;
         app.add_option("scene", scene_file, "scene file (TOML, optional; keys in docs/scenes/validation.md)");
@@ -52,6 +55,9 @@ int main(int argc, char** argv) {
         app.add_option("--gnuplot", gnuplot, "gnuplot executable (default: the one found at configure time)");
         app.add_flag("--list", list, "list the cases and exit");
         app.add_flag("--estimate", estimate, "print the estimated wall time of the selected cases and exit");
+        app.add_option("--data", data_dir,
+                       "the suite's data folder (material_parameters.json; default: share/brittle/data beside bin/, "
+                       "or bin/data)");
         app.add_flag("--require-all", require_all, "fail (exit 1) also when a case is not available");
         app.add_option("--write-answers", answers_dir,
                        "also write each case's answer file <case>.json into this folder (target update-validation-answers)");
@@ -89,6 +95,11 @@ int main(int argc, char** argv) {
                      brittle::format_duration(total_estimate).c_str());
         std::vector<v::CaseOutcome> outcomes;
         v::Memo memo;  // lattice runs etc. shared between the cases of this run
+        const v::DataDir data = v::find_data_dir(data_dir, v::executable_dir(argv[0]));
+        if (data_dir && !std::filesystem::exists(data.path / "material_parameters.json"))
+            throw brittle::ConfigError("command line", 0, "--data", data.path.string(),
+                                       "a folder holding material_parameters.json (the suite's data/)");
+        memo.get<v::DataDir>(v::kDataDirKey, [&] { return data; });
         for (std::size_t k = 0; k < cases.size(); ++k) {
             std::fprintf(stderr, "[%zu/%zu] %s ...\n", k + 1, cases.size(), cases[k]->name().c_str());
             outcomes.push_back(v::run_case(*cases[k], size, memo));

@@ -183,7 +183,7 @@ SaturationPoint compute_lattice_saturation(double rate, RunSize size) {
         }
     }
     s.mean_over_K0 = mean(plateaus);
-    s.std_over_K0 = sample_std(plateaus);
+    s.std_over_K0 = sample_sd(plateaus);
     s.peak_over_K0 = mean(peaks);
     // Damage at the end: region A (next to the cavity) and the outermost region.
     std::vector<double> fa, fo;

@@ -2,7 +2,8 @@
 // saturation traction (mean ± std over realizations, averaged over the plateau) against
 // the continuum model's stagnation traction σ_r(x_a) at ȧ = 0.135, 0.08, 0.04 C_L —
 // the continuum model run with the book's parameters and, second, with the parameters
-// our own tension/biaxial tests produced (docs/results/material_parameters.json).
+// our own tension/biaxial tests produced (data/material_parameters.json, found at run
+// time: --data DIR or the data folder beside the executables).
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -15,6 +16,7 @@
 #include "Analytic.hpp"
 #include "Shared.hpp"
 #include "brittle/common/Error.hpp"
+#include "brittle/validation/DataDir.hpp"
 
 #if BRITTLE_VALIDATION_HAVE_CONTINUUM
 #include "brittle/continuum/Cavity.hpp"
@@ -65,22 +67,25 @@ public:
                 {}};
         // Our own material parameters (tension/biaxial virtual tests), when present.
         std::optional<cm::Parameters> own;
-        const std::filesystem::path own_file =
-            std::filesystem::path(BRITTLE_VALIDATION_SOURCE_DIR) / "docs" / "results" / "material_parameters.json";
-        if (std::filesystem::exists(own_file)) {
+        const auto& data = memo.get<DataDir>(kDataDirKey, [] { return DataDir{}; });
+        const std::filesystem::path own_file = data.path / "material_parameters.json";
+        if (!data.path.empty() && std::filesystem::exists(own_file)) {
             try {
                 cm::Parameters p;
                 cm::CompanionInputs companions;
                 cm::apply_material_json(own_file, p, companions);  // the continuum module's reader
                 own = p;
-                r.notes.push_back("own parameters read from docs/results/material_parameters.json: tau0/K0 = " +
+                r.notes.push_back("own parameters read from " + own_file.string() + ": tau0/K0 = " +
                                   fmt::format("{:.4g}", p.tau0_over_K0) + ", m0 = " + fmt::format("{:.4g}", p.m0));
             } catch (const std::exception& e) {
-                missing.push_back(std::string("docs/results/material_parameters.json unreadable: ") + e.what());
+                missing.push_back(own_file.string() + " unreadable: " + e.what());
             }
         } else {
-            missing.push_back("docs/results/material_parameters.json (the parameters of our own tension/biaxial tests) "
-                              "does not exist yet");
+            std::string where;
+            for (const auto& d : data.searched) where += (where.empty() ? "" : ", ") + d.string();
+            missing.push_back("material_parameters.json (the parameters of our own tension/biaxial tests) not found in the "
+                              "data folder (looked in: " + (where.empty() ? std::string("nowhere") : where) +
+                              "; pass --data DIR)");
         }
         const bool lattice = shared::have_lattice();
         if (!lattice) missing.push_back("the lattice module is not built (need lattice saturation tractions)");
@@ -128,7 +133,7 @@ public:
                 if (std::isfinite(mine))
                     r.checks.push_back({fmt::format("lattice saturation / K0 vs continuum (own parameters), a_dot = {} C_L", rate),
                                         lat_mean, mine, kLatticeVsContinuumRelTol, ToleranceKind::relative,
-                                        "continuum model §4.1 with docs/results/material_parameters.json",
+                                        "continuum model §4.1 with data/material_parameters.json",
                                         "the book's own lattice and model differ by 30-35 %"});
             }
         }
@@ -144,7 +149,7 @@ public:
             "The continuum model of §4.1 solved for the stagnation traction at the cavity wall, sigma_r(x_a), at the "
             "three rates of Fig. 4.4, with the book's parameters (tau0 = K0/1000, m0 = 0.4, 20 % drop at the damage "
             "front, E_c = 0.45 E0, x_C from Tables 4.1/4.2) and with the parameters of our own virtual tests when "
-            "docs/results/material_parameters.json exists; against the lattice saturation traction (plateau average, "
+            "data/material_parameters.json is found; against the lattice saturation traction (plateau average, "
             "mean ± std over realizations). The book shows Fig. 4.4 as agreeing; its printed numbers (lattice 0.081, "
             "model 0.109 at 0.135 C_L) differ by a third, which our tolerance has to admit.";
         if (!missing.empty()) {
