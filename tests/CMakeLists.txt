@@ -11,6 +11,7 @@ foreach(module common lattice continuum kromm penetration validation)
     add_subdirectory(${module})
   endif()
 endforeach()
+add_subdirectory(studies)
 
 add_subdirectory(scenes)
 
