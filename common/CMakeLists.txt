@@ -10,6 +10,6 @@ configure_file(src/BuildInfo.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/BuildInfo.cpp @O
 
 brittle_add_module(common
   SOURCES src/Error.cpp src/Scene.cpp src/Writers.cpp src/CsvRead.cpp src/Progress.cpp src/Random.cpp src/Signals.cpp src/Sweep.cpp
-          src/Cli.cpp src/SweepCli.cpp ${CMAKE_CURRENT_BINARY_DIR}/BuildInfo.cpp
+          src/Cli.cpp src/SweepCli.cpp src/Schema.cpp ${CMAKE_CURRENT_BINARY_DIR}/BuildInfo.cpp
   PUBLIC_LIBS nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE_LIBS toml11::toml11 Random123::Random123 CLI11::CLI11)

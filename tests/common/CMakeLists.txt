@@ -1,6 +1,6 @@
 brittle_add_test(test_common
   SOURCES test_scene.cpp test_csvread.cpp test_writers.cpp test_random.cpp test_progress.cpp test_errors.cpp
-          test_sweep.cpp
+          test_sweep.cpp test_schema.cpp
   LIBS brittle::common OpenMP::OpenMP_CXX
   LABELS "unit;common")
 
@@ -47,3 +47,17 @@ if(TARGET brittle-lattice)
   set_tests_properties(common.hostile.lattice_dt_unstable common.hostile.lattice_sweep_unstable_row
                        common.hostile.lattice_energy_midrun PROPERTIES LABELS "cli;common")
 endif()
+
+# A choice table that misses an enumerator, or names one twice, does not compile;
+# the complete table does (the control that shows the first two can pass).
+set(_choices ${CMAKE_CURRENT_SOURCE_DIR}/schema_incomplete_choices.cpp)
+set(_inc -I${PROJECT_SOURCE_DIR}/common/include)
+add_test(NAME common.schema.incomplete_choice_table_is_rejected
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only ${_inc} ${_choices})
+add_test(NAME common.schema.duplicate_choice_is_rejected
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -DDUPLICATE ${_inc} ${_choices})
+add_test(NAME common.schema.complete_choice_table_compiles
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -DCOMPLETE ${_inc} ${_choices})
+set_tests_properties(common.schema.incomplete_choice_table_is_rejected common.schema.duplicate_choice_is_rejected
+                     PROPERTIES WILL_FAIL TRUE LABELS "unit;common")
+set_tests_properties(common.schema.complete_choice_table_compiles PROPERTIES LABELS "unit;common")
