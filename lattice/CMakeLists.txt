@@ -3,7 +3,7 @@
 brittle_add_module(lattice
   SOURCES src/Geometry.cpp src/Engine.cpp src/Cavity.cpp src/Config.cpp src/Output.cpp
           src/QuasiStatic.cpp src/Tension.cpp src/TensionConfig.cpp src/TensionOutput.cpp src/Biaxial.cpp src/BiaxialConfig.cpp
-          src/Sweep.cpp src/RunProgress.cpp
+          src/Sweep.cpp src/RunProgress.cpp src/SceneKeys.cpp
   PUBLIC_LIBS brittle::common
   PRIVATE_LIBS OpenMP::OpenMP_CXX fmt::fmt)
 # Areas in their own folders add their sources to brittle_lattice (target_sources) in

@@ -1,4 +1,5 @@
 // The biaxial virtual test of §3.3.2 (docs/equations/lattice_tension.md T8–T10).
+#include "brittle/lattice/SceneKeys.hpp"
 #include "brittle/lattice/Biaxial.hpp"
 
 #include <algorithm>
@@ -155,22 +156,7 @@ BiaxialPoint run_biaxial_point(const BiaxialConfig& c, double ratio, std::uint64
 }
 
 // ---- checkpoints (issue 10; docs/scenes/lattice_checkpoint.md) ----------------------------
-std::uint64_t biaxial_config_hash(const BiaxialConfig& c) {
-    // every value that changes the results (not threads), in a fixed order
-    ByteWriter w;
-    const LatticeParams& l = c.lattice;
-    w.str("biaxial");
-    hash_lattice_params(w, l);
-    w.vec(c.ratios);
-    for (double v : {c.predamage, c.first_strain_over_eps_cr, c.tolerance, c.fire.dt_start, c.fire.dt_max, c.fire.force_tol,
-                     c.fire.f_inc, c.fire.f_dec, c.fire.alpha_start, c.fire.f_alpha})
-        w.f64(v);
-    for (std::int64_t v : {static_cast<std::int64_t>(c.pressure), static_cast<std::int64_t>(c.max_evaluations),
-                           c.fire.max_iterations, static_cast<std::int64_t>(c.fire.n_min), static_cast<std::int64_t>(c.realizations)})
-        w.i64(v);
-    w.u64(c.seed);
-    return fnv1a64(w.bytes());
-}
+std::uint64_t biaxial_config_hash(const BiaxialConfig& c) { return experiment_config_hash("biaxial", c); }
 
 namespace {
 /// The finished points, field by field, with their index k (ratio-major).
@@ -221,7 +207,7 @@ std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c, const BiaxialHooks
     // checkpoints: the finished points (each point is one first-rupture search of a few
     // equilibria, the unit of work); resume runs only the others
     std::vector<std::uint8_t> done(out.size(), 0);
-    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return biaxial_config_hash(c); });
+    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return biaxial_config_hash(c); }, schema::kHashVersion);
     const CheckpointPolicy& ckpt = checkpoint_files.policy();
     const bool checkpointing = checkpoint_files.enabled();
     if (checkpointing && ckpt.resume) {

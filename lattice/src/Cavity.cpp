@@ -1,4 +1,5 @@
 // The cylindrical cavity-expansion virtual experiment (§3.4).
+#include "brittle/lattice/SceneKeys.hpp"
 #include "brittle/lattice/Cavity.hpp"
 
 #include <algorithm>
@@ -664,43 +665,7 @@ CavityConfig quick_variant(CavityConfig c) {
 }
 
 // ---- checkpoints (issue 10; docs/scenes/lattice_checkpoint.md) --------------------------------
-std::uint64_t cavity_config_hash(const CavityConfig& c) {
-    // every value that changes the outputs (not threads, not snapshot_every), in a fixed order
-    ByteWriter w;
-    const LatticeParams& l = c.lattice;
-    w.str("cavity");
-    hash_lattice_params(w, l);
-    w.f64(c.dt);
-    for (double v : {c.guards.max_energy_error, c.guards.energy_floor, c.guards.max_step_displacement}) w.f64(v);
-    w.i64(c.guards.check_every);
-    w.u8(c.guards.allow_unstable);
-    w.f64(c.rate_over_CL);
-    w.f64(c.a0_over_lc);
-    w.u8(c.delta_a_over_lc.has_value());
-    w.f64(c.delta_a_over_lc.value_or(0.0));
-    w.u8(static_cast<std::uint8_t>(c.boundary));
-    w.f64(c.absorbing_width);
-    w.f64(c.absorbing_gamma);
-    w.i64(c.output_every);
-    w.i64(c.region_count);
-    w.u8(c.region_outer_radius.has_value());
-    w.f64(c.region_outer_radius.value_or(0.0));
-    w.f64(c.min_region_width);
-    w.u64(c.seed);
-    // keys added later: hashed only when not at their defaults, so that the checkpoints of
-    // default (kinematic, n/N >= 1/2) runs written before them still resume
-    if (c.rim != RimLaw::kinematic) {
-        w.str("rim");
-        w.u8(static_cast<std::uint8_t>(c.rim));
-        w.f64(c.wall_stiffness_over_k);
-        w.f64(c.wall_damping_ratio);
-    }
-    if (c.comminuted_fraction != 0.5) {
-        w.str("comminuted_fraction");
-        w.f64(c.comminuted_fraction);
-    }
-    return fnv1a64(w.bytes());
-}
+std::uint64_t cavity_config_hash(const CavityConfig& c) { return experiment_config_hash("cavity", c); }
 
 namespace {
 /// The observers' series so far (traction, regions, fronts), field by field.
@@ -807,7 +772,7 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
 
     // checkpoints: resume from the newest good one, then write every N steps / T seconds,
     // on a stop request, at the deadline and at the end (the realization is then done)
-    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return cavity_config_hash(cfg); });
+    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return cavity_config_hash(cfg); }, schema::kHashVersion);
     const CheckpointPolicy& ckpt = checkpoint_files.policy();
     const bool checkpointing = checkpoint_files.enabled();
     double wall_before = 0.0;   // wall time of the sessions before this one [s]

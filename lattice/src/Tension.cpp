@@ -1,4 +1,5 @@
 // The uniaxial tension virtual test of §3.3 (eqs. 3.3–3.5; docs/equations/lattice_tension.md T1–T9).
+#include "brittle/lattice/SceneKeys.hpp"
 #include "brittle/lattice/Tension.hpp"
 
 #include <algorithm>
@@ -267,7 +268,7 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
     r.stop_reason = "max_strain";
     // checkpoints: resume from the newest good one; write at sample points every N steps /
     // T seconds, on a stop request, at the deadline and at the end (the realization is done)
-    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return tension_config_hash(c); });
+    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return tension_config_hash(c); }, schema::kHashVersion);
     const CheckpointPolicy& ckpt = checkpoint_files.policy();
     const bool checkpointing = checkpoint_files.enabled();
     bool resumed = false, finished_before = false;
@@ -377,7 +378,7 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
         1, static_cast<std::int64_t>(std::llround(c.lattice.eps_cr / (c.samples_per_eps_cr * c.qs_strain_increment))));
     // checkpoints at the sample points, as in run_dynamic; the load step's position is
     // (ε, increment, FIRE iterations so far); each relaxation starts from rest (relax_fire)
-    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return tension_config_hash(c); });
+    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return tension_config_hash(c); }, schema::kHashVersion);
     const CheckpointPolicy& ckpt = checkpoint_files.policy();
     const bool checkpointing = checkpoint_files.enabled();
     bool resumed = false, finished_before = false;
@@ -526,29 +527,7 @@ double TensionConfig::dt_used() const {
     return std::min(dt_cap, t_cr / steps_per_eps_cr);
 }
 
-std::uint64_t tension_config_hash(const TensionConfig& c) {
-    // every value that changes the results (not threads), in a fixed order
-    ByteWriter w;
-    const LatticeParams& l = c.lattice;
-    w.str("tension");
-    hash_lattice_params(w, l);
-    for (double v : {c.strain_rate_per_s, c.material.time_unit_s, c.nu_eps, c.dt, c.dt_cap, c.max_strain, c.stop_fraction,
-                     c.gauge_length, c.gauge_width, c.qs_strain_increment, c.guards.max_energy_error, c.guards.energy_floor,
-                     c.guards.max_step_displacement, c.fire.dt_start, c.fire.dt_max, c.fire.force_tol, c.fire.f_inc,
-                     c.fire.f_dec, c.fire.alpha_start, c.fire.f_alpha})
-        w.f64(v);
-    w.i64(c.fire.max_iterations);
-    w.i64(c.fire.n_min);
-    for (std::int64_t v : {static_cast<std::int64_t>(c.setup), static_cast<std::int64_t>(c.method),
-                           static_cast<std::int64_t>(c.grip_rows), static_cast<std::int64_t>(c.steps_per_eps_cr),
-                           static_cast<std::int64_t>(c.samples_per_eps_cr), static_cast<std::int64_t>(c.guards.check_every)})
-        w.i64(v);
-    w.vec(c.gauge_positions);
-    w.u8(c.guards.allow_unstable);
-    w.u64(c.seed);
-    if (c.thermal_kinetic > 0.0) w.f64(c.thermal_kinetic);  // (absent when 0: older checkpoints keep their hash)
-    return fnv1a64(w.bytes());
-}
+std::uint64_t tension_config_hash(const TensionConfig& c) { return experiment_config_hash("tension", c); }
 
 TensionResult run_tension(const TensionConfig& c, std::uint64_t realization, const TensionHooks& hooks) {
     c.validate();

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "brittle/common/Error.hpp"
+#include "brittle/common/Schema.hpp"
 #include "brittle/common/Signals.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/lattice/Cavity.hpp"
@@ -103,7 +104,10 @@ void start_run_record(const fs::path& out, const std::string& experiment, int re
     fs::create_directories(checkpoint_root(out));
     nlohmann::json rec{{"experiment", experiment}, {"realizations", realizations}, {"quick", quick},
                        {"format_version", kCheckpointFormatVersion}};
-    if (!hash.empty()) rec["scene_hash"] = hash;
+    if (!hash.empty()) {
+        rec["scene_hash"] = hash;
+        rec["scene_hash_version"] = schema::kHashVersion;
+    }
     write_file_atomic(run_record(out), rec.dump(1));
 }
 
@@ -231,6 +235,7 @@ int run_cavity_scene(Scene& scene, const CavityRunOptions& o_in) {
         h.checkpoint.every_seconds = o.checkpoint.every_seconds;
         h.checkpoint.deadline = deadline;
         h.checkpoint.scene_hash = hash;
+        h.checkpoint.scene_hash_version = schema::kHashVersion;
         h.checkpoint.resume = resuming;
         if (r == 0) {
             if (snaps) h.on_snapshot = [&](const Frame& f) { snaps->write(f); };

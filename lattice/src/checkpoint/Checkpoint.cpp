@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "brittle/common/Schema.hpp"
 #include "brittle/common/Writers.hpp"
 
 namespace brittle::lattice {
@@ -178,6 +179,7 @@ bool write_checkpoint(const CheckpointPolicy& policy, CheckpointData d, std::uin
     d.meta["brittle_version"] = std::string(brittle::version());
     d.meta["git_revision"] = std::string(brittle::git_revision());
     d.meta["scene_hash"] = fmt::format("{:016x}", policy.scene_hash);
+    d.meta["scene_hash_version"] = policy.scene_hash_version;
     const std::filesystem::path file = checkpoint_file(policy.dir, generation);
     try {
         std::filesystem::create_directories(policy.dir);
@@ -208,6 +210,9 @@ std::optional<CheckpointData> load_checkpoint(const CheckpointPolicy& policy) {
         const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         try {
             CheckpointData d = decode_checkpoint(bytes, file.string());
+            const int version = d.meta.value("scene_hash_version", kLegacySceneHashVersion);
+            if (version != policy.scene_hash_version)
+                throw CheckpointError(file.string() + ": " + schema::hash_version_mismatch(version));
             const std::string want = fmt::format("{:016x}", policy.scene_hash);
             const std::string have = d.meta.value("scene_hash", std::string());
             if (have != want)
@@ -218,7 +223,9 @@ std::optional<CheckpointData> load_checkpoint(const CheckpointPolicy& policy) {
         } catch (const CheckpointError& e) {
             const std::string msg = e.what();
             // another format version or another scene is never fallen back from silently
-            if (msg.find("format version") != std::string::npos || msg.find("another scene") != std::string::npos) throw;
+            if (msg.find("format version") != std::string::npos || msg.find("another scene") != std::string::npos ||
+                msg.find("configuration hash version") != std::string::npos)
+                throw;
             bad.push_back(msg);
         }
     }
@@ -334,8 +341,9 @@ std::optional<CheckpointData> load_checkpoint_of(const CheckpointPolicy& policy,
     throw CheckpointError(msg);
 }
 
-RunCheckpoints::RunCheckpoints(CheckpointPolicy policy, const std::function<std::uint64_t()>& hash)
+RunCheckpoints::RunCheckpoints(CheckpointPolicy policy, const std::function<std::uint64_t()>& hash, int hash_version)
     : policy_(std::move(policy)) {
+    policy_.scene_hash_version = hash_version;
     if (enabled() && policy_.scene_hash == 0) policy_.scene_hash = hash();
 }
 

@@ -1,5 +1,6 @@
 // §3.2 particle-dynamics "concrete" plate impact (Figs. 3.16–3.17);
 // docs/equations/md_experiments.md P1–P4.
+#include "brittle/lattice/SceneKeys.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
 
 #include <algorithm>
@@ -117,46 +118,31 @@ TargetSeparation target_separation(const Engine& e, int nx, int ny_target) {
 
 }  // namespace
 
-std::uint64_t concrete_config_hash(const ConcreteImpactConfig& c) {
-    ByteWriter w;
-    w.str("concrete_impact");
-    hash_lattice_params(w, c.lattice);
-    w.u64(static_cast<std::uint64_t>(c.ny_flyer));
-    w.u64(static_cast<std::uint64_t>(c.ny_target));
-    for (double v : {c.v_over_CL, c.gap, c.aggregate_fraction, c.aggregate_ratio, c.aggregate_r_min, c.aggregate_r_max,
-                     c.t_end_over_transit, c.courant})
-        w.f64(v);
-    w.u8(c.rollers);
-    if (c.lattice.periodic_x) w.str("periodic_x");  // absent for the non-periodic runs: their hashes are unchanged
-    w.u64(static_cast<std::uint64_t>(c.samples));
-    w.u64(static_cast<std::uint64_t>(c.profile_bins));
-    w.u64(c.seed);
-    return fnv1a64(w.bytes());
+std::uint64_t concrete_config_hash(const ConcreteImpactConfig& c) { return experiment_config_hash("concrete_impact", c); }
+
+LatticeParams concrete_lattice_defaults() {
+    LatticeParams p;
+    p.nx = kBookNx;
+    p.ny = kBookFlyerRows + kBookTargetRows;
+    p.alpha_l = kBookAlpha;
+    p.beta_l = kBookBeta;
+    p.eps_cr = kBookEpsCr;
+    p.compression = CompressionKind::hooke;  // §3.2: "completely linear"
+    return p;
 }
 
 ConcreteImpactConfig read_concrete_impact_config(Scene& s) {
-    ConcreteImpactConfig c;
-    c.lattice = read_lattice_table(s, kBookNx, kBookFlyerRows + kBookTargetRows);
-    if (!s.has("lattice.alpha_l")) c.lattice.alpha_l = kBookAlpha;
-    if (!s.has("lattice.beta_l")) c.lattice.beta_l = kBookBeta;
-    if (!s.has("lattice.eps_cr")) c.lattice.eps_cr = kBookEpsCr;
-    if (!s.has("lattice.compression")) c.lattice.compression = CompressionKind::hooke;  // §3.2: "completely linear"
-    c.ny_flyer = static_cast<int>(s.integer("impact.flyer_rows", kBookFlyerRows, 3, 20000));
-    c.ny_target = static_cast<int>(s.integer("impact.target_rows", kBookTargetRows, 3, 20000));
-    // the rows are flyer + target; a resolved scene (scene.resolved.toml, read again by
-    // --resume) records that sum as lattice.ny, any other value is an error
-    if (s.has("lattice.ny") && c.lattice.ny != c.ny_flyer + c.ny_target)
-        throw s.error("lattice.ny", fmt::format("no value, or impact.flyer_rows + impact.target_rows = {}", c.ny_flyer + c.ny_target));
-    c.lattice.ny = c.ny_flyer + c.ny_target;
-    c.v_over_CL = s.number("impact.v_over_CL", 0.04, Range::open(0.0, 1.0), "C_L");
-    c.gap = s.number("impact.gap", 0.02, Range::left_open(0.0, 10.0), "l_c");
-    c.aggregate_fraction = s.number("aggregates.area_fraction", 0.5, Range::right_open(0.0, 0.95), "-");
-    c.aggregate_ratio = s.number("aggregates.stiffness_ratio", 4.0, Range::positive(), "-");
-    c.aggregate_r_min = s.number("aggregates.r_min", 3.0, Range::positive(), "l_c");
-    c.aggregate_r_max = s.number("aggregates.r_max", 8.0, Range::positive(), "l_c");
+    ConcreteImpactConfig c;  // the book's plates (§3.2)
+    schema::read(s, c);      // the keys: SceneKeys.cpp
+    // Two defaults follow other keys; each is read again with its default, so that the
+    // resolved scene records the value used.  The rows are flyer + target: a resolved
+    // scene (read again by --resume) records that sum as lattice.ny, any other value is an error.
+    const int rows = c.ny_flyer + c.ny_target;
+    if (s.has("lattice.ny") && c.lattice.ny != rows)
+        throw s.error("lattice.ny", fmt::format("no value, or impact.flyer_rows + impact.target_rows = {}", rows));
+    c.lattice.ny = static_cast<int>(s.integer("lattice.ny", rows, 3, std::numeric_limits<std::int64_t>::max()));
     if (c.aggregate_r_max < c.aggregate_r_min) throw s.error("aggregates.r_max", "a radius >= aggregates.r_min");
     // lateral boundary (docs/scenes/lattice_periodic.md): periodic as the book, or mirror planes (P3)
-    c.lattice.periodic_x = s.boolean("lattice.periodic_x", false);
     c.rollers = s.boolean("impact.rollers", !c.lattice.periodic_x);
     if (c.lattice.periodic_x && c.rollers) throw s.error("impact.rollers", "false (or no value) when lattice.periodic_x = true");
     if (c.lattice.periodic_x) {
@@ -167,11 +153,6 @@ ConcreteImpactConfig read_concrete_impact_config(Scene& s) {
             throw s.error(s.has("lattice.nx") ? "lattice.nx" : "lattice.periodic_x",
                           fmt::format("at least {} columns for a periodic lattice (lattice.periodic_x = true)", need));
     }
-    c.t_end_over_transit = s.number("impact.t_end_over_transit", 3.0, Range::positive(), "h_target/C_L");
-    c.courant = s.number("integrator.courant", 0.2, Range::left_open(0.0, 1.0), "-");
-    c.samples = static_cast<int>(s.integer("output.samples", 200, 2, 1000000));
-    c.profile_bins = static_cast<int>(s.integer("output.profile_bins", 40, 2, 100000));
-    c.seed = static_cast<std::uint64_t>(s.integer("impact.seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
     return c;
 }
 
@@ -305,7 +286,7 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const fs
     // checkpoints, as in the tension test (Tension.cpp): resume from the newest good one;
     // write at sample points every N steps / T seconds, on a stop request, at the deadline
     // and at the end.  The rollers hold no state; the loop position is e.step_count().
-    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return concrete_config_hash(c); });
+    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return concrete_config_hash(c); }, schema::kHashVersion);
     const CheckpointPolicy& ckpt = checkpoint_files.policy();
     const bool checkpointing = checkpoint_files.enabled();
     bool resumed = false, finished_before = false;

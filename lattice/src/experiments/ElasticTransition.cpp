@@ -1,5 +1,6 @@
 // Appendix D: short-time → long-time elastic transition in the natural tension set-up
 // (docs/equations/md_experiments.md, D1–D3).
+#include "brittle/lattice/SceneKeys.hpp"
 #include "brittle/lattice/experiments/ElasticTransition.hpp"
 
 #include <algorithm>
@@ -53,15 +54,7 @@ std::vector<ElasticTransitionSample> load_history(std::string_view bytes, const 
 }  // namespace
 
 std::uint64_t elastic_transition_config_hash(const ElasticTransitionConfig& c) {
-    ByteWriter w;
-    w.str("elastic_transition");
-    hash_lattice_params(w, c.lattice);
-    for (double v : {c.rate, c.nu_grip, c.dt, c.t_end_over_t0, c.short_fit_over_t0, c.long_fit_from_over_t0}) w.f64(v);
-    w.u64(static_cast<std::uint64_t>(c.grip_rows));
-    w.u64(static_cast<std::uint64_t>(c.sample_every));
-    w.u64(c.seed);
-    w.u64(c.realization);
-    return fnv1a64(w.bytes());
+    return experiment_config_hash("elastic_transition", c);
 }
 
 double fit_slope(const std::vector<double>& x, const std::vector<double>& y, double a, double b) {
@@ -79,23 +72,19 @@ double fit_slope(const std::vector<double>& x, const std::vector<double>& y, dou
     return (n * sxy - sx * sy) / d;
 }
 
+LatticeParams elastic_transition_lattice_defaults() {
+    LatticeParams p;
+    p.nx = kDefaultNx;
+    p.ny = kDefaultNy;
+    p.alpha_l = 1.0;  // ideal
+    p.beta_l = 1.0;   // equal stiffnesses
+    p.breaking = false;
+    return p;
+}
+
 ElasticTransitionConfig read_elastic_transition_config(Scene& s) {
-    ElasticTransitionConfig c;
-    c.lattice = read_lattice_table(s, kDefaultNx, kDefaultNy);
-    // the defaults of this experiment: ideal, elastic lattice (override alpha_l, beta_l)
-    if (!s.has("lattice.alpha_l")) c.lattice.alpha_l = 1.0;
-    if (!s.has("lattice.beta_l")) c.lattice.beta_l = 1.0;
-    if (!s.has("lattice.breaking")) c.lattice.breaking = false;
-    c.rate = s.number("transition.rate", 1e-4, Range::positive(), "1/reduced time");
-    c.nu_grip = s.number("transition.nu_grip", 1.0 / 3.0, Range::right_open(0.0, 1.0), "-");
-    c.grip_rows = static_cast<int>(s.integer("transition.grip_rows", 1, 1, 100));
-    c.dt = s.number("integrator.dt", 0.005, Range::positive(), "reduced time");
-    c.t_end_over_t0 = s.number("transition.t_end_over_t0", 12.0, Range::positive(), "t0");
-    c.sample_every = static_cast<int>(s.integer("output.sample_every", 4, 1, 1000000));
-    c.short_fit_over_t0 = s.number("transition.short_fit_over_t0", 0.5, Range::positive(), "t0");
-    c.long_fit_from_over_t0 = s.number("transition.long_fit_from_over_t0", 4.0, Range::positive(), "t0");
-    c.seed = static_cast<std::uint64_t>(s.integer("transition.seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
-    c.realization = static_cast<std::uint64_t>(s.integer("transition.realization", 0, 0, std::numeric_limits<std::int64_t>::max()));
+    ElasticTransitionConfig c;  // an ideal, elastic lattice (override alpha_l, beta_l)
+    schema::read(s, c);         // the keys: SceneKeys.cpp
     if (2 * c.grip_rows + 4 >= c.lattice.ny) throw s.error("transition.grip_rows", "fewer grip rows than (ny - 4)/2");
     if (c.long_fit_from_over_t0 >= c.t_end_over_t0)
         throw s.error("transition.long_fit_from_over_t0", "a start below transition.t_end_over_t0");
@@ -152,7 +141,7 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
     // checkpoints, as in the tension test (Tension.cpp): resume from the newest good one
     // (L0, W0 and area0 above are of the initial lattice); write at sample points every N
     // steps / T seconds, on a stop request, at the deadline and at the end
-    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return elastic_transition_config_hash(c); });
+    RunCheckpoints checkpoint_files(hooks.checkpoint, [&] { return elastic_transition_config_hash(c); }, schema::kHashVersion);
     const CheckpointPolicy& ckpt = checkpoint_files.policy();
     const bool checkpointing = checkpoint_files.enabled();
     bool resumed = false, finished_before = false;

@@ -27,7 +27,7 @@ namespace brittle::lattice {
 
 /// Pressure measure of the locus: the plane-strain 3D mean stress of the continuum
 /// model (4.4c), p = −(1+ν0)(σx+σy)/3, or the 2D mean p′ = −(σx+σy)/2 (T9).
-enum class PressureMeasure { plane_strain, two_d };
+enum class PressureMeasure { plane_strain, two_d, count };  ///< count: the number of measures (scene choice table)
 
 struct BiaxialConfig {
     LatticeParams lattice;                ///< book: 101 × 117, k̄ 50, α 0.01, β 0.6, ε_cr 0.1 %
@@ -83,7 +83,8 @@ struct BiaxialHooks {
 /// Every (ratio, realization), in parallel; order: ratio-major.  Bit-identical for any thread count.
 /// After a stop request only the finished points are returned (still ratio-major).
 std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c, const BiaxialHooks& hooks = {});
-/// Hash of every configuration value of a biaxial test that changes its results (not threads).
+/// The configuration hash (schema hash version 2) of every scene key that changes the
+/// results (SceneKeys.cpp): a checkpoint is only resumed by the configuration that wrote it.
 std::uint64_t biaxial_config_hash(const BiaxialConfig& c);
 
 /// Least-squares straight line y = a + b x with standard errors (T10).

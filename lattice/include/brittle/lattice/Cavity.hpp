@@ -26,7 +26,7 @@ namespace brittle::lattice {
 /// How the medium is kept "infinite" (§3.4): the run stops when the longitudinal
 /// wave reaches the lattice edge; a requested Δa that needs longer is served by
 /// a lattice enlarged from C_L and Δa, or by an absorbing (viscous) boundary layer.
-enum class BoundaryMode { stop_at_wave, enlarge, absorbing };
+enum class BoundaryMode { stop_at_wave, enlarge, absorbing, count };  ///< count: the number of modes (scene choice table)
 
 /// How the rim r = a(t) loads the particles it reaches (scene key cavity.rim,
 /// docs/scenes/lattice.md; docs/equations/lattice.md L17–L18).
@@ -36,7 +36,7 @@ enum class BoundaryMode { stop_at_wave, enlarge, absorbing };
 ///    k_w (a − r) with a normal dashpot on particles inside it, nothing on those ahead of it,
 ///    no tangential force;
 ///    σ_r^c = the radial force of the wall / 2πa.
-enum class RimLaw { kinematic, wall };
+enum class RimLaw { kinematic, wall, count };  ///< count: the number of laws (scene choice table)
 
 struct CavityConfig {
     LatticeParams lattice;              ///< geometry, disorder, link law
@@ -156,8 +156,8 @@ struct RunHooks {
     CheckpointPolicy checkpoint;
 };
 
-/// Hash of every configuration value that changes the results (not threads, not
-/// snapshot_every): a checkpoint is only resumed by the configuration that wrote it.
+/// The configuration hash (schema hash version 2) of every scene key that changes the
+/// results (SceneKeys.cpp): a checkpoint is only resumed by the configuration that wrote it.
 std::uint64_t cavity_config_hash(const CavityConfig& c);
 
 /// Runs one realization.

@@ -108,6 +108,10 @@ std::string encode_checkpoint(const CheckpointData& d);
 /// names the file's version and this build's), sizes, checksum.  `what` names the file.
 CheckpointData decode_checkpoint(std::string_view bytes, const std::string& what);
 
+/// The scene hash version of the hand-written hashes that the experiments not yet on the
+/// declared scene schema compute (schema::kHashVersion is the schema's).
+inline constexpr int kLegacySceneHashVersion = 1;
+
 /// How a run writes checkpoints.  An empty `dir` means none.
 struct CheckpointPolicy {
     std::filesystem::path dir;         ///< this realization's folder (two generations inside)
@@ -116,6 +120,9 @@ struct CheckpointPolicy {
     /// Stop (after a checkpoint) when this moment has passed; empty: no limit (--max-walltime).
     std::optional<std::chrono::steady_clock::time_point> deadline;
     std::uint64_t scene_hash = 0;      ///< checked on resume
+    /// Version of the scene hash (meta "scene_hash_version"; absent in a file: 1, the
+    /// hand-written hashes): a checkpoint of another version is refused by name.
+    int scene_hash_version = kLegacySceneHashVersion;
     bool resume = false;               ///< continue from the newest valid checkpoint in `dir`
     /// Writes a file (test hook: inject a failing write); default write_file_atomic.
     std::function<void(const std::filesystem::path&, std::string_view)> write;
@@ -151,7 +158,10 @@ std::optional<CheckpointData> load_checkpoint_of(const CheckpointPolicy& policy,
 /// generation of the next write (after a resume: the one after the loaded checkpoint).
 class RunCheckpoints {
 public:
-    RunCheckpoints(CheckpointPolicy policy, const std::function<std::uint64_t()>& hash);
+    /// `hash_version`: the version of the hash `hash` computes (schema::kHashVersion for a
+    /// configuration hashed through its declared keys).
+    RunCheckpoints(CheckpointPolicy policy, const std::function<std::uint64_t()>& hash,
+                   int hash_version = kLegacySceneHashVersion);
     /// True when the policy names a folder.
     bool enabled() const { return !policy_.dir.empty(); }
     const CheckpointPolicy& policy() const { return policy_; }

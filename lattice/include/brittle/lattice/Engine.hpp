@@ -20,7 +20,7 @@
 namespace brittle::lattice {
 
 /// Which compression branch the links and contacts use (§2.2, Fig. 2.3, Fig. 3.38a).
-enum class CompressionKind { born_mayer, hooke };
+enum class CompressionKind { born_mayer, hooke, count };  ///< count: the number of kinds (scene choice table)
 
 /// How the geometric disorder is drawn (docs/equations/lattice.md: D1, D1b, D1c;
 /// the study that compares them: docs/results/lattice_tension_disorder.md).
@@ -28,6 +28,7 @@ enum class DisorderModel {
     node_normal,       ///< D1 (default): node displacement N(0, (1 − α_l)/6), truncated to |δ| ≤ (1 − α_l)/2
     node_disk,         ///< D1b: node displacement uniform in the disk |δ| ≤ (1 − α_l)/2
     node_normal_wide,  ///< D1c: as D1 with s = (√2/3)(1 − α_l)/2
+    count,             ///< the number of models (scene choice table)
 };
 
 /// Everything that defines one lattice (§2.2, §3.3): geometry, disorder and link law.

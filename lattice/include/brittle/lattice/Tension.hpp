@@ -42,8 +42,9 @@ struct StrainRatePreset {
 StrainRatePreset strain_rate_preset(const std::string& name);
 std::vector<std::string> strain_rate_preset_names();
 
-enum class TensionSetup { homogeneous, natural };
-enum class TensionMethod { dynamic, quasi_static };
+/// `count`: the number of enumerators (the scene choice tables name each one).
+enum class TensionSetup { homogeneous, natural, count };
+enum class TensionMethod { dynamic, quasi_static, count };
 
 /// Driven particles on straight lines x0 + v t (3.4: the grips of the tension set-ups,
 /// the driven rows of Appendix D), with the work they do on the lattice (−Σ f·v, trapezoid
@@ -99,12 +100,6 @@ struct TensionConfig {
     void validate(const Scene* scene = nullptr) const;
 };
 
-/// Reads the [lattice] table (same keys as the cavity scenes, docs/scenes/lattice.md)
-/// with the given default size.
-LatticeParams read_lattice_table(Scene& scene, int nx_default, int ny_default);
-/// Reads the [integrator] guard keys (dt is read by each experiment).
-Guards read_guards(Scene& scene);
-
 /// Reads experiment/[lattice]/[integrator]/[tension]/[gauges]/[quasi_static]/[output]
 /// keys; the caller calls scene.finish().
 TensionConfig read_tension_config(Scene& scene);
@@ -147,7 +142,8 @@ struct TensionHooks {
     CheckpointPolicy checkpoint;
 };
 
-/// Hash of every configuration value of a tension test that changes its results (not threads).
+/// The configuration hash (schema hash version 2) of every scene key of a tension test
+/// that changes its results (SceneKeys.cpp).
 std::uint64_t tension_config_hash(const TensionConfig& c);
 
 /// One realization.  Throws ValidityError("lattice.tension", …) when the driven rows

@@ -26,8 +26,12 @@ class Scene;
 
 namespace brittle::lattice {
 
+/// The book's concrete lattice (§3.2): 81 particles across, 79 + 157 rows, Hookean links,
+/// α_l = 0.2, β_l = 0.6, ε_cr = 0.1 % (the other LatticeParams at their defaults).
+LatticeParams concrete_lattice_defaults();
+
 struct ConcreteImpactConfig {
-    LatticeParams lattice;              ///< nx = 81 (lateral), Hookean, α 0.2, β 0.6, ε_cr 0.1 %
+    LatticeParams lattice = concrete_lattice_defaults();  ///< nx = 81 (lateral), Hookean, α 0.2, β 0.6, ε_cr 0.1 %
     int ny_flyer = 79;                  ///< flyer rows (book: 79, mass m_P)
     int ny_target = 157;                ///< target rows (book: 157, mass ≈ 2 m_P)
     double v_over_CL = 0.04;            ///< relative impact speed v_P / C_L [-] (book: 0.04, 0.24)
@@ -92,8 +96,8 @@ struct ConcreteGeometry {
 };
 ConcreteGeometry make_concrete_geometry(const ConcreteImpactConfig& c, std::uint64_t realization = 0);
 
-/// Hash of every configuration value that changes the results (not threads): the
-/// checkpoints' scene hash.
+/// The configuration hash (schema hash version 2) of every scene key that changes the
+/// results (SceneKeys.cpp): a checkpoint is only resumed by the configuration that wrote it.
 std::uint64_t concrete_config_hash(const ConcreteImpactConfig& c);
 
 /// Runs the impact; writes history.csv, profile.csv, particles.csv and broken_links.csv into `out`

@@ -19,8 +19,12 @@ class Scene;
 
 namespace brittle::lattice {
 
+/// The lattice of this study: 41 × 121 particles (the book does not print its size; (D2)
+/// says the transition time does not depend on it), ideal (α_l = β_l = 1), no breaking.
+LatticeParams elastic_transition_lattice_defaults();
+
 struct ElasticTransitionConfig {
-    LatticeParams lattice;        ///< default 41 × 121, α_l = 1 (ideal), β_l = 1, no breaking
+    LatticeParams lattice = elastic_transition_lattice_defaults();  ///< 41 × 121, α_l = 1 (ideal), β_l = 1, no breaking
     double rate = 1e-4;           ///< ε̇* [1/reduced time] (driven rows at ±ε̇* L/2)
     double nu_grip = 1.0 / 3.0;   ///< lateral velocity of the driven rows −ν ε̇ x (3.3a) [-]
     int grip_rows = 1;            ///< rows driven at each end
@@ -58,8 +62,8 @@ struct ElasticTransitionResult {
 };
 
 ElasticTransitionConfig read_elastic_transition_config(Scene& scene);
-/// Hash of every configuration value that changes the results (not threads): the
-/// checkpoints' scene hash.
+/// The configuration hash (schema hash version 2) of every scene key that changes the
+/// results (SceneKeys.cpp): a checkpoint is only resumed by the configuration that wrote it.
 std::uint64_t elastic_transition_config_hash(const ElasticTransitionConfig& c);
 /// Runs the test.  Checkpoints (issue 10, docs/scenes/lattice_checkpoint.md) through
 /// hooks.checkpoint at the sample points: the engine state, the driven rows' work-rate
