@@ -15,3 +15,7 @@ endforeach()
 # docs/equations.md and docs/scenes.md are assembled from the per-module parts.
 add_test(NAME docs.assembled_up_to_date COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gen-docs --check)
 set_tests_properties(docs.assembled_up_to_date PROPERTIES LABELS "docs")
+# ... and the key tables in docs/scenes/*.md are those of the declared keys (brittle-lattice keys).
+if(TARGET brittle-lattice)
+  set_tests_properties(docs.assembled_up_to_date PROPERTIES ENVIRONMENT "BRITTLE_LATTICE=$<TARGET_FILE:brittle-lattice>")
+endif()

@@ -145,8 +145,12 @@ std::string MarkdownTable::markdown() const {
 void MarkdownTable::row(const Key& k, std::string type, std::string def, std::string range) {
     std::string doc(k.doc);
     if (!k.flags.hashed) doc += " (does not affect results: not in the configuration hash)";
-    const std::string unit = k.unit.empty() ? "" : std::string(k.unit);
-    rows_ += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.name, type, def, range, unit, doc);
+    auto cell = [](std::string_view text) {  // a '|' inside a cell would end it
+        std::string out;
+        for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+        return out;
+    };
+    rows_ += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.name, type, cell(def), cell(range), cell(k.unit), cell(doc));
 }
 void MarkdownTable::on_integer(const Key& k, std::int64_t& value, const IntRange& range) {
     row(k, "integer", fmt::format("`{}`", value), interval(range));

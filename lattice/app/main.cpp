@@ -19,6 +19,7 @@
 #include "brittle/lattice/Output.hpp"
 #include "brittle/lattice/Sweep.hpp"
 #include "brittle/lattice/Tension.hpp"
+#include "brittle/lattice/SceneKeys.hpp"
 #include "brittle/lattice/experiments/Experiments.hpp"
 #include "checkpoint/CavityRun.hpp"
 
@@ -72,6 +73,12 @@ int main(int argc, char** argv) {
         collect->add_option("dir", collect_dir, "sweep folder")->required();
         std::function<int()> export_lammps_run;
         auto* export_lammps = add_export_lammps(app, export_lammps_run);  // docs/scenes/lattice_lammps.md
+        // the scene keys of the experiments, from their declarations (scripts/gen-docs puts them in docs/scenes/)
+        auto* keys = app.add_subcommand("keys", "print the scene keys of an experiment (all of them without a name)");
+        std::string keys_experiment;
+        bool keys_markdown = false;
+        keys->add_option("experiment", keys_experiment, "experiment (cavity, tension, biaxial, concrete_impact, elastic_transition)");
+        keys->add_flag("--markdown", keys_markdown, "a Markdown table per experiment (the docs' key tables)");
         if (const auto rc = parse_command_line(app, argc, argv)) return *rc;
         if (sweep->parsed()) {
             const SweepTable table = read_sweep_table(table_path, base_scene);
@@ -93,6 +100,15 @@ int main(int argc, char** argv) {
             return rep.failed > 0 ? static_cast<int>(ExitCode::failure) : 0;
         }
         if (export_lammps->parsed()) return export_lammps_run();
+        if (keys->parsed()) {
+            const std::vector<std::string> names =
+                keys_experiment.empty() ? keyed_experiments() : std::vector<std::string>{keys_experiment};
+            for (const auto& n : names) {
+                if (keys_markdown) fmt::print("<!-- keys:{} begin -->\n{}<!-- keys:{} end -->\n", n, key_table(n), n);
+                else fmt::print("# {}\n{}\n", n, key_table(n));
+            }
+            return 0;
+        }
         if (collect->parsed()) {
             const fs::path p = collect_sweep(collect_dir);
             fmt::print("brittle-lattice collect: {}\n", p.string());

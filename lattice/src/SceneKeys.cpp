@@ -43,7 +43,8 @@ void describe(schema::Visitor& v, LatticeParams& p) {
     v.number("lattice.contact_skin", p.contact_skin, Range::left_open(0.0, 2.0), "l_c",
              "skin of the contact candidate list (rebuilt after a travel of skin/2)");
     v.choice("lattice.disorder_model", p.disorder_model, kDisorderChoices,
-             "geometric-disorder generator D1, D1b, D1c (docs/equations/lattice.md \"Disorder\")");
+             "geometric-disorder generator D1, D1b, D1c (docs/equations/lattice.md \"Disorder\"; compared in "
+             "docs/results/lattice_tension_disorder.md)");
     Overlaps o = p.stress_free_overlaps ? Overlaps::stress_free : Overlaps::printed;
     v.choice("lattice.initial_overlaps", o, kOverlapChoices,
              "never-linked pairs closer than λ̄ at t = 0: a contact at their initial distance (stress-free start), or "
@@ -56,7 +57,7 @@ void describe(schema::Visitor& v, Guards& g) {
     v.string("integrator.scheme", scheme, {"velocity_verlet"}, "time integrator (Störmer form 2.4)");
     v.number("integrator.max_energy_error", g.max_energy_error, Range::positive(), "-",
              "energy guard: |ΔE_total| / max(work, E0)");
-    v.integer("integrator.check_every", g.check_every, {1, kMaxEvery}, "steps", "steps between stability and energy checks");
+    v.integer("integrator.check_every", g.check_every, {1, kMaxEvery}, "steps", "steps between stability and energy checks (also at step 1)");
     v.number("integrator.max_step_displacement", g.max_step_displacement, Range::left_open(0.0, 1.0), "l_c",
              "a particle moving farther in one step stops the run");
 }

@@ -247,4 +247,15 @@ TEST_CASE("common.schema: the Markdown key table", "[common][schema][docs]") {
     CHECK_THAT(t, Catch::Contains("| `gauges.positions` | array of numbers | `[0.8, 0.4]` | each (-1, 1) | L/2 |"));
     CHECK_THAT(t, Catch::Contains("| `run.threads` | integer | `1` | [1, 1024] | - | threads (does not affect results"));
     CHECK(std::count(t.begin(), t.end(), '\n') == 2 + 10);
+    // a '|' in a description is escaped, so that it does not end the cell
+    struct Piped {
+        double x = 1.0;
+    };
+    sc::MarkdownTable m;
+    Piped p;
+    struct Describe {
+        static void run(sc::Visitor& v, Piped& q) { v.number("a.x", q.x, Range::any(), "-", "|f| below this"); }
+    };
+    Describe::run(m, p);
+    CHECK_THAT(m.markdown(), Catch::Contains("| \\|f\\| below this |"));
 }

@@ -17,6 +17,7 @@
 #include "TestFiles.hpp"
 #include "../LatticeTestConfigs.hpp"
 #include "brittle/common/Random.hpp"
+#include "brittle/common/Schema.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
 #include "brittle/lattice/experiments/ElasticTransition.hpp"
@@ -158,4 +159,88 @@ TEST_CASE("lattice checkpoint: brittle-lattice run --resume continues a concrete
         CHECK(slurp(part / f) == slurp(d / "full" / f));
     }
     CHECK_FALSE(fs::exists(part / "checkpoint"));
+}
+
+TEST_CASE("lattice checkpoint: a concrete scene without lattice.alpha_l records the value it runs with and resumes to "
+          "the same result",
+          "[lattice][checkpoint][scene]") {
+    REQUIRE(fs::exists(exe()));
+    const fs::path d = fresh_dir("concrete_defaults");
+    // the shipped scene without the lattice keys whose defaults are the concrete's own
+    std::ifstream in(fs::path(BRITTLE_SOURCE_DIR) / "scenes" / "concrete_impact_low.toml");
+    std::string text;
+    for (std::string l; std::getline(in, l);)
+        if (l.rfind("alpha_l", 0) != 0 && l.rfind("beta_l", 0) != 0 && l.rfind("eps_cr", 0) != 0 &&
+            l.rfind("compression", 0) != 0)
+            text += l + "\n";
+    const fs::path scene_file = d / "concrete_defaults.toml";
+    fs::create_directories(d);
+    std::ofstream(scene_file) << text;
+    const std::string opts = " --quick --no-progress --set impact.t_end_over_transit=1.0";
+    std::string shipped = "run '";
+    shipped.append((fs::path(BRITTLE_SOURCE_DIR) / "scenes" / "concrete_impact_low.toml").string()).append("'");
+    REQUIRE(run_exe(shipped + opts + " --out '" + (d / "shipped").string() + "'", d / "shipped.log") == 0);
+    std::string defaults = "run '";
+    defaults.append(scene_file.string()).append("'");
+    REQUIRE(run_exe(defaults + opts + " --out '" + (d / "full").string() + "'", d / "full.log") == 0);
+    // the record: the concrete's α_l = 0.2, β_l = 0.6, ε_cr = 0.1 %, Hookean links
+    for (const fs::path& f : {d / "full" / "scene.resolved.toml", d / "full" / "run.json"}) {
+        INFO(f.string());
+        const std::string r = slurp(f);
+        CHECK(r.find("alpha_l = 0.2") != std::string::npos);
+        CHECK(r.find("beta_l = 0.6") != std::string::npos);
+        CHECK(r.find("eps_cr = 0.001") != std::string::npos);
+        const bool hooke = r.find("compression = \"hooke\"") != std::string::npos ||      // the TOML
+                           r.find("compression = \\\"hooke\\\"") != std::string::npos;  // inside run.json's string
+        CHECK(hooke);
+    }
+    // ... which is the run of the shipped scene that sets them
+    for (const char* f : {"history.csv", "profile.csv", "particles.csv", "broken_links.csv"}) {
+        INFO(f);
+        CHECK(slurp(d / "full" / f) == slurp(d / "shipped" / f));
+    }
+    // stopped and resumed (the resume reads scene.resolved.toml): the uninterrupted run's outputs
+    const fs::path part = d / "part";
+    REQUIRE(run_exe(defaults + opts + " --out '" + part.string() + "' --max-walltime 1e-9", d / "part.log") == 130);
+    REQUIRE(fs::exists(part / "checkpoint" / "realization_000"));
+    REQUIRE(run_exe("run --no-progress --resume '" + part.string() + "'", d / "resume.log") == 0);
+    for (const char* f : {"history.csv", "profile.csv", "particles.csv", "broken_links.csv"}) {
+        INFO(f);
+        CHECK(slurp(part / f) == slurp(d / "full" / f));
+    }
+}
+
+TEST_CASE("lattice checkpoint: a checkpoint of the hand-written hashes (version 1) is refused by name",
+          "[lattice][checkpoint]") {
+    const ConcreteImpactConfig c = small_concrete();
+    const fs::path d = fresh_dir("hash_version");
+    TensionHooks h;
+    h.checkpoint.dir = d / "ckpt";
+    h.checkpoint.every_steps = 50;
+    h.checkpoint.note = [](const std::string&) {};
+    int polls = 0;
+    h.stop_requested = [&polls] { return ++polls == 5; };
+    REQUIRE(run_concrete_impact(c, d / "out", h).stop_reason == "interrupted");
+    // make every file what an older build wrote: no scene_hash_version in the meta
+    int rewritten = 0;
+    for (std::uint64_t slot = 0; slot < 2; ++slot) {
+        const fs::path f = checkpoint_file(d / "ckpt", slot);
+        if (!fs::exists(f)) continue;
+        CheckpointData data = decode_checkpoint(slurp(f), f.string());
+        REQUIRE(data.meta.value("scene_hash_version", 0) == schema::kHashVersion);
+        data.meta.erase("scene_hash_version");
+        std::ofstream(f, std::ios::binary) << encode_checkpoint(data);
+        ++rewritten;
+    }
+    REQUIRE(rewritten > 0);
+    TensionHooks again;
+    again.checkpoint.dir = d / "ckpt";
+    again.checkpoint.resume = true;
+    try {
+        run_concrete_impact(c, d / "out", again);
+        FAIL("the old checkpoint was taken");
+    } catch (const CheckpointError& e) {
+        CHECK_THAT(e.what(), Catch::Contains("configuration hash version 1"));
+        CHECK_THAT(e.what(), Catch::Contains("this build writes version 2"));
+    }
 }

@@ -70,8 +70,9 @@ private:
     std::string bytes_;
 };
 
-/// Appends every LatticeParams field that changes a run's results, in a fixed order (the
-/// lattice part of the cavity, tension and biaxial scene hashes).  A new field goes here.
+/// Appends the LatticeParams fields of the hand-written scene hashes (kLegacySceneHashVersion)
+/// of the MD experiments (Taylor, plate impact), in a fixed order.  The experiments on the
+/// declared scene schema hash their keys instead (SceneKeys.hpp, experiment_config_hash).
 void hash_lattice_params(ByteWriter& w, const LatticeParams& l);
 
 /// Reads what ByteWriter wrote; throws CheckpointError("… truncated") past the end.
