@@ -294,6 +294,20 @@ std::vector<double> Scene::numbers(std::string_view key, std::vector<double> fal
     return out;
 }
 
+void Scene::record(std::string_view key, double value, std::string_view unit) { impl_->record(key, format_number(value), unit); }
+void Scene::record(std::string_view key, std::int64_t value) { impl_->record(key, std::to_string(value), ""); }
+void Scene::record(std::string_view key, bool value) { impl_->record(key, value ? "true" : "false", ""); }
+void Scene::record(std::string_view key, const std::string& value) { impl_->record(key, show(toml::value(value)), ""); }
+void Scene::record(std::string_view key, const std::vector<double>& value, std::string_view unit) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < value.size(); ++i) text += (i ? ", " : "") + format_number(value[i]);
+    impl_->record(key, text + "]", unit);
+}
+void Scene::forget(std::string_view key) {
+    auto& r = impl_->resolved;
+    r.erase(std::remove_if(r.begin(), r.end(), [&](const Impl::Resolved& x) { return x.key == key; }), r.end());
+}
+
 bool Scene::has(std::string_view key) const { return impl_->entries.count(std::string(key)) != 0; }
 
 void Scene::accept(std::string_view key) {

@@ -8,6 +8,7 @@
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
+#include "brittle/lattice/SceneKeys.hpp"
 #include "brittle/lattice/Biaxial.hpp"
 #include "brittle/lattice/Tension.hpp"
 
@@ -50,7 +51,10 @@ int run_tension_scene(Scene& scene, const SceneRunOptions& o) {
     const auto first = static_cast<std::uint64_t>(
         scene.integer("tension.first_realization", 0, 0, std::numeric_limits<std::int64_t>::max()));
     scene.finish();
-    if (o.quick) c = quick_tension(c);
+    if (o.quick) {
+        c = quick_tension(c);
+        schema::record(scene, c);  // the resolved scene holds the quick variant that runs
+    }
     c.validate(&scene);
     fs::create_directories(o.out);
     scene.write_resolved(o.out / "scene.resolved.toml");
@@ -122,6 +126,7 @@ int run_biaxial_scene(Scene& scene, const SceneRunOptions& o) {
     scene.finish();
     if (o.quick) c = quick_biaxial(c);
     if (scene.has("biaxial.realizations") == false && o.realizations > 1) c.realizations = o.realizations;
+    if (o.quick || c.realizations != 1) schema::record(scene, c);  // the resolved scene holds what runs
     c.threads = o.threads;
     c.validate(&scene);
     fs::create_directories(o.out);

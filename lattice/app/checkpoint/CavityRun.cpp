@@ -15,6 +15,7 @@
 #include "brittle/common/Schema.hpp"
 #include "brittle/common/Signals.hpp"
 #include "brittle/common/Writers.hpp"
+#include "brittle/lattice/SceneKeys.hpp"
 #include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Output.hpp"
@@ -204,7 +205,10 @@ int run_cavity_scene(Scene& scene, const CavityRunOptions& o_in) {
     scene.finish();
     const fs::path out(o.out);
     if (resuming) take_run_record(o, "cavity");
-    if (o.quick) cfg = quick_variant(cfg);
+    if (o.quick) {
+        cfg = quick_variant(cfg);
+        schema::record(scene, cfg);  // the resolved scene holds the quick variant that runs
+    }
     cfg.validate(&scene);
     fs::create_directories(out);
     const int realizations = o.realizations;

@@ -13,6 +13,7 @@
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
+#include "brittle/lattice/SceneKeys.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
 #include "brittle/lattice/experiments/ElasticTransition.hpp"
 #include "brittle/lattice/experiments/LjTests.hpp"
@@ -83,6 +84,7 @@ int run_elastic_transition_scene(Scene& scene, const SceneRunOptions& o) {
         c.lattice.ny = std::min(c.lattice.ny, 61);
         c.t_end_over_t0 = std::min(c.t_end_over_t0, kQuickTransitionT0);
         c.long_fit_from_over_t0 = std::min(c.long_fit_from_over_t0, kQuickTransitionFit);
+        schema::record(scene, c);  // the resolved scene holds the quick variant that runs
     }
     c.threads = o.threads;
     const fs::path out = prepare_output(scene, o);
@@ -119,7 +121,10 @@ int run_elastic_transition_scene(Scene& scene, const SceneRunOptions& o) {
 int run_concrete_impact_scene(Scene& scene, const SceneRunOptions& o) {
     ConcreteImpactConfig c = read_concrete_impact_config(scene);
     scene.finish();
-    if (o.quick) c = quick_concrete(c);
+    if (o.quick) {
+        c = quick_concrete(c);
+        schema::record(scene, c);  // the resolved scene holds the quick variant that runs
+    }
     c.threads = o.threads;
     const fs::path out = prepare_output(scene, o);
     const ConcreteImpactResult r = run_concrete_impact(c, out, resumable_hooks(o));

@@ -75,6 +75,16 @@ public:
     /// several values (e.g. "fronts in the wrong order").
     [[nodiscard]] ConfigError error(std::string_view key, std::string_view expected) const;
 
+    /// What the resolved scene records for `key`, replaced by a value the program set
+    /// after reading (a `--quick` size, a command-line count): the resolved scene then
+    /// holds what ran.  `forget` drops the key (an optional value the program cleared).
+    void record(std::string_view key, double value, std::string_view unit = {});
+    void record(std::string_view key, std::int64_t value);
+    void record(std::string_view key, bool value);
+    void record(std::string_view key, const std::string& value);
+    void record(std::string_view key, const std::vector<double>& value, std::string_view unit = {});
+    void forget(std::string_view key);
+
     const std::string& name() const;           ///< file name (or embedded name)
     std::string resolved() const;              ///< TOML text of the values used, defaults included
     void write_resolved(const std::filesystem::path& file) const;  ///< atomic

@@ -215,6 +215,31 @@ private:
     Scene& scene_;
 };
 
+/// Writes every declared key's current value into a Scene's resolved record: after a
+/// program changed a configuration it read (a `--quick` variant), the resolved scene
+/// then records what runs.  Absent optionals are dropped from the record.
+class SceneRecorder final : public Visitor {
+public:
+    explicit SceneRecorder(Scene& scene) : scene_(scene) {}
+
+protected:
+    void on_integer(const Key& k, std::int64_t& value, const IntRange&) override { scene_.record(k.name, value); }
+    void on_number(const Key& k, double& value, const Range&) override { scene_.record(k.name, value, k.unit); }
+    void on_optional_number(const Key& k, std::optional<double>& value, const Range&) override {
+        if (value) scene_.record(k.name, *value, k.unit);
+        else scene_.forget(k.name);
+    }
+    void on_boolean(const Key& k, bool& value) override { scene_.record(k.name, value); }
+    void on_string(const Key& k, std::string& value, const std::vector<std::string>&) override { scene_.record(k.name, value); }
+    void on_numbers(const Key& k, std::vector<double>& value, const Range&) override { scene_.record(k.name, value, k.unit); }
+    void on_choice(const Key& k, std::size_t& index, std::span<const std::string_view> names) override {
+        scene_.record(k.name, std::string(names[index]));
+    }
+
+private:
+    Scene& scene_;
+};
+
 /// The canonical text of the keys, one `name=value` line each (numbers in their
 /// shortest exact form, strings quoted and escaped, absent optionals `none`).
 /// `hashed_only`: leave out the keys flagged `no_hash`.
@@ -320,6 +345,13 @@ private:
 template <class T>
 void read(Scene& scene, T& config) {
     SceneReader r(scene);
+    describe(r, config);
+}
+
+/// Records `config`'s current values in `scene`'s resolved scene (SceneRecorder).
+template <class T>
+void record(Scene& scene, T config) {
+    SceneRecorder r(scene);
     describe(r, config);
 }
 
