@@ -107,6 +107,13 @@ void SceneReader::on_string(const Key& k, std::string& value, const std::vector<
 void SceneReader::on_numbers(const Key& k, std::vector<double>& value, const Range& range) {
     value = scene_.numbers(k.name, value, range, k.unit);
 }
+void SceneReader::on_optional_string(const Key& k, std::optional<std::string>& value) {
+    if (value && !scene_.has(k.name)) {
+        value = scene_.string(k.name, *value);  // a default that is set: recorded like any other
+        return;
+    }
+    if (auto v = scene_.optional_string(k.name)) value = v;
+}
 void SceneReader::on_choice(const Key& k, std::size_t& index, std::span<const std::string_view> names) {
     const std::vector<std::string> list(names.begin(), names.end());
     const std::string got = scene_.string(k.name, std::string(names[index]), list);
@@ -129,6 +136,9 @@ void Canonical::on_optional_number(const Key& k, std::optional<double>& value, c
 void Canonical::on_boolean(const Key& k, bool& value) { line(k, value ? "true" : "false"); }
 void Canonical::on_string(const Key& k, std::string& value, const std::vector<std::string>&) { line(k, quote_text(value)); }
 void Canonical::on_numbers(const Key& k, std::vector<double>& value, const Range&) { line(k, number_list(value)); }
+void Canonical::on_optional_string(const Key& k, std::optional<std::string>& value) {
+    line(k, value ? quote_text(*value) : "none");
+}
 void Canonical::on_choice(const Key& k, std::size_t& index, std::span<const std::string_view> names) {
     line(k, quote_text(names[index]));
 }
@@ -165,6 +175,9 @@ void MarkdownTable::on_string(const Key& k, std::string& value, const std::vecto
 }
 void MarkdownTable::on_numbers(const Key& k, std::vector<double>& value, const Range& range) {
     row(k, "array of numbers", fmt::format("`{}`", number_list(value)), "each " + interval(range));
+}
+void MarkdownTable::on_optional_string(const Key& k, std::optional<std::string>& value) {
+    row(k, "string (optional)", value ? fmt::format("`{}`", quote_text(*value)) : "unset", "any");
 }
 void MarkdownTable::on_choice(const Key& k, std::size_t& index, std::span<const std::string_view> names) {
     row(k, "choice", fmt::format("`\"{}\"`", names[index]), name_list(names));
@@ -217,6 +230,12 @@ void Perturb::on_numbers(const Key&, std::vector<double>& value, const Range& ra
         value.push_back(*c);
         changed_ = true;
     }
+}
+void Perturb::on_optional_string(const Key&, std::optional<std::string>& value) {
+    if (!mine()) return;
+    if (value) value.reset();
+    else value = "changed";
+    changed_ = true;
 }
 void Perturb::on_choice(const Key&, std::size_t& index, std::span<const std::string_view> names) {
     if (!mine() || names.size() < 2) return;

@@ -140,7 +140,7 @@ struct Key {
 
 /// The one interface a `describe` function talks to.  The front-end members take
 /// the struct's field by reference (its value is the key's default) and hand it to
-/// the visitor as one of seven value kinds.
+/// the visitor as one of eight value kinds.
 class Visitor {
 public:
     virtual ~Visitor() = default;
@@ -177,6 +177,10 @@ public:
                  Flags f = {}) {
         on_numbers(Key{key, unit, doc, f}, field, range);
     }
+    /// A string that may be absent (no default), e.g. the path of an optional input file.
+    void optional_string(std::string_view key, std::optional<std::string>& field, std::string_view doc, Flags f = {}) {
+        on_optional_string(Key{key, "", doc, f}, field);
+    }
     template <class E, std::size_t N>
     void choice(std::string_view key, E& field, const ChoiceTable<E, N>& table, std::string_view doc, Flags f = {}) {
         std::size_t i = ChoiceTable<E, N>::index(field);
@@ -192,6 +196,7 @@ protected:
     virtual void on_boolean(const Key& k, bool& value) = 0;
     virtual void on_string(const Key& k, std::string& value, const std::vector<std::string>& names) = 0;
     virtual void on_numbers(const Key& k, std::vector<double>& value, const Range& range) = 0;
+    virtual void on_optional_string(const Key& k, std::optional<std::string>& value) = 0;
     /// `index` is the position of the value in `names`.
     virtual void on_choice(const Key& k, std::size_t& index, std::span<const std::string_view> names) = 0;
 };
@@ -209,6 +214,7 @@ protected:
     void on_boolean(const Key& k, bool& value) override;
     void on_string(const Key& k, std::string& value, const std::vector<std::string>& names) override;
     void on_numbers(const Key& k, std::vector<double>& value, const Range& range) override;
+    void on_optional_string(const Key& k, std::optional<std::string>& value) override;
     void on_choice(const Key& k, std::size_t& index, std::span<const std::string_view> names) override;
 
 private:
@@ -232,6 +238,7 @@ protected:
     void on_boolean(const Key& k, bool& value) override;
     void on_string(const Key& k, std::string& value, const std::vector<std::string>& names) override;
     void on_numbers(const Key& k, std::vector<double>& value, const Range& range) override;
+    void on_optional_string(const Key& k, std::optional<std::string>& value) override;
     void on_choice(const Key& k, std::size_t& index, std::span<const std::string_view> names) override;
 
 private:
@@ -261,6 +268,7 @@ protected:
     void on_boolean(const Key& k, bool& value) override;
     void on_string(const Key& k, std::string& value, const std::vector<std::string>& names) override;
     void on_numbers(const Key& k, std::vector<double>& value, const Range& range) override;
+    void on_optional_string(const Key& k, std::optional<std::string>& value) override;
     void on_choice(const Key& k, std::size_t& index, std::span<const std::string_view> names) override;
 
 private:
@@ -284,6 +292,7 @@ protected:
     void on_boolean(const Key& k, bool&) override { add(k); }
     void on_string(const Key& k, std::string&, const std::vector<std::string>&) override { add(k); }
     void on_numbers(const Key& k, std::vector<double>&, const Range&) override { add(k); }
+    void on_optional_string(const Key& k, std::optional<std::string>&) override { add(k); }
     void on_choice(const Key& k, std::size_t&, std::span<const std::string_view>) override { add(k); }
 
 private:
@@ -306,6 +315,7 @@ protected:
     void on_boolean(const Key& k, bool& value) override;
     void on_string(const Key& k, std::string& value, const std::vector<std::string>& names) override;
     void on_numbers(const Key& k, std::vector<double>& value, const Range& range) override;
+    void on_optional_string(const Key& k, std::optional<std::string>& value) override;
     void on_choice(const Key& k, std::size_t& index, std::span<const std::string_view> names) override;
 
 private:
