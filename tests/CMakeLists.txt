@@ -13,5 +13,5 @@ foreach(module common lattice continuum kromm penetration validation)
 endforeach()
 
 # docs/equations.md and docs/scenes.md are assembled from the per-module parts.
-add_test(NAME docs.assembled_up_to_date COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gen-docs --check)
+add_test(NAME docs.assembled_up_to_date COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gen-docs --check --bin ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(docs.assembled_up_to_date PROPERTIES LABELS "docs")

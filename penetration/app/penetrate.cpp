@@ -1,6 +1,7 @@
 // brittle-penetrate SCENE.toml --out DIR [--sweep FILE.csv] [--set key=value ...]
 // brittle-penetrate sweep TABLE.csv --out DIR [--scene BASE.toml] [--workers N] [--row K]
 // brittle-penetrate collect DIR
+// brittle-penetrate keys [--markdown]    every scene key with its default (Markdown: the key tables of the docs)
 // Depth of penetration of a rigid projectile (§4.2): writes DIR/depth.csv, DIR/force.csv,
 // (DIR/history.csv, DIR/sweep.csv), DIR/scene.resolved.toml and the sidecar DIR/run.json.
 #include <chrono>
@@ -14,6 +15,7 @@
 #include "brittle/common/Cli.hpp"
 #include "brittle/common/CliParse.hpp"
 #include "brittle/common/Scene.hpp"
+#include "brittle/common/Schema.hpp"
 #include "brittle/common/SweepCli.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/penetration/SceneIO.hpp"
@@ -27,6 +29,15 @@ int main(int argc, char** argv) {
                                              "scene keys, description, scene", bp::read_table_sweep,
                                              bp::table_sweep_arguments, bp::table_sweep_collector},
                                             argc, argv);
+        if (argc >= 2 && std::string(argv[1]) == "keys") {
+            CLI::App keys{"brittle-penetrate keys: every scene key with its default (from the declarations)"};
+            bool markdown = false;
+            keys.add_flag("--markdown", markdown, "the key tables of docs/scenes/penetration.md");
+            if (const auto rc = brittle::parse_command_line(keys, argc - 1, argv + 1)) return *rc;
+            if (markdown) std::fputs(bp::keys_markdown().c_str(), stdout);
+            else std::fputs(brittle::schema::canonical(bp::SceneKeys::defaults()).c_str(), stdout);
+            return 0;
+        }
         CLI::App app{"brittle-penetrate: depth of a rigid projectile from the cavity-expansion resistance (Section 4.2)"};
         std::string scene_file, out = "out/penetration", sweep;
         std::vector<std::string> overrides;

@@ -25,35 +25,15 @@ void validate(const Target& t) {
 }
 
 StaticForm parse_static_form(const std::string& s) {
-    if (s == "kromm") return StaticForm::kromm;
-    if (s == "legible_bracket") return StaticForm::legible_bracket;
-    if (s == "cracked_compressible") return StaticForm::cracked_compressible;
-    if (s == "cracked_incompressible") return StaticForm::cracked_incompressible;
+    if (const auto f = kStaticFormChoices.parse(s)) return *f;
     throw std::invalid_argument("unknown static form '" + s + "'");
 }
-std::string to_string(StaticForm f) {
-    switch (f) {
-        case StaticForm::kromm: return "kromm";
-        case StaticForm::legible_bracket: return "legible_bracket";
-        case StaticForm::cracked_compressible: return "cracked_compressible";
-        case StaticForm::cracked_incompressible: return "cracked_incompressible";
-    }
-    return "?";
-}
+std::string to_string(StaticForm f) { return f == StaticForm::count ? "?" : std::string(kStaticFormChoices.name(f)); }
 DynamicForm parse_dynamic_form(const std::string& s) {
-    if (s == "bulk") return DynamicForm::bulk;
-    if (s == "young") return DynamicForm::young;
-    if (s == "impedance") return DynamicForm::impedance;
+    if (const auto f = kDynamicFormChoices.parse(s)) return *f;
     throw std::invalid_argument("unknown dynamic form '" + s + "'");
 }
-std::string to_string(DynamicForm f) {
-    switch (f) {
-        case DynamicForm::bulk: return "bulk";
-        case DynamicForm::young: return "young";
-        case DynamicForm::impedance: return "impedance";
-    }
-    return "?";
-}
+std::string to_string(DynamicForm f) { return f == DynamicForm::count ? "?" : std::string(kDynamicFormChoices.name(f)); }
 
 double static_traction_Pa(const Target& t, StaticForm form) {
     validate(t);
@@ -67,6 +47,7 @@ double static_traction_Pa(const Target& t, StaticForm form) {
             return std::sqrt(3.0 * (1.0 - 2.0 * nu) * t.K0_Pa * t.sigma_m_Pa / (4.0 * (1.0 - nu * nu)));
         case StaticForm::cracked_incompressible:  // sqrt(G0 σ_m), G0 = E0/(2(1+ν0))
             return std::sqrt(t.E0_Pa / (2.0 * (1.0 + nu)) * t.sigma_m_Pa);
+        case StaticForm::count: break;
     }
     throw std::invalid_argument("static form");
 }
@@ -81,6 +62,7 @@ double dynamic_slope_Pa_s_per_m(const Target& t, DynamicForm form) {
             return t.E0_Pa * (1.0 - nu) / (3.0 * (1.0 + nu) * (1.0 - 2.0 * nu) * t.C_L_m_s);
         case DynamicForm::impedance:  // σ_r^F/3 with σ_r^F = ρ0 C_L ȧ
             return t.rho0_kg_m3 * t.C_L_m_s / 3.0;
+        case DynamicForm::count: break;
     }
     throw std::invalid_argument("dynamic form");
 }

@@ -1,5 +1,5 @@
 brittle_add_test(test_penetration
-  SOURCES test_geometry_laws.cpp test_force.cpp test_depth.cpp test_validity.cpp test_sweep.cpp
+  SOURCES test_geometry_laws.cpp test_force.cpp test_depth.cpp test_validity.cpp test_sweep.cpp test_scene_keys.cpp
   LIBS brittle::penetration brittle::common
   LABELS "unit;penetration")
 

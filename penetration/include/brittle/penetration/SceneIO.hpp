@@ -3,6 +3,7 @@
 /// The penetration scene (keys documented in docs/scenes/penetration.md) and the runs of
 /// brittle-penetrate: the depth curves (depth.csv), the force curves (force.csv), the
 /// optional histories (history.csv) and the batch sweep (sweep.csv).
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -10,10 +11,117 @@
 #include <vector>
 
 #include "brittle/common/Scene.hpp"
+#include "brittle/common/Schema.hpp"
 #include "brittle/penetration/Nose.hpp"
 #include "brittle/penetration/Target.hpp"
 
 namespace brittle::penetration {
+
+/// The depth models a scene can enable (laws.bilinear, laws.parabolic, laws.table,
+/// laws.forrestal); their names label the rows of depth.csv and force.csv.
+enum class Model { bilinear, parabolic, table, forrestal, count };
+inline constexpr auto kModelChoices = schema::choices<Model>(
+    {{"bilinear", Model::bilinear}, {"parabolic", Model::parabolic}, {"table", Model::table}, {"forrestal", Model::forrestal}});
+
+/// Nose shapes of projectile.nose (Nose.hpp).
+enum class NoseShape { ogive, cone, hemisphere, flat, count };
+inline constexpr auto kNoseShapeChoices = schema::choices<NoseShape>(
+    {{"ogive", NoseShape::ogive}, {"cone", NoseShape::cone}, {"hemisphere", NoseShape::hemisphere}, {"flat", NoseShape::flat}});
+
+/// How the tunnel force of an ogive is computed (laws.force_method); other noses always use quadrature.
+enum class ForceMethod { closed_form, quadrature, count };
+inline constexpr auto kForceMethodChoices =
+    schema::choices<ForceMethod>({{"closed_form", ForceMethod::closed_form}, {"quadrature", ForceMethod::quadrature}});
+
+// ---- the scene's keys, in scene units (docs/scenes/penetration.md is generated from these) ----
+
+/// target.preset and projectile.preset: the rows of Tables 4.3/4.4 that give the
+/// starting values of the other keys ("none": those keys are required).
+struct PresetKeys {
+    std::string target = "concrete";
+    std::optional<std::string> projectile;  ///< absent: the same as `target`
+};
+void describe(schema::Visitor& v, PresetKeys& k);
+
+/// The [target] table.  A physical constant that is unset (no preset) is a required key.
+struct TargetKeys {
+    std::string name = "target";
+    std::optional<double> K0_GPa, E0_GPa, nu0, sigma_m_MPa, rho0_kg_m3, C_L_m_s;
+    std::optional<double> fc_MPa;
+    StaticForm static_form = StaticForm::kromm;
+    DynamicForm dynamic_form = DynamicForm::bulk;
+    std::optional<double> sigma_st_MPa;
+
+    /// The starting values of a preset (Table 4.3) or, for "none", the unset constants.
+    static TargetKeys preset(const std::string& name);
+};
+void describe(schema::Visitor& v, TargetKeys& k);
+
+/// The [projectile] table.  projectile.psi is a key of an ogive nose only,
+/// projectile.nose_length_mm (ConeKeys) of a cone only.
+struct ConeKeys {
+    std::optional<double> nose_length_mm;  ///< required
+};
+void describe(schema::Visitor& v, ConeKeys& k);
+struct ProjectileKeys {
+    std::string name = "projectile";
+    std::optional<double> mass_kg, shank_radius_mm;
+    NoseShape nose = NoseShape::ogive;
+    std::optional<double> psi;
+    ConeKeys cone;
+    double yield_strength_MPa = kSteelYieldNominal_Pa / 1e6;
+
+    /// The starting values of a preset (Table 4.4) or, for "none", the unset constants.
+    static ProjectileKeys preset(const std::string& name);
+};
+void describe(schema::Visitor& v, ProjectileKeys& k);
+
+/// The [laws] table and forrestal.S.
+struct LawKeys {
+    double x_hv = 0.1;
+    std::optional<double> sigma_hv_MPa;
+    ForceMethod force_method = ForceMethod::closed_form;
+    bool bilinear = true, parabolic = true;
+    std::optional<std::string> table;
+    bool forrestal = true;  ///< starts as "f_c is known" (LawKeys::for_target)
+    std::optional<double> forrestal_S;
+
+    static LawKeys for_target(const TargetKeys& t);
+};
+void describe(schema::Visitor& v, LawKeys& k);
+
+/// The [run] table.
+struct RunKeys {
+    std::vector<double> mu{0.1, 0.2};
+    std::vector<double> v_s_m_s;
+    double v_min_m_s = 100.0, v_max_m_s = 1500.0;
+    std::int64_t v_count = 141;
+    std::optional<double> force_v_max_m_s;  ///< absent: run.v_max_m_s
+    std::int64_t force_count = 151;
+    std::vector<double> history_v_s_m_s;
+    double force_epsrel = 1e-12, depth_epsrel = 1e-10;
+};
+void describe(schema::Visitor& v, RunKeys& k);
+
+/// Every key of a scene, as read.
+struct SceneKeys {
+    PresetKeys presets;
+    TargetKeys target;
+    ProjectileKeys projectile;
+    LawKeys laws;
+    RunKeys run;
+
+    /// The defaults: every table starting from the default presets.
+    static SceneKeys defaults();
+};
+void describe(schema::Visitor& v, SceneKeys& k);
+
+/// Reads every key, each table starting from the values its preset gives, and calls
+/// scene.finish().  ConfigError (file, line, key) on a bad or missing value.
+SceneKeys read_keys(Scene& scene);
+
+/// The key tables of docs/scenes/penetration.md (`brittle-penetrate keys --markdown`).
+std::string keys_markdown();
 
 struct RunConfig {
     Target target;
@@ -24,8 +132,8 @@ struct RunConfig {
     double x_hv = 0.1;                          ///< (ȧ/C_L)_hv of (4.34b)
     std::optional<double> sigma_hv_Pa;          ///< σ_hv (default: (4.18b) at x_hv)
     std::filesystem::path table;                ///< resistance table (model "table")
-    std::vector<std::string> models;            ///< bilinear, parabolic, table, forrestal
-    std::string force_method = "closed_form";   ///< closed_form | quadrature
+    std::vector<Model> models;                  ///< in the order bilinear, parabolic, table, forrestal
+    ForceMethod force_method = ForceMethod::closed_form;
     std::vector<double> mu;
     std::vector<double> v_s;                    ///< striking velocities [m/s]
     std::vector<double> v_z_force;              ///< velocities of force.csv [m/s]
@@ -35,7 +143,8 @@ struct RunConfig {
     std::optional<double> forrestal_S;
 };
 
-/// Reads every key (and calls scene.finish()).  ConfigError on bad values.
+/// Reads every key (read_keys, which calls scene.finish()) and the checks across keys.
+/// ConfigError on bad values.
 RunConfig read_config(Scene& scene);
 
 /// One computed depth.

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "brittle/common/Schema.hpp"
 #include "brittle/penetration/Nose.hpp"
 #include "brittle/penetration/Resistance.hpp"
 
@@ -32,8 +33,14 @@ enum class StaticForm {
     kromm,                  ///< E0 σ_m / ((1+ν0)(3−2ν0))            (default; gives the book's 0.0086 K0)
     legible_bracket,        ///< 3(1−2ν0) K0 σ_m / ((1+ν0)(2−3ν0))   (glyph reading of (4.19))
     cracked_compressible,   ///< 3(1−2ν0) K0 σ_m / (4(1−ν0²))        (elastic-cracked derivation)
-    cracked_incompressible  ///< G0 σ_m                              (incompressible cracked zone)
+    cracked_incompressible, ///< G0 σ_m                              (incompressible cracked zone)
+    count
 };
+/// The scene names of the readings (target.static_form).
+inline constexpr auto kStaticFormChoices = schema::choices<StaticForm>({{"kromm", StaticForm::kromm},
+                                                                        {"legible_bracket", StaticForm::legible_bracket},
+                                                                        {"cracked_compressible", StaticForm::cracked_compressible},
+                                                                        {"cracked_incompressible", StaticForm::cracked_incompressible}});
 StaticForm parse_static_form(const std::string& s);   ///< throws std::invalid_argument
 std::string to_string(StaticForm f);
 
@@ -41,8 +48,12 @@ std::string to_string(StaticForm f);
 enum class DynamicForm {
     bulk,       ///< k = K0 (1−ν0)/((1+ν0) C_L)                    (4.28, default)
     young,      ///< k = E0 (1−ν0)/(3 (1+ν0)(1−2ν0) C_L) = σ_r^F/(3ȧ) with (4.17)
-    impedance   ///< k = ρ0 C_L / 3                                 (σ_r^F = ρ0 C_L ȧ)
+    impedance,  ///< k = ρ0 C_L / 3                                 (σ_r^F = ρ0 C_L ȧ)
+    count
 };
+/// The scene names of the expressions (target.dynamic_form).
+inline constexpr auto kDynamicFormChoices = schema::choices<DynamicForm>(
+    {{"bulk", DynamicForm::bulk}, {"young", DynamicForm::young}, {"impedance", DynamicForm::impedance}});
 DynamicForm parse_dynamic_form(const std::string& s);  ///< throws std::invalid_argument
 std::string to_string(DynamicForm f);
 
