@@ -4,6 +4,7 @@
 //   brittle-cavity SCENE.toml --out DIR --companions    companions.csv, (3.6)–(4.20)
 //   brittle-cavity sweep TABLE.csv --out DIR [--scene BASE.toml] [--workers N] [--row K]
 //   brittle-cavity collect DIR                          DIR/summary.csv of a sweep
+//   brittle-cavity keys [--markdown]                    every scene key with its default (Markdown: the docs' key tables)
 // Everything is computed before anything is written: a run that fails (exit 2, 3, 4)
 // leaves no output file behind.
 #include <algorithm>
@@ -115,6 +116,14 @@ int main(int argc, char** argv) {
                                     "scene keys such as cavity.rate_over_CL, description, scene", read_table_sweep,
                                     table_sweep_arguments, table_sweep_collector},
                                    argc, argv);
+        if (argc >= 2 && std::string(argv[1]) == "keys") {
+            CLI::App keys{"brittle-cavity keys: every scene key with its default (from the declarations)"};
+            bool markdown = false;
+            keys.add_flag("--markdown", markdown, "the key tables of docs/scenes/continuum.md");
+            if (const auto rc = parse_command_line(keys, argc - 1, argv + 1)) return *rc;
+            std::cout << (markdown ? keys_markdown() : canonical(MaterialKeys{}, CavityScene{}));
+            return 0;
+        }
         CLI::App app{"brittle-cavity: high-velocity cylindrical cavity expansion in a brittle solid (§4.1)"};
         std::string scene_file, out_dir, rates_text;
         std::vector<std::string> sets;

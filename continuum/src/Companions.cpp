@@ -25,6 +25,7 @@ double static_coefficient(double nu, StaticCoefficient which) {
         case StaticCoefficient::printed_bracket: return 3.0 * (1.0 - 2.0 * nu) / ((1.0 + nu) * (2.0 - 3.0 * nu));
         case StaticCoefficient::compressible_zone: return 3.0 * (1.0 - 2.0 * nu) / (4.0 * (1.0 - nu * nu));
         case StaticCoefficient::incompressible_zone: return 3.0 * (1.0 - 2.0 * nu) / (2.0 * (1.0 + nu));
+        case StaticCoefficient::count: break;
     }
     throw Error("static_coefficient: unknown choice");
 }

@@ -45,15 +45,8 @@ void validate(const Parameters& p) {
     if (s.scan_points < 4) bad("solver.scan_points", s.scan_points, "an integer >= 4");
 }
 
-std::string to_string(Method m) {
-    switch (m) {
-        case Method::bdf: return "bdf";
-        case Method::adams: return "adams";
-        case Method::dopri5: return "dopri5";
-    }
-    return "?";
-}
+std::string to_string(Method m) { return m == Method::count ? "?" : std::string(kMethodChoices.name(m)); }
 
-std::string to_string(DensityLaw d) { return d == DensityLaw::secant ? "secant" : "incremental"; }
+std::string to_string(DensityLaw d) { return d == DensityLaw::count ? "?" : std::string(kDensityLawChoices.name(d)); }
 
 }  // namespace brittle::continuum

@@ -48,98 +48,129 @@ std::vector<std::string> apply_material_json(const std::filesystem::path& file, 
     return applied;
 }
 
-CavityScene read_cavity_scene(Scene& s, const std::filesystem::path& base_dir) {
-    CavityScene cs;
+void describe(schema::Visitor& v, MaterialKeys& k) {
+    v.boolean("material.required", k.required, "error when `material.json` does not exist");
+    v.optional_string("material.json", k.json,
+                      "`docs/results/material_parameters.json` from the lattice tests, relative to the scene's folder; "
+                      "read if it exists, its values are the defaults of the keys below");
+}
+
+void describe(schema::Visitor& v, CavityScene& cs) {
     Parameters& p = cs.params;
     CompanionInputs& c = cs.companions;
-    const bool required = s.boolean("material.required", false);
-    std::vector<std::string> from_json;  // keys the JSON set
-    if (auto js = s.optional_string("material.json")) {
-        std::filesystem::path f(*js);
-        if (f.is_relative() && !base_dir.empty()) f = base_dir / f;
-        if (std::filesystem::exists(f)) {
-            from_json = apply_material_json(f, p, c);
-            cs.material_json = f;
-        } else if (required) {
-            throw s.error("material.json", "an existing file (material.required = true)");
-        }
-    } else if (required) {
-        throw s.error("material.required", "material.json to be given");
-    }
     // Pristine material (§3.3.2).
-    p.nu0 = s.number("pristine.nu0", p.nu0, nu_range(), "1");
-    p.tau0_over_K0 = s.number("pristine.tau0_over_K0", p.tau0_over_K0, Range::positive(), "K0");
-    p.m0 = s.number("pristine.m0", p.m0, Range::non_negative(), "1");
-    // Damaged side xD⁻ (§4.1.6).  The default ν follows ν0 (20 % drop).
-    p.damaged.E_over_E0 = s.number("damaged.E_over_E0", p.damaged.E_over_E0, Range::positive(), "E0");
-    p.damaged.nu = s.number("damaged.nu", 0.8 * p.nu0, nu_range(), "1");
-    p.damaged.tau_over_K0 = s.number("damaged.tau_over_K0", p.damaged.tau_over_K0, Range::positive(), "K0");
-    // The damaged slope defaults to m0 unless the JSON measured it.
-    const bool json_m_damaged = std::find(from_json.begin(), from_json.end(), "m0_damaged") != from_json.end();
-    p.damaged.m = s.number("damaged.m", json_m_damaged ? p.damaged.m : p.m0, Range::non_negative(), "1");
+    v.number("pristine.nu0", p.nu0, nu_range(), "1", "ν0 (§4.1.7)");
+    v.number("pristine.tau0_over_K0", p.tau0_over_K0, Range::positive(), "K0",
+             "τ0 = K0/1000 (§3.3.2, Fig. 3.29b), Mohr–Coulomb onset (4.4c)");
+    v.number("pristine.m0", p.m0, Range::non_negative(), "1", "m0 (§3.3.2)");
+    // Damaged side xD⁻ (§4.1.6).
+    v.number("damaged.E_over_E0", p.damaged.E_over_E0, Range::positive(), "E0", "E at x = xD⁻ (≈20 % drop, §4.1.6, Fig. 4.2)");
+    if (cs.follow.damaged_nu) p.damaged.nu = kDamagedNuOverNu0 * p.nu0;
+    v.number("damaged.nu", p.damaged.nu, nu_range(), "1", "ν at xD⁻ (≈20 % drop; default 0.8·ν0)");
+    cs.follow.damaged_nu = false;
+    v.number("damaged.tau_over_K0", p.damaged.tau_over_K0, Range::positive(), "K0",
+             "τ at xD⁻ (biaxial tests on n/N = 0.3 specimens, §3.3.2)");
+    if (cs.follow.damaged_m) p.damaged.m = p.m0;
+    v.number("damaged.m", p.damaged.m, Range::non_negative(), "1",
+             "m at xD⁻ (m = m0 throughout, §4.1.6; the tests gave 0.42); default m0, or `m0_damaged` of material.json");
+    cs.follow.damaged_m = false;
     // Comminuted material (§4.1.6).
-    p.comminuted.E_over_E0 = s.number("comminuted.E_over_E0", p.comminuted.E_over_E0, Range::positive(), "E0");
-    p.comminuted.nu = s.number("comminuted.nu", p.comminuted.nu, Range::left_open(0.0, 0.5), "1");
-    p.comminuted.tau_over_K0 = s.number("comminuted.tau_over_K0", p.comminuted.tau_over_K0, Range::non_negative(), "K0");
-    p.comminuted.m = s.number("comminuted.m", p.m0, Range::non_negative(), "1");
+    v.number("comminuted.E_over_E0", p.comminuted.E_over_E0, Range::positive(), "E0", "E_c (§4.1.6, Fig. 3.32b)");
+    v.number("comminuted.nu", p.comminuted.nu, Range::left_open(0.0, 0.5), "1", "ν_c (incompressible)");
+    v.number("comminuted.tau_over_K0", p.comminuted.tau_over_K0, Range::non_negative(), "K0", "τ_c (cohesionless)");
+    if (cs.follow.comminuted_m) p.comminuted.m = p.m0;
+    v.number("comminuted.m", p.comminuted.m, Range::non_negative(), "1", "m_c (default m0)");
+    cs.follow.comminuted_m = false;
     // Fronts.
-    p.xD = s.number("fronts.xD", p.xD, Range::open(0.0, 1.0), "C_L t");
-    p.xC = s.number("fronts.xC", p.xC, Range::open(0.0, 1.0), "C_L t");
-    p.xC_over_xa = s.number("fronts.xC_over_xa", p.xC_over_xa, Range::open(1.0, 1e6), "1");
-    const auto closure = s.string("fronts.closure", "fixed_xC", {"fixed_xC", "fixed_ratio"});
-    p.options.closure = closure == "fixed_xC" ? FrontClosure::fixed_xC : FrontClosure::fixed_ratio;
-    if (!(p.xC < p.xD)) throw s.error("fronts.xC", "xC < xD (fronts ordered 1 > xD > xC > xa)");
+    v.number("fronts.xD", p.xD, Range::open(0.0, 1.0), "C_L t",
+             "initial guess of the damage front (§4.1.6); the root nearest to it is taken");
+    v.number("fronts.xC", p.xC, Range::open(0.0, 1.0), "C_L t",
+             "comminution front, held by closure `fixed_xC` (§4.1.6; Table 4.1 keeps 0.25); < `fronts.xD`, > x_a");
+    v.number("fronts.xC_over_xa", p.xC_over_xa, Range::open(1.0, 1e6), "1", "x_C/x_a for closure `fixed_ratio` (default 0.25/0.135)");
+    v.choice("fronts.closure", p.options.closure, kFrontClosureChoices,
+             "second condition of the front iteration (§4.1.5 gives one: continuity of v at xC)");
     // Modelling choices (docs/equations/continuum.md, "Modelling choices").
     auto& o = p.options;
-    o.density_law = s.string("model.density_law", "secant", {"secant", "incremental"}) == "secant"
-                        ? DensityLaw::secant : DensityLaw::incremental;
-    o.gradient_terms = s.boolean("model.gradient_terms", true);
-    o.pressure = s.string("model.pressure", "plane_strain", {"plane_strain", "in_plane"}) == "plane_strain"
-                     ? PressureMean::plane_strain : PressureMean::in_plane;
-    o.bulk_modulus = s.string("model.bulk_modulus", "proportional_to_E", {"proportional_to_E", "from_E_and_nu"}) ==
-                             "proportional_to_E"
-                         ? BulkModulusRule::proportional_to_E : BulkModulusRule::from_E_and_nu;
-    o.elastic_density = s.string("model.elastic_density", "continuity", {"continuity", "linear"}) == "continuity"
-                            ? ElasticDensity::continuity : ElasticDensity::linear;
-    o.comminuted_convection = s.boolean("model.comminuted_convection", true);
+    v.choice("model.density_law", o.density_law, kDensityLawChoices,
+             "(4.9a) used pointwise (ρ = 1/(1−p/K(x))) or as dp = K d(1−1/ρ)");
+    v.boolean("model.gradient_terms", o.gradient_terms,
+              "keep the d(a/K, τ)/dx terms Γp in (4.13); false is the literal printed set (not mass-conservative with `secant`)");
+    v.choice("model.pressure", o.pressure, kPressureMeanChoices, "p = (1+ν)(σr+σθ)/3 or (σr+σθ)/2 in (4.4c), (4.9b)");
+    v.choice("model.bulk_modulus", o.bulk_modulus, kBulkModulusRuleChoices, "K/K0 = E/E0, or (E/E0)(1−2ν0)/(1−2ν)");
+    v.choice("model.elastic_density", o.elastic_density, kElasticDensityChoices,
+             "ρ in xD ≤ x ≤ 1 from (4.12a) (mass-exact) or 1/(1−p/K0)");
+    v.boolean("model.comminuted_convection", o.comminuted_convection, "keep ρ v ∂v/∂r in (4.15)");
     // Solver.
-    auto& v = p.solver;
-    const auto method = s.string("solver.method", "bdf", {"bdf", "adams", "dopri5"});
-    v.method = method == "bdf" ? Method::bdf : method == "adams" ? Method::adams : Method::dopri5;
-    const auto cm = s.string("solver.curve_method", "dopri5", {"bdf", "adams", "dopri5"});
-    cs.curve_method = cm == "bdf" ? Method::bdf : cm == "adams" ? Method::adams : Method::dopri5;
-    v.rtol = s.number("solver.rtol", v.rtol, Range::open(0.0, 1.0), "1");
-    v.atol = s.number("solver.atol", v.atol, Range::positive(), "1");
-    v.max_steps = s.integer("solver.max_steps", v.max_steps, 1, 100000000);
-    v.front_xtol = s.number("solver.front_xtol", v.front_xtol, Range::positive(), "C_L t");
-    v.residual_tol = s.number("solver.residual_tol", v.residual_tol, Range::positive(), "C_L");
-    v.max_iterations = static_cast<int>(s.integer("solver.max_iterations", v.max_iterations, 1, 100000));
-    v.scan_points = static_cast<int>(s.integer("solver.scan_points", v.scan_points, 4, 100000));
+    auto& sv = p.solver;
+    v.choice("solver.method", sv.method, kMethodChoices,
+             "process-region integrator of single-rate runs: CVODE BDF, CVODE Adams, Odeint Dormand–Prince");
+    v.choice("solver.curve_method", cs.curve_method, kMethodChoices,
+             "integrator of `--rates` curves (20–40× cheaper at equal error, `docs/results/continuum.md`)");
+    v.number("solver.rtol", sv.rtol, Range::open(0.0, 1.0), "1", "relative tolerance of the integration");
+    v.number("solver.atol", sv.atol, Range::positive(), "1", "absolute tolerance (v/C_L, σ/K0, ρ/ρ0, mass integral)");
+    v.integer("solver.max_steps", sv.max_steps, {1, 100000000}, "", "step cap per integration (`NumericalError` when reached)");
+    v.number("solver.front_xtol", sv.front_xtol, Range::positive(), "C_L t", "bracket width at which the front iteration stops");
+    v.number("solver.residual_tol", sv.residual_tol, Range::positive(), "C_L",
+             "accepted abs(v(xC+) − x_a²/x_C) (also 1e-9 and 100·rtol relative to x_a²/x_C)");
+    v.integer("solver.max_iterations", sv.max_iterations, {1, 100000}, "", "Brent iteration cap (`NumericalError` when reached)");
+    v.integer("solver.scan_points", sv.scan_points, {4, 100000}, "",
+              "grid on (xC, 1) that brackets the damage front when the local bracket fails");
     // What to compute.
-    cs.rate = s.optional_number("cavity.rate_over_CL", Range::open(0.0, 1.0), "C_L");
-    cs.rates = s.numbers("cavity.rates", {}, Range::open(0.0, 1.0), "C_L");
-    p.min_rate_over_CL = s.number("cavity.min_rate_over_CL", p.min_rate_over_CL, Range::right_open(0.0, 1.0), "C_L");
-    cs.profile_points = static_cast<int>(s.integer("cavity.profile_points", cs.profile_points, 2, 100000));
+    v.optional_number("cavity.rate_over_CL", cs.rate, Range::open(0.0, 1.0), "C_L", "ȧ/C_L = x_a for `state.csv`/`profile.csv`");
+    v.numbers("cavity.rates", cs.rates, Range::open(0.0, 1.0), "C_L", "rates of `resistance.csv` (`--rates` overrides)");
+    v.number("cavity.min_rate_over_CL", p.min_rate_over_CL, Range::right_open(0.0, 1.0), "C_L",
+             "below it `ValidityError`: the lattice shows axially symmetric distributed damage only for ȧ ≳ 0.04 C_L "
+             "(§3.4, §4.1.6); 0 leaves only the model's own boundary");
+    v.integer("cavity.profile_points", cs.profile_points, {2, 100000}, "", "samples per region in `profile.csv`");
+    // Companions.
+    v.number("companions.sigma_m_over_K0", c.sigma_m_over_K0, Range::positive(), "K0", "uniaxial tensile strength σm (§3.3.1, §4.1.7)");
+    v.choice("companions.static_coefficient", c.static_coefficient, kStaticCoefficientChoices,
+             "C(ν0) of (4.18a) σ_st = (C σm/K0)^½");
+    v.optional_number("companions.sigma_static_over_K0", c.sigma_static_over_K0, Range::positive(), "K0",
+                      "replaces (4.18a) in (4.19) and the fits (the book quotes 0.0086)");
+    v.number("companions.peak_ratio", c.peak_ratio, Range::positive(), "1",
+             "peak/saturation ratio of (4.18b) (§4.2: [2.78, 3.12], \"equal to 3\")");
+    v.numbers("companions.fit_rates", c.fit_rates, Range::open(0.0, 1.0), "C_L", "high-rate points of the fits (4.18), (4.20) (§4.2)");
+    v.numbers("companions.fit_sigma", c.fit_sigma, Range::positive(), "K0", "their tractions, as many as `fit_rates`");
+}
+
+CavityScene read_cavity_scene(Scene& s, const std::filesystem::path& base_dir) {
+    MaterialKeys m;
+    schema::read(s, m);
+    CavityScene cs;
+    if (m.json) {
+        std::filesystem::path f(*m.json);
+        if (f.is_relative() && !base_dir.empty()) f = base_dir / f;
+        if (std::filesystem::exists(f)) {
+            const auto from_json = apply_material_json(f, cs.params, cs.companions);
+            cs.material_json = f;
+            // a measured damaged slope is the default of damaged.m (else it follows m0)
+            if (std::find(from_json.begin(), from_json.end(), "m0_damaged") != from_json.end()) cs.follow.damaged_m = false;
+        } else if (m.required) {
+            throw s.error("material.json", "an existing file (material.required = true)");
+        }
+    } else if (m.required) {
+        throw s.error("material.required", "material.json to be given");
+    }
+    schema::read(s, cs);
+    const Parameters& p = cs.params;
+    if (!(p.xC < p.xD)) throw s.error("fronts.xC", "xC < xD (fronts ordered 1 > xD > xC > xa)");
     if (cs.rate && p.options.closure == FrontClosure::fixed_xC && !(p.xC > *cs.rate))
         throw s.error("fronts.xC", "xC > xa = cavity.rate_over_CL (fronts ordered 1 > xD > xC > xa)");
-    // Companions.
-    c.sigma_m_over_K0 = s.number("companions.sigma_m_over_K0", c.sigma_m_over_K0, Range::positive(), "K0");
-    const auto sc = s.string("companions.static_coefficient", "penetration_note",
-                             {"penetration_note", "half_bracket", "printed_bracket", "compressible_zone", "incompressible_zone"});
-    c.static_coefficient = sc == "penetration_note"    ? StaticCoefficient::penetration_note
-                           : sc == "half_bracket"      ? StaticCoefficient::half_bracket
-                           : sc == "printed_bracket"   ? StaticCoefficient::printed_bracket
-                           : sc == "compressible_zone" ? StaticCoefficient::compressible_zone
-                                                       : StaticCoefficient::incompressible_zone;
-    c.sigma_static_over_K0 = s.optional_number("companions.sigma_static_over_K0", Range::positive(), "K0");
-    c.peak_ratio = s.number("companions.peak_ratio", c.peak_ratio, Range::positive(), "1");
-    c.fit_rates = s.numbers("companions.fit_rates", c.fit_rates, Range::open(0.0, 1.0), "C_L");
-    c.fit_sigma = s.numbers("companions.fit_sigma", c.fit_sigma, Range::positive(), "K0");
-    if (c.fit_rates.size() != c.fit_sigma.size())
+    if (cs.companions.fit_rates.size() != cs.companions.fit_sigma.size())
         throw s.error("companions.fit_sigma", "as many values as companions.fit_rates");
     s.finish();
     validate(p);
     return cs;
+}
+
+std::string canonical(const MaterialKeys& m, const CavityScene& cs) {
+    return schema::canonical(m) + schema::canonical(cs);
+}
+
+std::string keys_markdown() {
+    return "Measured parameters (read first; their values are the defaults of the keys of the second table):\n\n" +
+           schema::markdown(MaterialKeys{}) + "\nThe model, the solver and what to compute:\n\n" + schema::markdown(CavityScene{});
 }
 
 std::vector<double> parse_rates(const std::string& text) {

@@ -6,6 +6,8 @@
 /// σ/K0 and ȧ/C_L.
 #include <vector>
 
+#include "brittle/common/Schema.hpp"
+
 namespace brittle::continuum {
 
 /// (3.6) = (4.17): σr^F/K0 = E0(1-ν0)/((1+ν0)(1-2ν0)) ȧ/C_L / K0 = β ȧ/C_L, β = 3(1-ν0)/(1+ν0).
@@ -26,7 +28,14 @@ enum class StaticCoefficient {
     printed_bracket,      ///< C = 3(1-2ν)/((1+ν)(2-3ν)): the bracket legible in (4.19)
     compressible_zone,    ///< C = 3(1-2ν)/(4(1-ν²)): derived, compressible cracked zone (leading order)
     incompressible_zone,  ///< C = G0/K0 = 3(1-2ν)/(2(1+ν)): derived, incompressible cracked zone
+    count
 };
+inline constexpr auto kStaticCoefficientChoices = schema::choices<StaticCoefficient>(
+    {{"penetration_note", StaticCoefficient::penetration_note},
+     {"half_bracket", StaticCoefficient::half_bracket},
+     {"printed_bracket", StaticCoefficient::printed_bracket},
+     {"compressible_zone", StaticCoefficient::compressible_zone},
+     {"incompressible_zone", StaticCoefficient::incompressible_zone}});
 double static_coefficient(double nu0, StaticCoefficient which);
 double static_traction(double nu0, double sigma_m_over_K0, StaticCoefficient which = StaticCoefficient::penetration_note);
 

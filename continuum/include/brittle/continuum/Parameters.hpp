@@ -7,45 +7,65 @@
 /// is a named option whose default is documented in docs/equations/continuum.md.
 #include <string>
 
+#include "brittle/common/Schema.hpp"
+
 namespace brittle::continuum {
 
 /// How the damaged-material law (4.9a) p = K(1 - 1/ρ) enters the mass balance.
 enum class DensityLaw {
     secant,       ///< (4.9a) pointwise with K(x): ρ = 1/(1 - p/K(x))   [default]
     incremental,  ///< dp = K(x) d(1 - 1/ρ); ρ integrated as a third unknown
+    count
 };
+inline constexpr auto kDensityLawChoices =
+    schema::choices<DensityLaw>({{"secant", DensityLaw::secant}, {"incremental", DensityLaw::incremental}});
 
 /// Which mean stress is the "pressure" p of (4.4c), (4.9b).
 enum class PressureMean {
     plane_strain,  ///< p = (1+ν)(σr+σθ)/3 (3-D mean with σz = ν(σr+σθ))   [default]
     in_plane,      ///< p = (σr+σθ)/2 (2-D mean of §3.4.1)
+    count
 };
+inline constexpr auto kPressureMeanChoices =
+    schema::choices<PressureMean>({{"plane_strain", PressureMean::plane_strain}, {"in_plane", PressureMean::in_plane}});
 
 /// How the bulk modulus K(x) follows the linear profiles of E and ν (4.11).
 enum class BulkModulusRule {
     proportional_to_E,  ///< K/K0 = E/E0                                  [default]
     from_E_and_nu,      ///< K/K0 = (E/E0)(1-2ν0)/(1-2ν)  (K → ∞ at ν = ½)
+    count
 };
+inline constexpr auto kBulkModulusRuleChoices = schema::choices<BulkModulusRule>(
+    {{"proportional_to_E", BulkModulusRule::proportional_to_E}, {"from_E_and_nu", BulkModulusRule::from_E_and_nu}});
 
 /// Density in the elastic region.
 enum class ElasticDensity {
     continuity,  ///< from the exact mass balance (4.12a) with the elastic velocity (mass-exact) [default]
     linear,      ///< ρ = 1/(1 - p/K0), the book's p = K0 εV = K0(1 - ρ0/ρ)
+    count
 };
+inline constexpr auto kElasticDensityChoices =
+    schema::choices<ElasticDensity>({{"continuity", ElasticDensity::continuity}, {"linear", ElasticDensity::linear}});
 
 /// The second condition that closes the front iteration (§4.1.5 gives only one:
 /// continuity of v at xC, which fixes xD once xC is chosen).
 enum class FrontClosure {
     fixed_xC,     ///< xC held at Parameters::xC; xD solved   [default; Table 4.1 keeps xC = 0.25]
     fixed_ratio,  ///< xC = xC_over_xa · xa; xD solved (for resistance curves)
+    count
 };
+inline constexpr auto kFrontClosureChoices =
+    schema::choices<FrontClosure>({{"fixed_xC", FrontClosure::fixed_xC}, {"fixed_ratio", FrontClosure::fixed_ratio}});
 
 /// The integrator of the process-region ODE (4.13).
 enum class Method {
     bdf,     ///< SUNDIALS CVODE, BDF (orders 1–5), Newton with dense Jacobian  [default]
     adams,   ///< SUNDIALS CVODE, Adams–Moulton (orders 1–12)
     dopri5,  ///< Boost.Odeint Runge–Kutta–Dormand–Prince 5(4), controlled, dense output
+    count
 };
+inline constexpr auto kMethodChoices =
+    schema::choices<Method>({{"bdf", Method::bdf}, {"adams", Method::adams}, {"dopri5", Method::dopri5}});
 
 struct ModelOptions {
     DensityLaw density_law = DensityLaw::secant;

@@ -5,9 +5,11 @@
 /// (docs/results/material_parameters.json).
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "brittle/common/Scene.hpp"
+#include "brittle/common/Schema.hpp"
 #include "brittle/continuum/Companions.hpp"
 #include "brittle/continuum/Parameters.hpp"
 
@@ -25,6 +27,17 @@ struct CompanionInputs {
     std::vector<double> fit_sigma{0.046, 0.081};
 };
 
+/// material.required and material.json: the measured parameters that, when read, are
+/// the starting values of the other keys.
+struct MaterialKeys {
+    bool required = false;
+    std::optional<std::string> json;
+};
+void describe(schema::Visitor& v, MaterialKeys& k);
+
+/// ν at xD⁻ over ν0 when damaged.nu is not given: the ≈20 % drop of §4.1.6.
+inline constexpr double kDamagedNuOverNu0 = 0.8;
+
 struct CavityScene {
     Parameters params;
     CompanionInputs companions;
@@ -33,12 +46,25 @@ struct CavityScene {
     int profile_points = 41;      ///< cavity.profile_points per region
     Method curve_method = Method::dopri5;  ///< solver.curve_method: integrator of resistance curves
     std::optional<std::filesystem::path> material_json;  ///< what was read, if anything
+    /// Defaults that follow other keys until their own key is declared: damaged.nu =
+    /// 0.8 ν0, damaged.m = m0 (unless material.json measured it), comminuted.m = m0.
+    struct Follow {
+        bool damaged_nu = true, damaged_m = true, comminuted_m = true;
+    } follow;
 };
+/// Every key of the scene but material.* (their values are the defaults).
+void describe(schema::Visitor& v, CavityScene& k);
 
 /// Reads every key of the continuum scene; values out of range throw ConfigError with
 /// file/line/key; cross-key checks (front order) too.  Calls scene.finish().
 /// `base_dir` resolves a relative material.json path (the scene's folder, else the cwd).
 CavityScene read_cavity_scene(Scene& scene, const std::filesystem::path& base_dir = {});
+
+/// The canonical text of every key a scene read to (material.* and the rest).
+std::string canonical(const MaterialKeys& m, const CavityScene& cs);
+
+/// The key tables of docs/scenes/continuum.md (`brittle-cavity keys --markdown`).
+std::string keys_markdown();
 
 /// Keys read from material_parameters.json when present (all optional, dimensionless;
 /// the schema of issue 4, written by the lattice tension/biaxial tests — each an object
