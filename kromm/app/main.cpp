@@ -1,5 +1,6 @@
 // brittle-kromm: Kromm's elastic cavity solution (Appendix B) on a time grid.
 //   brittle-kromm SCENE.toml --out DIR [--set table.key=value ...]
+//   brittle-kromm keys [--markdown]   every scene key with its default (Markdown: the docs' key table)
 // writes DIR/kromm.csv, DIR/scene.resolved.toml and the sidecar DIR/run.json.
 #include <chrono>
 #include <cmath>
@@ -15,25 +16,22 @@
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/kromm/Kromm.hpp"
+#include "brittle/kromm/SceneIO.hpp"
 
 namespace fs = std::filesystem;
 using namespace brittle;
 using namespace brittle::kromm;
 
-namespace {
-
-const char* algorithm_name(Algorithm a) {
-    switch (a) {
-        case Algorithm::direct: return "direct";
-        case Algorithm::fast: return "fast";
-        default: return "auto";
-    }
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
     return guarded_main("brittle-kromm", [&]() -> int {
+        if (argc >= 2 && std::string(argv[1]) == "keys") {
+            CLI::App keys{"brittle-kromm keys: every scene key with its default (from the declarations)"};
+            bool markdown = false;
+            keys.add_flag("--markdown", markdown, "the key table of docs/scenes/kromm.md");
+            if (const auto rc = parse_command_line(keys, argc - 1, argv + 1)) return *rc;
+            std::cout << (markdown ? keys_markdown() : schema::canonical(KrommScene{}));
+            return 0;
+        }
         CLI::App app{"brittle-kromm: Kromm's elastic cylindrical cavity, wall at constant velocity (Appendix B)"};
         std::string scene_file, out_dir;
         std::vector<std::string> sets;
@@ -43,33 +41,11 @@ int main(int argc, char** argv) {
         if (const auto rc = parse_command_line(app, argc, argv)) return *rc;
         const auto t0 = std::chrono::steady_clock::now();
         Scene scene = Scene::load(scene_file, sets);
-        Medium medium;
-        const std::string form = scene.string("medium.formulation", "plane_strain", {"plane_strain", "plane_stress"});
-        medium.formulation = form == "plane_strain" ? Formulation::plane_strain : Formulation::plane_stress;
-        medium.nu = scene.number("medium.nu", 0.25, Range::open(-1.0, 0.5), "1");
-        const auto radii = scene.numbers("radii.r_over_a", {1.0, 2.5, 4.0}, Range::any(), "a");
-        SolveOptions o;
-        o.t_end = scene.number("time.t_end", 10.0, Range::positive(), "a/C_L");
-        o.step = scene.number("time.step", 0.01, Range::left_open(0.0, 1.0), "a/C_L");
-        o.scheme = scene.string("solver.scheme", "quadratic", scheme_names());
-        const std::string alg = scene.string("solver.algorithm", "auto", {"auto", "direct", "fast"});
-        o.algorithm = alg == "direct" ? Algorithm::direct : alg == "fast" ? Algorithm::fast : Algorithm::automatic;
-        o.allow_inconsistent = scene.boolean("solver.allow_inconsistent", false);
-        o.estimate_error = scene.boolean("solver.estimate_error", true);
-        const auto every = scene.integer("output.every", 1, 1, 1000000);
-        scene.finish();
-        if (radii.empty()) throw scene.error("radii.r_over_a", "at least one radius r/a >= 1");
-        for (double r : radii) {
-            if (!(r >= 1.0)) {  // name the offending element (Scene prints a whole array over several lines)
-                const ConfigError e = scene.error("radii.r_over_a", "every radius r/a >= 1 (the medium is outside the cavity)");
-                throw ConfigError(e.file(), e.line(), e.key(), format_number(r), e.expected());
-            }
-        }
-        for (double r : radii)
-            if (o.t_end < r - 1.0 + 4.0 * o.step)
-                throw scene.error("time.t_end", fmt::format("t_end >= r/a - 1 + 4 steps for every radius (r/a = {} "
-                                                            "needs t_end >= {})",
-                                                            r, r - 1.0 + 4.0 * o.step));
+        const KrommScene k = read_scene(scene);
+        const Medium& medium = k.medium;
+        const std::vector<double>& radii = k.radii;
+        const SolveOptions& o = k.solve;
+        const auto every = k.every;
         const auto sol = solve(medium, radii, o);
         for (const auto& w : sol.warnings) std::cerr << "brittle-kromm: warning: " << w << "\n";
 
@@ -97,7 +73,7 @@ int main(int argc, char** argv) {
         info.extra = {{"scheme", sol.scheme},
                       {"declared_order", sol.order},
                       {"step_a_over_CL", sol.step},
-                      {"algorithm", algorithm_name(sol.algorithm)},
+                      {"algorithm", std::string(kAlgorithmChoices.name(sol.algorithm))},
                       {"nu_2d", medium.nu_2d()},
                       {"error_estimate", sol.error_estimate},
                       {"error_estimate_method", "Richardson: max |w_h - w_2h| / (2^p - 1) over nodes, fields, radii"},

@@ -1,5 +1,5 @@
 brittle_add_test(test_kromm
-  SOURCES test_kernel.cpp test_exact.cpp test_reference.cpp test_schemes.cpp test_solver.cpp
+  SOURCES test_kernel.cpp test_exact.cpp test_reference.cpp test_schemes.cpp test_solver.cpp test_scene_keys.cpp
   LIBS brittle::kromm brittle::common
   LABELS "unit;kromm")
 

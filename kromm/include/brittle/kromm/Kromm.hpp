@@ -17,7 +17,7 @@
 namespace brittle::kromm {
 
 /// How the 2-D problem is read (Appendix A, A3a/A3b).
-enum class Formulation { plane_strain, plane_stress };
+enum class Formulation { plane_strain, plane_stress, count };
 
 /// The elastic medium.  Only the 2-D Poisson ratio nu_e enters the
 /// dimensionless solution: plane strain nu_e = nu/(1-nu) (A3a), plane stress

@@ -16,9 +16,10 @@
 namespace brittle::kromm {
 
 enum class Algorithm {
-    direct,    ///< forward substitution, O(N^2)
-    fast,      ///< FFT-blocked divide and conquer, O(N log^2 N)
-    automatic  ///< direct for N <= kFastThreshold, fast above
+    automatic,  ///< direct for N <= kFastThreshold, fast above
+    direct,     ///< forward substitution, O(N^2)
+    fast,       ///< FFT-blocked divide and conquer, O(N log^2 N)
+    count
 };
 inline constexpr std::size_t kFastThreshold = 1024;  ///< steps; crossover measured in bench/kromm (docs/results/kromm.md)
 
