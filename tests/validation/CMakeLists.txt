@@ -7,7 +7,7 @@
 #     add_test rather than brittle_add_test because they need FIXTURES_REQUIRED and the
 #     browser test SKIP_RETURN_CODE (no chromium: exit 77, shown as skipped, never passed).
 brittle_add_test(test_validation
-  SOURCES test_harness.cpp
+  SOURCES test_harness.cpp test_scene_keys.cpp
   LIBS brittle::validation fmt::fmt
   LABELS "validation")
 target_include_directories(test_validation PRIVATE ${PROJECT_SOURCE_DIR}/validation)  # cases/Analytic.hpp

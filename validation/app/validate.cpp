@@ -1,5 +1,6 @@
 // brittle-validate: runs the validation cases and writes DIR/index.html + DIR/summary.json.
 //   brittle-validate [SCENE] [--quick|--full] [--case GLOB] --out DIR [--list] [--estimate]
+//   brittle-validate keys [--markdown]   every scene key with its default (Markdown: the docs' key table)
 // Exit 0 when every check passes (cases that are "not available" do not fail unless
 // --require-all), 1 when a check fails or a case throws, 2 on a bad option/scene.
 #include <chrono>
@@ -15,19 +16,14 @@
 #include "brittle/common/CliParse.hpp"
 #include "brittle/common/Progress.hpp"
 #include "brittle/common/Scene.hpp"
+#include "brittle/common/Schema.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/validation/Answers.hpp"
 #include "brittle/validation/Registry.hpp"
+#include "brittle/validation/ReportScene.hpp"
 #include "brittle/validation/Report.hpp"
 
 namespace {
-
-// The embedded default scene (keys in docs/scenes/validation.md).
-constexpr const char* kDefaultScene = R"(# brittle-validate default scene
-[report]
-size = "quick"
-cases = "*"
-)";
 
 #ifndef BRITTLE_GNUPLOT
 #define BRITTLE_GNUPLOT "gnuplot"
@@ -38,6 +34,15 @@ cases = "*"
 int main(int argc, char** argv) {
     return brittle::guarded_main("brittle-validate", [&]() -> int {
         namespace v = brittle::validation;
+        if (argc >= 2 && std::string(argv[1]) == "keys") {
+            CLI::App keys{"brittle-validate keys: every scene key with its default (from the declarations)"};
+            bool markdown = false;
+            keys.add_flag("--markdown", markdown, "the key table of docs/scenes/validation.md");
+            if (const auto rc = brittle::parse_command_line(keys, argc - 1, argv + 1)) return *rc;
+            std::fputs((markdown ? brittle::schema::markdown(v::ReportScene{}) : brittle::schema::canonical(v::ReportScene{})).c_str(),
+                       stdout);
+            return 0;
+        }
         CLI::App app{"brittle-validate: simulated against analytical tractions, one report"};
         std::string scene_file, out_dir, case_glob, gnuplot;
         std::string answers_dir;
@@ -58,15 +63,16 @@ int main(int argc, char** argv) {
         if (const auto rc = brittle::parse_command_line(app, argc, argv)) return *rc;
         if (quick && full) throw brittle::ConfigError("command line", 0, "--quick/--full", "both", "at most one of them");
 
-        brittle::Scene scene = scene_file.empty() ? brittle::Scene::parse(kDefaultScene, "<embedded validation scene>", overrides)
+        brittle::Scene scene = scene_file.empty() ? brittle::Scene::parse(v::kDefaultScene, "<embedded validation scene>", overrides)
                                                   : brittle::Scene::load(scene_file, overrides);
-        std::string size_name = scene.string("report.size", "quick", {"quick", "full"});
-        std::string scene_cases = scene.string("report.cases", "*");
+        v::ReportScene report;
+        brittle::schema::read(scene, report);
         scene.finish();
-        if (quick) size_name = "quick";
-        if (full) size_name = "full";
-        if (case_glob.empty()) case_glob = scene_cases;
-        const v::RunSize size = size_name == "full" ? v::RunSize::full : v::RunSize::quick;
+        if (quick) report.size = v::RunSize::quick;
+        if (full) report.size = v::RunSize::full;
+        if (case_glob.empty()) case_glob = report.cases;
+        const v::RunSize size = report.size;
+        const std::string size_name = v::to_string(size);
 
         auto cases = v::select_cases(case_glob);
         if (list) {

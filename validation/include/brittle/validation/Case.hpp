@@ -14,7 +14,7 @@
 namespace brittle::validation {
 
 /// quick: seconds, for ctest and scripts/demo; full: the report size (minutes to hours).
-enum class RunSize { quick, full };
+enum class RunSize { quick, full, count };
 
 std::string to_string(RunSize size);
 
