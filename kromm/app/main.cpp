@@ -1,6 +1,6 @@
 // brittle-kromm: Kromm's elastic cavity solution (Appendix B) on a time grid.
 //   brittle-kromm SCENE.toml --out DIR [--set table.key=value ...]
-//   brittle-kromm keys [--markdown]   every scene key with its default (Markdown: the docs' key table)
+//   brittle-kromm keys [--markdown]   the key table of the scene (--markdown: between the docs' markers)
 // writes DIR/kromm.csv, DIR/scene.resolved.toml and the sidecar DIR/run.json.
 #include <chrono>
 #include <cmath>
@@ -25,11 +25,12 @@ using namespace brittle::kromm;
 int main(int argc, char** argv) {
     return guarded_main("brittle-kromm", [&]() -> int {
         if (argc >= 2 && std::string(argv[1]) == "keys") {
-            CLI::App keys{"brittle-kromm keys: every scene key with its default (from the declarations)"};
+            CLI::App keys{"brittle-kromm keys: the key tables of the scene, from the keys' declarations"};
             bool markdown = false;
             keys.add_flag("--markdown", markdown, "the key table of docs/scenes/kromm.md");
             if (const auto rc = parse_command_line(keys, argc - 1, argv + 1)) return *rc;
-            std::cout << (markdown ? keys_markdown() : schema::canonical(KrommScene{}));
+            if (markdown) std::cout << "<!-- keys:kromm begin -->\n" << keys_markdown() << "<!-- keys:kromm end -->\n";
+            else std::cout << keys_markdown();
             return 0;
         }
         CLI::App app{"brittle-kromm: Kromm's elastic cylindrical cavity, wall at constant velocity (Appendix B)"};

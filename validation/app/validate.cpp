@@ -1,6 +1,6 @@
 // brittle-validate: runs the validation cases and writes DIR/index.html + DIR/summary.json.
 //   brittle-validate [SCENE] [--quick|--full] [--case GLOB] --out DIR [--list] [--estimate]
-//   brittle-validate keys [--markdown]   every scene key with its default (Markdown: the docs' key table)
+//   brittle-validate keys [--markdown]   the key table of the scene (--markdown: between the docs' markers)
 // Exit 0 when every check passes (cases that are "not available" do not fail unless
 // --require-all), 1 when a check fails or a case throws, 2 on a bad option/scene.
 #include <chrono>
@@ -35,12 +35,13 @@ int main(int argc, char** argv) {
     return brittle::guarded_main("brittle-validate", [&]() -> int {
         namespace v = brittle::validation;
         if (argc >= 2 && std::string(argv[1]) == "keys") {
-            CLI::App keys{"brittle-validate keys: every scene key with its default (from the declarations)"};
+            CLI::App keys{"brittle-validate keys: the key tables of the scene, from the keys' declarations"};
             bool markdown = false;
             keys.add_flag("--markdown", markdown, "the key table of docs/scenes/validation.md");
             if (const auto rc = brittle::parse_command_line(keys, argc - 1, argv + 1)) return *rc;
-            std::fputs((markdown ? brittle::schema::markdown(v::ReportScene{}) : brittle::schema::canonical(v::ReportScene{})).c_str(),
-                       stdout);
+            const std::string table = brittle::schema::markdown(v::ReportScene{});
+            if (markdown) std::printf("<!-- keys:validation begin -->\n%s<!-- keys:validation end -->\n", table.c_str());
+            else std::fputs(table.c_str(), stdout);
             return 0;
         }
         CLI::App app{"brittle-validate: simulated against analytical tractions, one report"};
