@@ -44,12 +44,6 @@ double deterministic_sum(std::size_t n, int threads, F&& f) {
     return s;
 }
 
-template <class C>
-struct Laws {
-    IntactLink<C> intact;
-    ContactLaw<C> contact;
-};
-
 /// x separation of a non-periodic lattice: the branch vector as it is (no code in the loop).
 struct NoImage {
     double operator()(double dx) const { return dx; }
@@ -68,6 +62,15 @@ struct MinImage {
 };
 
 }  // namespace
+
+AnyLinkLaw link_law(const LatticeParams& p) {
+    const double stretch_cr = 1.0 + p.eps_cr;
+    switch (p.compression) {  // no default: a new CompressionKind without a law is a compiler warning
+    case CompressionKind::born_mayer: return BornMayerLink{BornMayerCompression{p.wall_B}, stretch_cr, p.breaking};
+    case CompressionKind::hooke: return HookeLink{HookeCompression{}, stretch_cr, p.breaking};
+    }
+    throw Error("lattice: unknown compression law");
+}
 
 // ----------------------------------------------------------------------------------------
 // Per-particle link slots (CSR) from the link arrays, in link order; each link gets a
@@ -105,7 +108,7 @@ void Engine::build_slots() {
 }
 
 Engine::Engine(const Geometry& g, const LatticeParams& p, double dt, int threads)
-    : p_(p), dt_(dt), threads_(threads < 1 ? 1 : threads), integrator_(std::make_unique<VelocityVerlet>()) {
+    : p_(p), law_(link_law(p)), dt_(dt), threads_(threads < 1 ? 1 : threads), integrator_(std::make_unique<VelocityVerlet>()) {
     if (!(dt > 0.0) || !std::isfinite(dt)) throw Error("lattice: time step must be positive, got " + std::to_string(dt));
     const std::size_t n = g.size();
     x_ = g.x;
@@ -210,7 +213,6 @@ void Engine::build_stencil() {
         st_link_[d].assign(n, -1);
     }
     link_st_.assign(links(), -1);
-    row_over_.assign(static_cast<std::size_t>(ny_), 0);
     const std::int64_t nx = nx_;
     for (std::size_t l = 0; l < links(); ++l) {
         const LinkState st = link_state_[l];
@@ -412,16 +414,13 @@ void Engine::compute_forces() {
     if (links() == 0 && !p_.contacts) {  // MD: atoms only — the force terms below do the work
         std::fill(fx_.begin(), fx_.end(), 0.0);
         std::fill(fy_.begin(), fy_.end(), 0.0);
-    } else if (p_.compression == CompressionKind::born_mayer) {
-        const Laws<BornMayerCompression> laws{{BornMayerCompression{p_.wall_B}}, {BornMayerCompression{p_.wall_B}}};
-        if (period_x_ > 0.0) compute_forces_impl(laws, MinImage{period_x_, inv_period_x_});  // PB3
-        else stencil_ ? compute_forces_stencil(laws) : compute_forces_impl(laws, NoImage{});
     } else {
-        const Laws<HookeCompression> laws{{HookeCompression{}}, {HookeCompression{}}};
-        if (period_x_ > 0.0) compute_forces_impl(laws, MinImage{period_x_, inv_period_x_});  // PB3
-        else stencil_ ? compute_forces_stencil(laws) : compute_forces_impl(laws, NoImage{});
+        std::visit([&](const auto& law) {  // the one dispatch on the link law per force evaluation
+            if (period_x_ > 0.0) compute_forces_impl(law, MinImage{period_x_, inv_period_x_});  // PB3
+            else stencil_ ? compute_forces_stencil(law) : compute_forces_impl(law, NoImage{});
+            apply_breaks(law);
+        }, law_);
     }
-    apply_breaks();
     for (auto& t : terms_) t->add_forces(*this, fx_, fy_);  // extra force terms (e.g. md/PairTerm.hpp)
 }
 
@@ -430,8 +429,8 @@ namespace {
 /// in the same order: first its side list of broken / never-linked-but-close pairs
 /// (contact distance and stiffness per pair), then the cell-list candidates, which
 /// repel below the contact distance rc with stiffness kc.
-template <class Contact, class Image>
-[[gnu::always_inline]] inline void add_contact_forces(const Contact& contact, const Image& image, const double* __restrict xs,
+template <class Law, class Image>
+[[gnu::always_inline]] inline void add_contact_forces(const Law& law, const Image& image, const double* __restrict xs,
                                                       const double* __restrict ys, double xi, double yi,
                                                       std::int64_t e0, std::int64_t e1, const std::int32_t* ej,
                                                       const double* er0, const double* ek, std::int64_t q0,
@@ -441,7 +440,7 @@ template <class Contact, class Image>
         const std::int32_t j = ej[sl];
         const double dx = image(xs[j] - xi), dy = ys[j] - yi;
         const double r = std::sqrt(dx * dx + dy * dy);
-        const double fr = contact.force(r, er0[sl], ek[sl]) / r;
+        const double fr = law.contact_force(r, er0[sl], ek[sl]) / r;
         fxi -= fr * dx;
         fyi -= fr * dy;
     }
@@ -451,7 +450,7 @@ template <class Contact, class Image>
         const double r2 = dx * dx + dy * dy;
         if (r2 >= rc2) continue;
         const double r = std::sqrt(r2);
-        const double fr = contact.force(r, rc, kc) / r;
+        const double fr = law.contact_force(r, rc, kc) / r;
         fxi -= fr * dx;
         fyi -= fr * dy;
     }
@@ -459,7 +458,7 @@ template <class Contact, class Image>
 }  // namespace
 
 template <class L, class Image>
-void Engine::compute_forces_impl(const L& laws, const Image& image) {
+void Engine::compute_forces_impl(const L& law_in, const Image& image) {
     const std::size_t n = size();
     if (static_cast<int>(new_breaks_.size()) < threads_) new_breaks_.resize(threads_);
     const double* __restrict xs = x_.data();
@@ -472,8 +471,6 @@ void Engine::compute_forces_impl(const L& laws, const Image& image) {
     const double* __restrict ek = ell_k_.data();
     const std::int64_t* __restrict cs = cont_start_.data();
     const std::int32_t* __restrict cj = cont_j_.data();
-    const bool breaking = p_.breaking;
-    const double stretch_cr = 1.0 + p_.eps_cr;
     const double kc = p_.k_mean;
     const double rc = kContactDistance, rc2 = rc * rc;
     const std::size_t w = static_cast<std::size_t>(ell_w_);
@@ -482,6 +479,9 @@ void Engine::compute_forces_impl(const L& laws, const Image& image) {
     constexpr double kTinyDistance = 1e-300;
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
     {
+        // each thread's own copy of the law: its parameters are then registers, not loads
+        // through a shared pointer that the vectorizer must assume the force stores may alias
+        const L law = law_in;
         auto& nb = new_breaks_[omp_get_thread_num()];
         nb.clear();
 #pragma omp for schedule(static)
@@ -499,29 +499,28 @@ void Engine::compute_forces_impl(const L& laws, const Image& image) {
                     const double r = std::sqrt(dx * dx + dy * dy);
                     const double r0 = er0[base + q], ks = ek[base + q];
                     const double k = std::abs(ks);
-                    // compression branch for every state; Hookean tension only for intact links (k > 0)
-                    const double fc = laws.intact.compression.force(r, r0, eir0[base + q], k);
-                    const double f = r < r0 ? fc : (ks > 0.0 ? k * (r0 - r) : 0.0);
+                    const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 padding
+                    const double f = law.pair_force(r, r0, eir0[base + q], k, intact);
                     const double fr = f / (r > kTinyDistance ? r : kTinyDistance);
                     fx[q] -= fr * dx;
                     fy[q] -= fr * dy;
-                    over[q] += (ks > 0.0 && r >= r0 * stretch_cr) ? 1.0 : 0.0;
+                    over[q] += (intact && law.ruptures(r, r0)) ? 1.0 : 0.0;
                 }
             }
             for (std::size_t q = 0; q < m; ++q) {
                 const std::size_t i = i0 + q;
                 double fxi = fx[q], fyi = fy[q];
                 const double xi = xs[i], yi = ys[i];
-                if (breaking && over[q] > 0.0) {
+                if (over[q] > 0.0) {
                     // rare: record the links at ε ≥ ε_cr once (from their lower end)
                     for (std::int64_t sl = slot_start_[i]; sl < slot_start_[i + 1]; ++sl) {
                         const std::int32_t j = slot_j_[sl];
                         if (slot_state_[sl] != 0 || static_cast<std::size_t>(j) < i) continue;
                         const double dx = image(xs[j] - xi), dy = ys[j] - yi;
-                        if (std::sqrt(dx * dx + dy * dy) >= slot_r0_[sl] * stretch_cr) nb.push_back(slot_link_[sl]);
+                        if (law.ruptures(std::sqrt(dx * dx + dy * dy), slot_r0_[sl])) nb.push_back(slot_link_[sl]);
                     }
                 }
-                add_contact_forces(laws.contact, image, xs, ys, xi, yi, extra_start_[i], extra_start_[i + 1], extra_j_.data(),
+                add_contact_forces(law, image, xs, ys, xi, yi, extra_start_[i], extra_start_[i + 1], extra_j_.data(),
                                    extra_r0_.data(), extra_k_.data(), cs[i], cs[i + 1], cj, rc, rc2, kc, fxi, fyi);
                 fxs[i] = fxi;
                 fys[i] = fyi;
@@ -531,7 +530,7 @@ void Engine::compute_forces_impl(const L& laws, const Image& image) {
 }
 
 template <class L>
-void Engine::compute_forces_stencil(const L& laws) {
+void Engine::compute_forces_stencil(const L& law_in) {
     const std::size_t n = size();
     if (static_cast<int>(new_breaks_.size()) < threads_) new_breaks_.resize(threads_);
     const double* __restrict xs = x_.data();
@@ -539,14 +538,15 @@ void Engine::compute_forces_stencil(const L& laws) {
     double* __restrict fxs = fx_.data();
     double* __restrict fys = fy_.data();
     const std::int64_t nx = nx_;
-    const bool breaking = p_.breaking;
-    const double stretch_cr = 1.0 + p_.eps_cr;
     const double kc = p_.k_mean;
     const double rc = kContactDistance, rc2 = rc * rc;
     const std::int64_t* __restrict cs = cont_start_.data();
     const std::int32_t* __restrict cj = cont_j_.data();
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
     {
+        // each thread's own copy of the law: its parameters are then registers, not loads
+        // through a shared pointer that the vectorizer must assume the force stores may alias
+        const L law = law_in;
         auto& nb = new_breaks_[omp_get_thread_num()];
         nb.clear();
         // pass 1: each link once, from its lower end, row by row (constant offsets in a row)
@@ -580,16 +580,15 @@ void Engine::compute_forces_stencil(const L& laws) {
                     const double rr = std::sqrt(dx * dx + dy * dy);
                     const double r0 = kr0[i], ks = kk[i];
                     const double k = std::abs(ks);
-                    const double fcomp = laws.intact.compression.force(rr, r0, kir0[i], k);
-                    const double f = rr < r0 ? fcomp : (ks > 0.0 ? k * (r0 - rr) : 0.0);
+                    const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 none
+                    const double f = law.pair_force(rr, r0, kir0[i], k, intact);
                     const double fr = f / (rr > 1e-300 ? rr : 1e-300);
                     ox[i] = -fr * dx;  // force on the lower end i (the upper end gets the opposite)
                     oy[i] = -fr * dy;
-                    over += (ks > 0.0 && rr >= r0 * stretch_cr) ? 1.0 : 0.0;
+                    over += (intact && law.ruptures(rr, r0)) ? 1.0 : 0.0;
                 }
             }
-            row_over_[static_cast<std::size_t>(r)] = over > 0.0;
-            if (breaking && over > 0.0) {
+            if (over > 0.0) {
                 for (int d = 0; d < 3; ++d) {
                     if (d > 0 && r + 1 >= ny_) continue;
                     for (std::int64_t c = 0; c < nx; ++c) {
@@ -598,7 +597,7 @@ void Engine::compute_forces_stencil(const L& laws) {
                         if (!(ks > 0.0)) continue;
                         const std::int64_t j = i + off[d];
                         const double dx = xs[j] - xs[i], dy = ys[j] - ys[i];
-                        if (std::sqrt(dx * dx + dy * dy) >= st_r0_[d][i] * stretch_cr) nb.push_back(st_link_[d][i]);
+                        if (law.ruptures(std::sqrt(dx * dx + dy * dy), st_r0_[d][i])) nb.push_back(st_link_[d][i]);
                     }
                 }
             }
@@ -647,7 +646,7 @@ void Engine::compute_forces_stencil(const L& laws) {
                 if (e0 == e1 && q0 == q1) continue;
                 double fxi = fxs[i], fyi = fys[i];
                 const double xi = xs[i], yi = ys[i];
-                add_contact_forces(laws.contact, NoImage{}, xs, ys, xi, yi, e0, e1, extra_j_.data(), extra_r0_.data(),
+                add_contact_forces(law, NoImage{}, xs, ys, xi, yi, e0, e1, extra_j_.data(), extra_r0_.data(),
                                    extra_k_.data(), q0, q1, cj, rc, rc2, kc, fxi, fyi);
                 fxs[i] = fxi;
                 fys[i] = fyi;
@@ -657,7 +656,8 @@ void Engine::compute_forces_stencil(const L& laws) {
     (void)n;
 }
 
-void Engine::apply_breaks() {
+template <class L>
+void Engine::apply_breaks(const L& law) {
     std::size_t total = 0;
     for (auto& v : new_breaks_) total += v.size();
     if (total == 0) return;
@@ -668,12 +668,11 @@ void Engine::apply_breaks() {
         v.clear();
     }
     std::sort(all.begin(), all.end());
-    const IntactLink<HookeCompression> tension{};
     for (std::int32_t l : all) {
         if (link_state_[l] != LinkState::intact) continue;
         const std::int32_t a = link_i_[l], b = link_j_[l];
         const double dx = image_dx(x_[b] - x_[a]), dy = y_[b] - y_[a];
-        broken_energy_ += tension.energy(std::sqrt(dx * dx + dy * dy), link_r0_[l], link_k_[l]);  // r ≥ r0: Hookean branch
+        broken_energy_ += law.rupture_energy(std::sqrt(dx * dx + dy * dy), link_r0_[l], link_k_[l]);
         link_state_[l] = LinkState::broken;
         slot_state_[link_slot_a_[l]] = slot_state_[link_slot_b_[l]] = static_cast<std::uint8_t>(LinkState::broken);
         ell_k_[link_ell_a_[l]] = -std::abs(ell_k_[link_ell_a_[l]]);
@@ -797,7 +796,7 @@ void Engine::set_damping(const std::vector<double>& gamma) {
 // ---- diagnostics ------------------------------------------------------------------------
 template <class F>
 void Engine::for_pairs(F&& visit) const {
-    auto run = [&](const auto& laws) {
+    std::visit([&](const auto& law) {
         for (std::size_t l = 0; l < links(); ++l) {
             const LinkState st = link_state_[l];
             if (st == LinkState::removed) continue;
@@ -806,13 +805,13 @@ void Engine::for_pairs(F&& visit) const {
             const double r = std::sqrt(dx * dx + dy * dy), r0 = link_r0_[l], k = link_k_[l];
             PairView pv{a, b, static_cast<std::int64_t>(l), st, r, r0, k, 0, 0, 0, dx, dy};
             if (st == LinkState::intact) {
-                pv.force = laws.intact.force(r, r0, k);
-                pv.tangent = laws.intact.tangent(r, r0, k);
-                pv.energy = laws.intact.energy(r, r0, k);
+                pv.force = law.force(r, r0, k);
+                pv.tangent = law.tangent(r, r0, k);
+                pv.energy = law.energy(r, r0, k);
             } else {
-                pv.force = laws.contact.force(r, r0, k);
-                pv.tangent = laws.contact.tangent(r, r0, k);
-                pv.energy = laws.contact.energy(r, r0, k);
+                pv.force = law.contact_force(r, r0, k);
+                pv.tangent = law.contact_tangent(r, r0, k);
+                pv.energy = law.contact_energy(r, r0, k);
             }
             visit(pv);
         }
@@ -825,15 +824,11 @@ void Engine::for_pairs(F&& visit) const {
                 if (r >= kContactDistance) continue;
                 const double k = p_.k_mean;
                 PairView pv{static_cast<std::int32_t>(i), j, -1, LinkState::contact_only, r, kContactDistance, k,
-                            laws.contact.force(r, kContactDistance, k), laws.contact.tangent(r, kContactDistance, k),
-                            laws.contact.energy(r, kContactDistance, k), dx, dy};
+                            law.contact_force(r, kContactDistance, k), law.contact_tangent(r, kContactDistance, k),
+                            law.contact_energy(r, kContactDistance, k), dx, dy};
                 visit(pv);
             }
-    };
-    if (p_.compression == CompressionKind::born_mayer)
-        run(Laws<BornMayerCompression>{{BornMayerCompression{p_.wall_B}}, {BornMayerCompression{p_.wall_B}}});
-    else
-        run(Laws<HookeCompression>{{HookeCompression{}}, {HookeCompression{}}});
+    }, law_);
 }
 
 void Engine::visit_pairs(const std::function<void(const PairView&)>& visit) const {

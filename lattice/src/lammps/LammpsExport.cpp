@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -86,18 +88,6 @@ std::vector<std::pair<std::size_t, std::size_t>> cluster(const std::vector<std::
     }
     return out;
 }
-
-/// The compression law of the scene as a callable pair (force, energy) for r < r0.
-struct Compression {
-    CompressionKind kind;
-    double B;
-    double force(double r, double r0, double k) const {
-        return kind == CompressionKind::born_mayer ? BornMayerCompression{B}.force(r, r0, k) : HookeCompression{}.force(r, r0, k);
-    }
-    double energy(double r, double r0, double k) const {
-        return kind == CompressionKind::born_mayer ? BornMayerCompression{B}.energy(r, r0, k) : HookeCompression{}.energy(r, r0, k);
-    }
-};
 
 /// Uniform grid of n points with r0 on a node covering [lo_req, hi_req].
 void table_range(LammpsBondClass& c, double lo_req, double hi_req, int n) {
@@ -197,34 +187,38 @@ double write_lattice(const Geometry& g, const LatticeParams& lp, const std::vect
         sum.rms_prestrain = std::sqrt(pre2 / nw);
         sum.rms_k_error = std::sqrt(kerr2 / nw);
     }
+    // the engine's link law: rupture lengths here, the tables in lammps_bond_table / lammps_pair_table
+    const AnyLinkLaw law = link_law(lp);
     // bond types: 1 … G_links the tension bonds of the link classes, then one compression
     // type per class (links first, then contact_only)
     auto tension_type = [&](std::size_t grp) { return static_cast<std::int64_t>(grp + 1); };
     auto compression_type = [&](std::size_t grp) { return static_cast<std::int64_t>(link_groups + grp + 1); };
     double max_hi = kContactDistance;
     const double lo_frac = 1.0 - opt.compression_range;
-    for (std::size_t grp = 0; grp < link_groups; ++grp) {
-        const Group& gr = groups[grp];
-        LammpsBondClass c{LammpsBondClass::Kind::tension, false, gr.r0, gr.k, gr.members, 0.0, 0.0, 0.0};
-        // without breaking a link may stretch as far as it may compress
-        c.r_break = lp.breaking ? gr.r0 * (1.0 + lp.eps_cr) : 0.0;
-        table_range(c, gr.r0 * lo_frac, lp.breaking ? c.r_break + opt.tension_margin : gr.r0 * (1.0 + opt.compression_range),
-                    opt.table_points);
-        sum.classes.push_back(c);
-    }
-    for (std::size_t grp = 0; grp < groups.size(); ++grp) {
-        const Group& gr = groups[grp];
-        LammpsBondClass c{LammpsBondClass::Kind::compression, gr.contact_only, gr.r0, gr.k, gr.members, 0.0, 0.0, 0.0};
-        // released once opened by release_margin beyond the breaking length (never, for an
-        // unbreakable link)
-        const bool release = gr.contact_only || lp.breaking;
-        c.r_break = release ? gr.r0 * (1.0 + lp.eps_cr) + opt.release_margin : 0.0;
-        // a contact_only pair is handed to the pair contact (at λ̄) only where that is zero
-        if (gr.contact_only && pair_contacts) c.r_break = std::max(c.r_break, kContactDistance);
-        table_range(c, gr.r0 * lo_frac, release ? c.r_break + opt.tension_margin : gr.r0 * (1.0 + opt.compression_range),
-                    opt.table_points);
-        sum.classes.push_back(c);
-    }
+    std::visit([&](const auto& l) {  // the classes' rupture lengths from the law, inlined
+        for (std::size_t grp = 0; grp < link_groups; ++grp) {
+            const Group& gr = groups[grp];
+            LammpsBondClass c{LammpsBondClass::Kind::tension, false, gr.r0, gr.k, gr.members, 0.0, 0.0, 0.0};
+            // without breaking a link may stretch as far as it may compress
+            c.r_break = lp.breaking ? l.rupture_length(gr.r0) : 0.0;
+            table_range(c, gr.r0 * lo_frac, lp.breaking ? c.r_break + opt.tension_margin : gr.r0 * (1.0 + opt.compression_range),
+                        opt.table_points);
+            sum.classes.push_back(c);
+        }
+        for (std::size_t grp = 0; grp < groups.size(); ++grp) {
+            const Group& gr = groups[grp];
+            LammpsBondClass c{LammpsBondClass::Kind::compression, gr.contact_only, gr.r0, gr.k, gr.members, 0.0, 0.0, 0.0};
+            // released once opened by release_margin beyond the breaking length (never, for an
+            // unbreakable link)
+            const bool release = gr.contact_only || lp.breaking;
+            c.r_break = release ? l.rupture_length(gr.r0) + opt.release_margin : 0.0;
+            // a contact_only pair is handed to the pair contact (at λ̄) only where that is zero
+            if (gr.contact_only && pair_contacts) c.r_break = std::max(c.r_break, kContactDistance);
+            table_range(c, gr.r0 * lo_frac, release ? c.r_break + opt.tension_margin : gr.r0 * (1.0 + opt.compression_range),
+                        opt.table_points);
+            sum.classes.push_back(c);
+        }
+    }, law);
     for (const auto& c : sum.classes) max_hi = std::max(max_hi, c.r_hi);
     if (sum.classes.size() > opt.max_types)
         throw ValidityError("lattice LAMMPS export",
@@ -290,7 +284,7 @@ double write_lattice(const Geometry& g, const LatticeParams& lp, const std::vect
         AtomicFile coeffs(dir / "bond_coeffs.lammps");
         coeffs.stream() << "# bond types of " << header << "\n# type file section: tension bonds (Hookean "
                         << "above r0; breaks at eps_cr) and compression bonds ("
-                        << (lp.compression == CompressionKind::born_mayer ? "Born-Mayer (2.16)" : "Hookean")
+                        << std::visit([](const auto& l) { return std::decay_t<decltype(l)>::kLabel; }, law)
                         << " below r0, of links and of contact_only pairs)\n";
         for (std::size_t f0 = 0; f0 < sum.classes.size(); f0 += kSectionsPerFile) {
             const fs::path rel = fs::path("tables") / fmt::format("bonds_{:05d}.table", f0 / kSectionsPerFile);
@@ -398,34 +392,39 @@ void write_deck_preamble(std::ostream& o, const std::string& header, const Lammp
 
 std::vector<LammpsTableRow> lammps_bond_table(const LammpsBondClass& c, const LatticeParams& p, int n) {
     if (n < 3) throw Error("lattice: LAMMPS tables need at least 3 points");
-    const Compression comp{p.compression, p.wall_B};
     const double d = (c.r_hi - c.r_lo) / (n - 1);
     const auto nc = static_cast<int>(std::lround((c.r0 - c.r_lo) / d));
     std::vector<LammpsTableRow> rows(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-        // r0 exactly on node nc, so the kink of the law sits on the grid
-        const double r = i == nc ? c.r0 : c.r0 + (i - nc) * d;
-        LammpsTableRow& row = rows[static_cast<std::size_t>(i)];
-        row = {r, 0.0, 0.0};
-        if (c.kind == LammpsBondClass::Kind::tension && r > c.r0) {
-            row.e = 0.5 * c.k * (r - c.r0) * (r - c.r0);  // Hookean tension, E = k (r − r0)²/2
-            row.f = -c.k * (r - c.r0);
-        } else if (c.kind == LammpsBondClass::Kind::compression && r < c.r0) {
-            row.e = comp.energy(r, c.r0, c.k);
-            row.f = comp.force(r, c.r0, c.k);
+    // an intact link is a tension bond (the law above r0) plus a compression bond (the
+    // broken-link / contact branch, which is the law below r0 and nothing above it)
+    std::visit([&](const auto& law) {
+        for (int i = 0; i < n; ++i) {
+            // r0 exactly on node nc, so the kink of the law sits on the grid
+            const double r = i == nc ? c.r0 : c.r0 + (i - nc) * d;
+            LammpsTableRow& row = rows[static_cast<std::size_t>(i)];
+            row = {r, 0.0, 0.0};
+            if (c.kind == LammpsBondClass::Kind::tension && r > c.r0) {
+                row.e = law.energy(r, c.r0, c.k);
+                row.f = law.force(r, c.r0, c.k);
+            } else if (c.kind == LammpsBondClass::Kind::compression && r < c.r0) {
+                row.e = law.contact_energy(r, c.r0, c.k);
+                row.f = law.contact_force(r, c.r0, c.k);
+            }
         }
-    }
+    }, link_law(p));
     return rows;
 }
 
 std::vector<LammpsTableRow> lammps_pair_table(const LatticeParams& p, double r_lo, int n) {
     if (n < 3) throw Error("lattice: LAMMPS tables need at least 3 points");
-    const Compression comp{p.compression, p.wall_B};
     std::vector<LammpsTableRow> rows(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-        const double r = i + 1 == n ? kContactDistance : r_lo + (kContactDistance - r_lo) * i / (n - 1);
-        rows[static_cast<std::size_t>(i)] = {r, comp.energy(r, kContactDistance, p.k_mean), comp.force(r, kContactDistance, p.k_mean)};
-    }
+    std::visit([&](const auto& law) {  // the engine's contact branch at λ̄ with k̄
+        for (int i = 0; i < n; ++i) {
+            const double r = i + 1 == n ? kContactDistance : r_lo + (kContactDistance - r_lo) * i / (n - 1);
+            rows[static_cast<std::size_t>(i)] = {r, law.contact_energy(r, kContactDistance, p.k_mean),
+                                                 law.contact_force(r, kContactDistance, p.k_mean)};
+        }
+    }, link_law(p));
     return rows;
 }
 

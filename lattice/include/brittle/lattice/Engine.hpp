@@ -52,6 +52,12 @@ struct LatticeParams {
     bool periodic_x = false;
 };
 
+/// The link law of a lattice (LinkLaws.hpp): its compression branch (lattice.compression,
+/// wall_B), its rupture strain eps_cr and whether links break.  The one place where the
+/// scene's choice of law becomes a law; the engine, its diagnostics and the LAMMPS export
+/// all use the object it returns.
+AnyLinkLaw link_law(const LatticeParams& p);
+
 /// Fewest columns of a periodic lattice: the overlap search of the disorder generator
 /// spans ±3 columns (7 distinct ones) and the cell list needs ≥ 3 cells across the
 /// period (docs/equations/lattice_periodic.md PB4) [-].
@@ -257,6 +263,8 @@ public:
     void visit_pairs(const std::function<void(const PairView&)>& visit) const;
     std::size_t active_contacts() const;
     const LatticeParams& params() const { return p_; }
+    /// The link law the force loops and the diagnostics use (link_law(params())).
+    const AnyLinkLaw& law() const { return law_; }
     /// Chooses the force loop: the gather-free stencil (default when the topology allows)
     /// or the ELL gather loop (the oracle in the tests).  Returns whether the stencil is on.
     bool set_stencil(bool on) { stencil_ = on && stencil_ok_; return stencil_; }
@@ -316,14 +324,15 @@ public:
 
 private:
     std::vector<std::shared_ptr<ForceTerm>> terms_;  ///< extra force terms, evaluated after links and contacts
-    template <class Law, class Image> void compute_forces_impl(const Law& laws, const Image& image);
+    template <class Law, class Image> void compute_forces_impl(const Law& law, const Image& image);
     void build_slots();   ///< per-particle CSR link slots from the link arrays
     void rebuild_contacts();
     void compact_slots();
     template <class F> void for_pairs(F&& visit) const;   ///< visit_pairs without std::function
-    void apply_breaks();
+    template <class Law> void apply_breaks(const Law& law);
 
     LatticeParams p_;
+    AnyLinkLaw law_;   ///< link_law(p_), visited once per compute_forces and for_pairs
     double dt_;
     int threads_;
     double t_ = 0.0;
@@ -357,7 +366,7 @@ private:
     // sit at [d][i], neighbours at fixed offsets within a row, so the force loop streams
     // contiguous arrays without gathers and evaluates each link once (its reaction is a
     // shifted add in a second pass).  Falls back to the ELL gather loop otherwise.
-    template <class Law> void compute_forces_stencil(const Law& laws);
+    template <class Law> void compute_forces_stencil(const Law& law);
     void build_stencil();
     bool stencil_ = false, stencil_ok_ = false;
     int nx_ = 0, ny_ = 0;
@@ -366,7 +375,6 @@ private:
     std::vector<double> st_fx_[3], st_fy_[3];              ///< force on the lower end
     std::vector<std::int32_t> st_link_[3];                 ///< link index (−1: none)
     std::vector<std::int64_t> link_st_;                    ///< link → d·N + i
-    std::vector<std::uint8_t> row_over_;
     // contact_only links (never linked, initially closer than λ̄) outside the ELL block
     std::vector<std::int64_t> extra_start_;
     std::vector<std::int32_t> extra_j_;

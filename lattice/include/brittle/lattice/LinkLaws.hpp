@@ -1,10 +1,20 @@
 #pragma once
 /// \file LinkLaws.hpp
-/// Link force laws as small value types (inlined into the force loop by template).
+/// Link force laws as small value types (inlined into the force loops by template).
 /// Convention: f(r) = −dV/dr, positive = repulsive (pushes the pair apart).
 /// Every law is written in terms of the rest length r0 and the stiffness k of one
 /// link, so one value of the law type serves every link.  Equations: docs/equations/lattice.md.
+///
+/// A link law (concept LinkLaw) holds the whole behaviour of a link: its tension and
+/// compression branches while intact, its rupture test and the energy it loses at
+/// rupture, and the compressive-only branch of a broken link or a contact.  The engine's
+/// force loops, its diagnostics (energies, stiffness, stability bound) and the LAMMPS
+/// tables all call the one law object that lattice::link_law (Engine.hpp) makes from the
+/// scene's parameters, so the law that moves the particles is the law that is measured.
 #include <cmath>
+#include <concepts>
+#include <type_traits>
+#include <variant>
 
 namespace brittle::lattice {
 
@@ -18,7 +28,8 @@ inline constexpr double kExpm1Clamp = 8.0;
 /// (truncation 1/16! ≈ 5e-14) gives e = expm1(x/8), and three doublings
 /// expm1(2y) = e (e + 2) restore expm1(x).  Agrees with std::expm1 to ~1e-13 relative
 /// on |x| ≤ 8 (tests); force and energy use the same function, so F = −dV/dr holds exactly.
-inline double fast_expm1(double x) noexcept {
+/// Always inlined: a call in the force loops would stop them from vectorizing.
+[[gnu::always_inline]] inline double fast_expm1(double x) noexcept {
     x = x > kExpm1Clamp ? kExpm1Clamp : (x < -kExpm1Clamp ? -kExpm1Clamp : x);
     const double y = x * 0.125;
     // Estrin evaluation of Σ_{n=1}^{15} y^n / n!
@@ -39,7 +50,8 @@ inline double fast_expm1(double x) noexcept {
 /// Hookean law in compression (the book's option "H", Fig. 3.38a):
 /// f = k (r0 − r), V = k (r0 − r)²/2, for r < r0.
 struct HookeCompression {
-    static constexpr const char* kName = "hooke";
+    static constexpr const char* kName = "hooke";      ///< the scene's lattice.compression value
+    static constexpr const char* kLabel = "Hookean";   ///< for file headers
     double force(double r, double r0, double k) const noexcept { return k * (r0 - r); }
     /// force() with 1/r0 precomputed (the force loop)
     double force(double r, double r0, double /*inv_r0*/, double k) const noexcept { return k * (r0 - r); }
@@ -52,7 +64,8 @@ struct HookeCompression {
 /// Tangent stiffness at r = r0 is k (continuous with the Hookean tension branch);
 /// it stiffens as k exp(B(1 − r/r0)) under compression.  B → 0 recovers HookeCompression.
 struct BornMayerCompression {
-    static constexpr const char* kName = "born_mayer";
+    static constexpr const char* kName = "born_mayer";          ///< the scene's lattice.compression value
+    static constexpr const char* kLabel = "Born-Mayer (2.16)";  ///< for file headers
     double B = 5.0;  ///< wall steepness [-] (book: 5, 8, 10)
     double force(double r, double r0, double k) const noexcept {
         return k * r0 / B * fast_expm1(B * (1.0 - r / r0));
@@ -68,29 +81,105 @@ struct BornMayerCompression {
     double tangent(double r, double r0, double k) const noexcept { return k * std::exp(B * (1.0 - r / r0)); }
 };
 
-/// Intact link: Hookean in tension (f = −k (r − r0)), `Compression` for r < r0.
+/// What a link law provides, for one link of rest length r0 and stiffness k at length r
+/// (inv_r0 = 1/r0, precomputed by the force loops):
+/// - kName, the scene's name of the law (lattice.compression), and kLabel, for file headers;
+/// - intact link: force (f = −dV/dr), energy V, tangent d²V/dr²; the hot-loop force with inv_r0;
+/// - rupture: ruptures(r, r0) (the link breaks for good at this length), rupture_length(r0)
+///   (the shortest length at which it does), rupture_energy (the V an intact link holds
+///   when it breaks at r, booked by the energy balance);
+/// - broken link or contact (compressive only, below r0): contact_force, contact_energy,
+///   contact_tangent, and the hot-loop contact_force with inv_r0;
+/// - pair_force(r, r0, inv_r0, k, intact): force() if intact, else contact_force(), with
+///   one evaluation of what the two share (the force loops' primitive; bit-identical to
+///   the two calls).
+template <class T>
+concept LinkLaw = requires(const T& law, double r, double r0, double inv_r0, double k, bool intact) {
+    { T::kName } -> std::convertible_to<const char*>;
+    { T::kLabel } -> std::convertible_to<const char*>;
+    { law.force(r, r0, k) } -> std::same_as<double>;
+    { law.force(r, r0, inv_r0, k) } -> std::same_as<double>;
+    { law.energy(r, r0, k) } -> std::same_as<double>;
+    { law.tangent(r, r0, k) } -> std::same_as<double>;
+    { law.ruptures(r, r0) } -> std::same_as<bool>;
+    { law.rupture_length(r0) } -> std::same_as<double>;
+    { law.rupture_energy(r, r0, k) } -> std::same_as<double>;
+    { law.contact_force(r, r0, k) } -> std::same_as<double>;
+    { law.contact_force(r, r0, inv_r0, k) } -> std::same_as<double>;
+    { law.contact_energy(r, r0, k) } -> std::same_as<double>;
+    { law.contact_tangent(r, r0, k) } -> std::same_as<double>;
+    { law.pair_force(r, r0, inv_r0, k, intact) } -> std::same_as<double>;
+};
+
+/// The book's link (§2.2, L9–L12): Hookean and perfectly brittle in tension
+/// (f = −k (r − r0), V = k (r − r0)²/2 for r ≥ r0; it breaks for good at strain ε_cr,
+/// r ≥ r0 (1 + ε_cr)), `Compression` below r0; broken, or as a contact, it keeps the
+/// compression branch below r0 and carries nothing above it (Fig. 2.6).
 template <class Compression>
-struct IntactLink {
+struct BrittleLink {
+    static constexpr const char* kName = Compression::kName;
+    static constexpr const char* kLabel = Compression::kLabel;
     Compression compression;
+    double stretch_cr = 1.001;  ///< 1 + ε_cr: the rupture stretch r/r0 [-]
+    bool breaking = true;       ///< false: links never rupture (lattice.breaking)
+
+    // ---- intact ----
     double force(double r, double r0, double k) const noexcept {
         return r < r0 ? compression.force(r, r0, k) : k * (r0 - r);
     }
+    double force(double r, double r0, double inv_r0, double k) const noexcept {
+        return r < r0 ? compression.force(r, r0, inv_r0, k) : k * (r0 - r);
+    }
     double energy(double r, double r0, double k) const noexcept {
         if (r < r0) return compression.energy(r, r0, k);
+        return tension_energy(r, r0, k);
+    }
+    double tangent(double r, double r0, double k) const noexcept { return r < r0 ? compression.tangent(r, r0, k) : k; }
+
+    // ---- rupture ----
+    double rupture_length(double r0) const noexcept { return r0 * stretch_cr; }
+    bool ruptures(double r, double r0) const noexcept { return breaking && r >= rupture_length(r0); }
+    /// The energy an intact link holds when it breaks at r: V(r) (its tension branch, as
+    /// links break in tension, r ≥ r0 (1 + ε_cr) > r0).
+    double rupture_energy(double r, double r0, double k) const noexcept { return energy(r, r0, k); }
+
+    // ---- broken link or contact ----
+    double contact_force(double r, double r0, double k) const noexcept { return r < r0 ? compression.force(r, r0, k) : 0.0; }
+    double contact_force(double r, double r0, double inv_r0, double k) const noexcept {
+        return r < r0 ? compression.force(r, r0, inv_r0, k) : 0.0;
+    }
+    double contact_energy(double r, double r0, double k) const noexcept { return r < r0 ? compression.energy(r, r0, k) : 0.0; }
+    double contact_tangent(double r, double r0, double k) const noexcept { return r < r0 ? compression.tangent(r, r0, k) : 0.0; }
+
+    // ---- the force loops' primitive ----
+    double pair_force(double r, double r0, double inv_r0, double k, bool intact) const noexcept {
+        // the compression branch holds for both states; Hookean tension only for an intact link
+        const double fc = compression.force(r, r0, inv_r0, k);
+        return r < r0 ? fc : (intact ? k * (r0 - r) : 0.0);
+    }
+
+private:
+    static double tension_energy(double r, double r0, double k) noexcept {
         const double d = r - r0;
         return 0.5 * k * d * d;
     }
-    double tangent(double r, double r0, double k) const noexcept { return r < r0 ? compression.tangent(r, r0, k) : k; }
 };
 
-/// Mechanical contact (Fig. 2.6): compressive only — the compression branch below
-/// the contact distance r0, nothing above it (a broken link never heals).
-template <class Compression>
-struct ContactLaw {
-    Compression compression;
-    double force(double r, double r0, double k) const noexcept { return r < r0 ? compression.force(r, r0, k) : 0.0; }
-    double energy(double r, double r0, double k) const noexcept { return r < r0 ? compression.energy(r, r0, k) : 0.0; }
-    double tangent(double r, double r0, double k) const noexcept { return r < r0 ? compression.tangent(r, r0, k) : 0.0; }
-};
+/// The book's link with the reconstructed Born–Mayer wall (lattice.compression = "born_mayer").
+using BornMayerLink = BrittleLink<BornMayerCompression>;
+/// The book's link with the Hookean compression branch (lattice.compression = "hooke").
+using HookeLink = BrittleLink<HookeCompression>;
+
+/// Every link law a lattice can run, one alternative per value of lattice.compression;
+/// lattice::link_law (Engine.hpp) chooses one.  The engine visits it once per force
+/// evaluation; tests/lattice/test_laws.cpp checks every alternative against the contract.
+using AnyLinkLaw = std::variant<BornMayerLink, HookeLink>;
+
+/// Whether every alternative of a std::variant satisfies LinkLaw.
+template <class V>
+struct AllLinkLaws : std::false_type {};
+template <class... L>
+struct AllLinkLaws<std::variant<L...>> : std::bool_constant<(LinkLaw<L> && ...)> {};
+static_assert(AllLinkLaws<AnyLinkLaw>::value, "every alternative of AnyLinkLaw must satisfy LinkLaw");
 
 }  // namespace brittle::lattice
