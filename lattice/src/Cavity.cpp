@@ -13,13 +13,12 @@
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
+#include "LatticeGeometry.hpp"
 
 namespace brittle::lattice {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-/// Row spacing √3/2 [l_c].
-constexpr double kRowSpacing = 0.5 * kSqrt3;
 /// Particles whose initial radius is within this of the rim are tested for capture
 /// every step [l_c]; a particle farther out cannot reach the rim within one
 /// re-scan (the rim advances ≤ 0.1 l_c per step at the guards' limit).
@@ -36,57 +35,12 @@ constexpr double kWallMaxOmegaDt = 0.2;
 /// one-particle cavity is at λ̄; of a cavity of radius a0 at about a0 + λ̄/2.
 double rim_radius_estimate(double a0) { return a0 > 0.0 ? a0 + 0.5 * kMeanLinkLength : kMeanLinkLength; }
 
-/// Half-extent of the smaller side of an nx × ny lattice [l_c].
-double inscribed_radius(int nx, int ny) {
-    const double w = (nx - 1) + 0.5, h = (ny - 1) * kRowSpacing;
-    return 0.5 * std::min(w, h);
-}
-
-/// The nucleated cavity (§3.4): the central particle (or all within a0) removed, the
-/// perimeter (live particles linked to a removed one), the initial radii.
-struct Nucleus {
-    std::vector<double> r_init;        ///< initial distance of every particle from the centre [l_c]
-    std::vector<std::uint8_t> gone;    ///< removed by the nucleation
-    std::vector<std::uint8_t> perim;   ///< the perimeter particles
-    double r_mean = 0.0;               ///< mean perimeter radius [l_c]
-    double r_min = 0.0;                ///< smallest perimeter radius [l_c]
-};
-
-Nucleus nucleate(Engine& e, double cx, double cy, double a0) {
-    const std::size_t n = e.size();
-    Nucleus nu;
-    std::vector<double>& r = nu.r_init;
-    r.resize(n);
-    for (std::size_t i = 0; i < n; ++i) r[i] = std::hypot(e.x()[i] - cx, e.y()[i] - cy);
-    // nucleation: remove the central particle, or all within a0
-    nu.gone.assign(n, 0);
-    if (a0 <= 0.0) {
-        const std::size_t c = static_cast<std::size_t>(std::min_element(r.begin(), r.end()) - r.begin());
-        nu.gone[c] = 1;
-    } else {
-        for (std::size_t i = 0; i < n; ++i) nu.gone[i] = r[i] < a0;
-    }
-    // the perimeter: live particles linked to a removed one
-    nu.perim.assign(n, 0);
-    for (std::size_t l = 0; l < e.links(); ++l) {
-        if (e.link_state(l) != LinkState::intact) continue;
-        const auto a = static_cast<std::size_t>(e.link_i(l)), b = static_cast<std::size_t>(e.link_j(l));
-        if (nu.gone[a] && !nu.gone[b]) nu.perim[b] = 1;
-        if (nu.gone[b] && !nu.gone[a]) nu.perim[a] = 1;
-    }
-    for (std::size_t i = 0; i < n; ++i)
+/// The cavity nucleated in the engine `e` just built from `g` (nucleate_cavity), its
+/// particles removed from the dynamics.
+CavityNucleus nucleate(Engine& e, const Geometry& g, double cx, double cy, double a0) {
+    CavityNucleus nu = nucleate_cavity(g, cx, cy, a0);
+    for (std::size_t i = 0; i < nu.gone.size(); ++i)
         if (nu.gone[i]) e.remove_particle(i);
-    double sum = 0.0;
-    int count = 0;
-    nu.r_min = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i)
-        if (nu.perim[i]) {
-            sum += r[i];
-            nu.r_min = std::min(nu.r_min, r[i]);
-            ++count;
-        }
-    if (count == 0) throw Error("lattice: the cavity has no perimeter particles");
-    nu.r_mean = sum / count;
     return nu;
 }
 
@@ -166,7 +120,7 @@ private:
 /// receive and the work they do.  a(0) = the mean perimeter radius.
 class KinematicRim final : public RimDriver {
 public:
-    KinematicRim(Engine& e, Nucleus nu, double cx, double cy, double rate) : RimDriver(cx, cy, rate, nu.r_mean) {
+    KinematicRim(Engine& e, CavityNucleus nu, double cx, double cy, double rate) : RimDriver(cx, cy, rate, nu.r_mean) {
         const std::size_t n = e.size();
         for (std::size_t i = 0; i < n; ++i)
             if (nu.perim[i]) capture(e, i);
@@ -388,7 +342,7 @@ private:
 /// kCaptureMargin of the wall.  σ_r^c = Σ f_i / 2πa.
 class WallRim final : public RimDriver {
 public:
-    WallRim(Engine& e, Nucleus nu, double cx, double cy, double rate, double k_w, double c_w)
+    WallRim(Engine& e, CavityNucleus nu, double cx, double cy, double rate, double k_w, double c_w)
         : RimDriver(cx, cy, rate, nu.r_min), force_(std::make_shared<WallForce>(cx, cy, nu.r_min, rate, k_w, c_w)) {
         std::vector<std::uint8_t> live(e.size(), 0);
         for (std::size_t i = 0; i < e.size(); ++i) live[i] = !nu.gone[i];
@@ -443,8 +397,9 @@ private:
     std::size_t next_ = 0;
 };
 
-std::unique_ptr<RimDriver> make_rim(const CavityConfig& c, Engine& e, double cx, double cy, double rate) {
-    Nucleus nu = nucleate(e, cx, cy, c.a0_over_lc);
+std::unique_ptr<RimDriver> make_rim(const CavityConfig& c, Engine& e, const Geometry& g, double cx, double cy,
+                                    double rate) {
+    CavityNucleus nu = nucleate(e, g, cx, cy, c.a0_over_lc);
     if (c.rim == RimLaw::wall) {
         const double k_w = c.wall_stiffness_over_k * c.lattice.k_mean;
         const double c_w = 2.0 * c.wall_damping_ratio * std::sqrt(k_w * kParticleMass);
@@ -779,7 +734,7 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
     Engine e(g, cfg.lattice, cfg.dt, cfg.threads);
     e.set_guards(cfg.guards);
     const double cx = 0.5 * (g.xmin + g.xmax), cy = 0.5 * (g.ymin + g.ymax);
-    const std::unique_ptr<RimDriver> rim_ptr = make_rim(cfg, e, cx, cy, rate);
+    const std::unique_ptr<RimDriver> rim_ptr = make_rim(cfg, e, g, cx, cy, rate);
     RimDriver& rim = *rim_ptr;
     const double r_edge = inscribed_radius(cfg.lattice.nx, cfg.lattice.ny);
     if (cfg.boundary == BoundaryMode::absorbing) {

@@ -10,14 +10,13 @@
 
 #include "brittle/common/Error.hpp"
 #include "brittle/lattice/Constants.hpp"
+#include "LatticeGeometry.hpp"
 
 namespace brittle::lattice {
 namespace {
 
 /// Slot state for a link whose particle was removed (never evaluated).
 constexpr std::uint8_t kSlotDead = static_cast<std::uint8_t>(LinkState::removed);
-/// Contact distance of never-linked pairs: λ̄ (§2.2, Fig. 2.6b) [l_c].
-constexpr double kContactDistance = kMeanLinkLength;
 /// Fewest cells of the periodic cell list across the period (PB4): with 3 the neighbour
 /// cells a − 1, a, a + 1 are distinct, so no candidate is listed twice [-].
 constexpr long kPeriodicCells = 3;

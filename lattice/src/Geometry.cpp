@@ -9,12 +9,11 @@
 #include "brittle/common/Random.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/Engine.hpp"
+#include "LatticeGeometry.hpp"
 
 namespace brittle::lattice {
 namespace {
 
-/// Row spacing of the triangular lattice, √3/2 λ̄ [l_c].
-constexpr double kRowSpacing = 0.5 * kSqrt3;
 /// Standard deviation of each node-displacement component as a fraction of the
 /// admissible half-range (1 − α_l)/2 (docs/equations/lattice.md "Disorder", D1): 1/3,
 /// so the truncation at |δ| ≤ (1 − α_l)/2 sits at 3 sd per component.

@@ -12,12 +12,11 @@
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Random.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
+#include "LatticeGeometry.hpp"
 
 namespace brittle::lattice {
 namespace {
 
-/// Row spacing of the triangular lattice √3/2 λ̄ [l_c] (§2.2).
-constexpr double kRowSpacing = 0.5 * kSqrt3;
 /// Half thickness of the particle bands that define a gauge's end lines [l_c]:
 /// about two rows, so each band holds several particles despite the disorder.
 constexpr double kGaugeBandHalf = 1.0;

@@ -14,16 +14,13 @@
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/lattice/LinkLaws.hpp"
+#include "../LatticeGeometry.hpp"
 
 namespace fs = std::filesystem;
 
 namespace brittle::lattice {
 namespace {
 
-/// Row spacing √3/2 of the triangular lattice [l_c] (as in Cavity.cpp).
-constexpr double kRowSpacing = 0.5 * kSqrt3;
-/// Contact distance of never-linked pairs, λ̄ (Engine.cpp kContactDistance) [l_c].
-constexpr double kContactDistance = kMeanLinkLength;
 /// Neighbour-list skin of the deck [l_c] (LAMMPS `neighbor`; in.bond2d uses the same).
 constexpr double kNeighborSkin = 0.3;
 /// LAMMPS's estimate of the longest bond, as a multiple of the longest rest length
@@ -44,12 +41,6 @@ constexpr int kTypeColumns = 7;
 constexpr int kTypeRows = 6;
 /// Half-thickness of the 2D slab (LAMMPS needs a periodic z extent) [l_c].
 constexpr double kSlabHalf = 0.5;
-
-/// Half-extent of the smaller side of an nx × ny lattice [l_c] (Cavity.cpp inscribed_radius).
-double inscribed_radius(int nx, int ny) {
-    const double w = (nx - 1) + 0.5, h = (ny - 1) * kRowSpacing;
-    return 0.5 * std::min(w, h);
-}
 
 std::string num(double x) { return fmt::format("{:.17g}", x); }
 
@@ -444,28 +435,14 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
     const std::size_t n = g.size();
 
     LammpsExportSummary sum;
-    // ---- the cavity and its rim, as Cavity.cpp's Rim builds them ------------------------------
+    // ---- the cavity and its rim: the nucleus the cavity experiment makes ----------------------
     const double cx = 0.5 * (g.xmin + g.xmax), cy = 0.5 * (g.ymin + g.ymax);
-    std::vector<double> r(n);
-    for (std::size_t i = 0; i < n; ++i) r[i] = std::hypot(g.x[i] - cx, g.y[i] - cy);
-    std::vector<std::uint8_t> gone(n, 0), perim(n, 0);
-    if (cfg.a0_over_lc <= 0.0) gone[static_cast<std::size_t>(std::min_element(r.begin(), r.end()) - r.begin())] = 1;
-    else
-        for (std::size_t i = 0; i < n; ++i) gone[i] = r[i] < cfg.a0_over_lc;
-    for (std::size_t l = 0; l < g.links(); ++l) {
-        if (g.link_state[l] != LinkState::intact) continue;
-        const auto a = static_cast<std::size_t>(g.link_i[l]), b = static_cast<std::size_t>(g.link_j[l]);
-        if (gone[a] && !gone[b]) perim[b] = 1;
-        if (gone[b] && !gone[a]) perim[a] = 1;
-    }
-    double rsum = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-        if (perim[i]) {
-            rsum += r[i];
-            ++sum.perimeter;
-        }
-    if (sum.perimeter == 0) throw Error("lattice: the cavity has no perimeter particles");
-    const double R0 = rsum / static_cast<double>(sum.perimeter);
+    const CavityNucleus nu = nucleate_cavity(g, cx, cy, cfg.a0_over_lc);
+    const std::vector<double>& r = nu.r_init;
+    const std::vector<std::uint8_t>& gone = nu.gone;
+    const std::vector<std::uint8_t>& perim = nu.perim;
+    sum.perimeter = nu.perimeter;
+    const double R0 = nu.r_mean;
     double t_end = cfg.end_time();
     if (cfg.boundary == BoundaryMode::stop_at_wave && !cfg.delta_a_over_lc)
         t_end = (inscribed_radius(lp.nx, lp.ny) - R0) / k0.C_L;

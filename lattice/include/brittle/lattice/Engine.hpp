@@ -196,7 +196,13 @@ public:
     const std::vector<double>& vy() const { return vy_; }
     const std::vector<double>& fx() const { return fx_; }
     const std::vector<double>& fy() const { return fy_; }
-    /// 1/m_i; 0 marks a particle whose motion is prescribed (a driven particle).
+    /// 1/m_i; 0 marks a particle whose motion is prescribed (a driven or removed particle),
+    /// which the integrators then leave to its driver.  Every particle has the mass
+    /// kParticleMass (Constants.hpp): the kinetic energy, the damping layer's energy and the
+    /// stability bound use it, also for driven particles, whose inverse mass is 0.  So
+    /// inv_mass is a driven flag as much as a mass; a lattice of unequal masses needs a mass
+    /// array of its own beside it (the drivers of the cavity, tension, biaxial and md
+    /// set-ups write inv_mass()[i] = 0 directly).
     std::vector<double>& inv_mass() { return inv_m_; }
     const std::vector<double>& inv_mass() const { return inv_m_; }
     /// Removes particle i from the dynamics (cavity nucleation): it gets no forces,
