@@ -6,22 +6,21 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 
 #include <fmt/format.h>
 
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/lattice/LinkLaws.hpp"
+#include "../LatticeGeometry.hpp"
 
 namespace fs = std::filesystem;
 
 namespace brittle::lattice {
 namespace {
 
-/// Row spacing √3/2 of the triangular lattice [l_c] (as in Cavity.cpp).
-constexpr double kRowSpacing = 0.5 * kSqrt3;
-/// Contact distance of never-linked pairs, λ̄ (Engine.cpp kContactDistance) [l_c].
-constexpr double kContactDistance = kMeanLinkLength;
 /// Neighbour-list skin of the deck [l_c] (LAMMPS `neighbor`; in.bond2d uses the same).
 constexpr double kNeighborSkin = 0.3;
 /// LAMMPS's estimate of the longest bond, as a multiple of the longest rest length
@@ -42,12 +41,6 @@ constexpr int kTypeColumns = 7;
 constexpr int kTypeRows = 6;
 /// Half-thickness of the 2D slab (LAMMPS needs a periodic z extent) [l_c].
 constexpr double kSlabHalf = 0.5;
-
-/// Half-extent of the smaller side of an nx × ny lattice [l_c] (Cavity.cpp inscribed_radius).
-double inscribed_radius(int nx, int ny) {
-    const double w = (nx - 1) + 0.5, h = (ny - 1) * kRowSpacing;
-    return 0.5 * std::min(w, h);
-}
 
 std::string num(double x) { return fmt::format("{:.17g}", x); }
 
@@ -86,18 +79,6 @@ std::vector<std::pair<std::size_t, std::size_t>> cluster(const std::vector<std::
     }
     return out;
 }
-
-/// The compression law of the scene as a callable pair (force, energy) for r < r0.
-struct Compression {
-    CompressionKind kind;
-    double B;
-    double force(double r, double r0, double k) const {
-        return kind == CompressionKind::born_mayer ? BornMayerCompression{B}.force(r, r0, k) : HookeCompression{}.force(r, r0, k);
-    }
-    double energy(double r, double r0, double k) const {
-        return kind == CompressionKind::born_mayer ? BornMayerCompression{B}.energy(r, r0, k) : HookeCompression{}.energy(r, r0, k);
-    }
-};
 
 /// Uniform grid of n points with r0 on a node covering [lo_req, hi_req].
 void table_range(LammpsBondClass& c, double lo_req, double hi_req, int n) {
@@ -197,34 +178,38 @@ double write_lattice(const Geometry& g, const LatticeParams& lp, const std::vect
         sum.rms_prestrain = std::sqrt(pre2 / nw);
         sum.rms_k_error = std::sqrt(kerr2 / nw);
     }
+    // the engine's link law: rupture lengths here, the tables in lammps_bond_table / lammps_pair_table
+    const AnyLinkLaw law = link_law(lp);
     // bond types: 1 … G_links the tension bonds of the link classes, then one compression
     // type per class (links first, then contact_only)
     auto tension_type = [&](std::size_t grp) { return static_cast<std::int64_t>(grp + 1); };
     auto compression_type = [&](std::size_t grp) { return static_cast<std::int64_t>(link_groups + grp + 1); };
     double max_hi = kContactDistance;
     const double lo_frac = 1.0 - opt.compression_range;
-    for (std::size_t grp = 0; grp < link_groups; ++grp) {
-        const Group& gr = groups[grp];
-        LammpsBondClass c{LammpsBondClass::Kind::tension, false, gr.r0, gr.k, gr.members, 0.0, 0.0, 0.0};
-        // without breaking a link may stretch as far as it may compress
-        c.r_break = lp.breaking ? gr.r0 * (1.0 + lp.eps_cr) : 0.0;
-        table_range(c, gr.r0 * lo_frac, lp.breaking ? c.r_break + opt.tension_margin : gr.r0 * (1.0 + opt.compression_range),
-                    opt.table_points);
-        sum.classes.push_back(c);
-    }
-    for (std::size_t grp = 0; grp < groups.size(); ++grp) {
-        const Group& gr = groups[grp];
-        LammpsBondClass c{LammpsBondClass::Kind::compression, gr.contact_only, gr.r0, gr.k, gr.members, 0.0, 0.0, 0.0};
-        // released once opened by release_margin beyond the breaking length (never, for an
-        // unbreakable link)
-        const bool release = gr.contact_only || lp.breaking;
-        c.r_break = release ? gr.r0 * (1.0 + lp.eps_cr) + opt.release_margin : 0.0;
-        // a contact_only pair is handed to the pair contact (at λ̄) only where that is zero
-        if (gr.contact_only && pair_contacts) c.r_break = std::max(c.r_break, kContactDistance);
-        table_range(c, gr.r0 * lo_frac, release ? c.r_break + opt.tension_margin : gr.r0 * (1.0 + opt.compression_range),
-                    opt.table_points);
-        sum.classes.push_back(c);
-    }
+    std::visit([&](const auto& l) {  // the classes' rupture lengths from the law, inlined
+        for (std::size_t grp = 0; grp < link_groups; ++grp) {
+            const Group& gr = groups[grp];
+            LammpsBondClass c{LammpsBondClass::Kind::tension, false, gr.r0, gr.k, gr.members, 0.0, 0.0, 0.0};
+            // without breaking a link may stretch as far as it may compress
+            c.r_break = lp.breaking ? l.rupture_length(gr.r0) : 0.0;
+            table_range(c, gr.r0 * lo_frac, lp.breaking ? c.r_break + opt.tension_margin : gr.r0 * (1.0 + opt.compression_range),
+                        opt.table_points);
+            sum.classes.push_back(c);
+        }
+        for (std::size_t grp = 0; grp < groups.size(); ++grp) {
+            const Group& gr = groups[grp];
+            LammpsBondClass c{LammpsBondClass::Kind::compression, gr.contact_only, gr.r0, gr.k, gr.members, 0.0, 0.0, 0.0};
+            // released once opened by release_margin beyond the breaking length (never, for an
+            // unbreakable link)
+            const bool release = gr.contact_only || lp.breaking;
+            c.r_break = release ? l.rupture_length(gr.r0) + opt.release_margin : 0.0;
+            // a contact_only pair is handed to the pair contact (at λ̄) only where that is zero
+            if (gr.contact_only && pair_contacts) c.r_break = std::max(c.r_break, kContactDistance);
+            table_range(c, gr.r0 * lo_frac, release ? c.r_break + opt.tension_margin : gr.r0 * (1.0 + opt.compression_range),
+                        opt.table_points);
+            sum.classes.push_back(c);
+        }
+    }, law);
     for (const auto& c : sum.classes) max_hi = std::max(max_hi, c.r_hi);
     if (sum.classes.size() > opt.max_types)
         throw ValidityError("lattice LAMMPS export",
@@ -290,7 +275,7 @@ double write_lattice(const Geometry& g, const LatticeParams& lp, const std::vect
         AtomicFile coeffs(dir / "bond_coeffs.lammps");
         coeffs.stream() << "# bond types of " << header << "\n# type file section: tension bonds (Hookean "
                         << "above r0; breaks at eps_cr) and compression bonds ("
-                        << (lp.compression == CompressionKind::born_mayer ? "Born-Mayer (2.16)" : "Hookean")
+                        << std::visit([](const auto& l) { return std::decay_t<decltype(l)>::kLabel; }, law)
                         << " below r0, of links and of contact_only pairs)\n";
         for (std::size_t f0 = 0; f0 < sum.classes.size(); f0 += kSectionsPerFile) {
             const fs::path rel = fs::path("tables") / fmt::format("bonds_{:05d}.table", f0 / kSectionsPerFile);
@@ -398,34 +383,39 @@ void write_deck_preamble(std::ostream& o, const std::string& header, const Lammp
 
 std::vector<LammpsTableRow> lammps_bond_table(const LammpsBondClass& c, const LatticeParams& p, int n) {
     if (n < 3) throw Error("lattice: LAMMPS tables need at least 3 points");
-    const Compression comp{p.compression, p.wall_B};
     const double d = (c.r_hi - c.r_lo) / (n - 1);
     const auto nc = static_cast<int>(std::lround((c.r0 - c.r_lo) / d));
     std::vector<LammpsTableRow> rows(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-        // r0 exactly on node nc, so the kink of the law sits on the grid
-        const double r = i == nc ? c.r0 : c.r0 + (i - nc) * d;
-        LammpsTableRow& row = rows[static_cast<std::size_t>(i)];
-        row = {r, 0.0, 0.0};
-        if (c.kind == LammpsBondClass::Kind::tension && r > c.r0) {
-            row.e = 0.5 * c.k * (r - c.r0) * (r - c.r0);  // Hookean tension, E = k (r − r0)²/2
-            row.f = -c.k * (r - c.r0);
-        } else if (c.kind == LammpsBondClass::Kind::compression && r < c.r0) {
-            row.e = comp.energy(r, c.r0, c.k);
-            row.f = comp.force(r, c.r0, c.k);
+    // an intact link is a tension bond (the law above r0) plus a compression bond (the
+    // broken-link / contact branch, which is the law below r0 and nothing above it)
+    std::visit([&](const auto& law) {
+        for (int i = 0; i < n; ++i) {
+            // r0 exactly on node nc, so the kink of the law sits on the grid
+            const double r = i == nc ? c.r0 : c.r0 + (i - nc) * d;
+            LammpsTableRow& row = rows[static_cast<std::size_t>(i)];
+            row = {r, 0.0, 0.0};
+            if (c.kind == LammpsBondClass::Kind::tension && r > c.r0) {
+                row.e = law.energy(r, c.r0, c.k);
+                row.f = law.force(r, c.r0, c.k);
+            } else if (c.kind == LammpsBondClass::Kind::compression && r < c.r0) {
+                row.e = law.contact_energy(r, c.r0, c.k);
+                row.f = law.contact_force(r, c.r0, c.k);
+            }
         }
-    }
+    }, link_law(p));
     return rows;
 }
 
 std::vector<LammpsTableRow> lammps_pair_table(const LatticeParams& p, double r_lo, int n) {
     if (n < 3) throw Error("lattice: LAMMPS tables need at least 3 points");
-    const Compression comp{p.compression, p.wall_B};
     std::vector<LammpsTableRow> rows(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-        const double r = i + 1 == n ? kContactDistance : r_lo + (kContactDistance - r_lo) * i / (n - 1);
-        rows[static_cast<std::size_t>(i)] = {r, comp.energy(r, kContactDistance, p.k_mean), comp.force(r, kContactDistance, p.k_mean)};
-    }
+    std::visit([&](const auto& law) {  // the engine's contact branch at λ̄ with k̄
+        for (int i = 0; i < n; ++i) {
+            const double r = i + 1 == n ? kContactDistance : r_lo + (kContactDistance - r_lo) * i / (n - 1);
+            rows[static_cast<std::size_t>(i)] = {r, law.contact_energy(r, kContactDistance, p.k_mean),
+                                                 law.contact_force(r, kContactDistance, p.k_mean)};
+        }
+    }, link_law(p));
     return rows;
 }
 
@@ -445,28 +435,14 @@ LammpsExportSummary export_lammps(const CavityConfig& config_in, const LammpsExp
     const std::size_t n = g.size();
 
     LammpsExportSummary sum;
-    // ---- the cavity and its rim, as Cavity.cpp's Rim builds them ------------------------------
+    // ---- the cavity and its rim: the nucleus the cavity experiment makes ----------------------
     const double cx = 0.5 * (g.xmin + g.xmax), cy = 0.5 * (g.ymin + g.ymax);
-    std::vector<double> r(n);
-    for (std::size_t i = 0; i < n; ++i) r[i] = std::hypot(g.x[i] - cx, g.y[i] - cy);
-    std::vector<std::uint8_t> gone(n, 0), perim(n, 0);
-    if (cfg.a0_over_lc <= 0.0) gone[static_cast<std::size_t>(std::min_element(r.begin(), r.end()) - r.begin())] = 1;
-    else
-        for (std::size_t i = 0; i < n; ++i) gone[i] = r[i] < cfg.a0_over_lc;
-    for (std::size_t l = 0; l < g.links(); ++l) {
-        if (g.link_state[l] != LinkState::intact) continue;
-        const auto a = static_cast<std::size_t>(g.link_i[l]), b = static_cast<std::size_t>(g.link_j[l]);
-        if (gone[a] && !gone[b]) perim[b] = 1;
-        if (gone[b] && !gone[a]) perim[a] = 1;
-    }
-    double rsum = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-        if (perim[i]) {
-            rsum += r[i];
-            ++sum.perimeter;
-        }
-    if (sum.perimeter == 0) throw Error("lattice: the cavity has no perimeter particles");
-    const double R0 = rsum / static_cast<double>(sum.perimeter);
+    const CavityNucleus nu = nucleate_cavity(g, cx, cy, cfg.a0_over_lc);
+    const std::vector<double>& r = nu.r_init;
+    const std::vector<std::uint8_t>& gone = nu.gone;
+    const std::vector<std::uint8_t>& perim = nu.perim;
+    sum.perimeter = nu.perimeter;
+    const double R0 = nu.r_mean;
     double t_end = cfg.end_time();
     if (cfg.boundary == BoundaryMode::stop_at_wave && !cfg.delta_a_over_lc)
         t_end = (inscribed_radius(lp.nx, lp.ny) - R0) / k0.C_L;

@@ -53,6 +53,12 @@ struct LatticeParams {
     bool periodic_x = false;
 };
 
+/// The link law of a lattice (LinkLaws.hpp): its compression branch (lattice.compression,
+/// wall_B), its rupture strain eps_cr and whether links break.  The one place where the
+/// scene's choice of law becomes a law; the engine, its diagnostics and the LAMMPS export
+/// all use the object it returns.
+AnyLinkLaw link_law(const LatticeParams& p);
+
 /// Fewest columns of a periodic lattice: the overlap search of the disorder generator
 /// spans ±3 columns (7 distinct ones) and the cell list needs ≥ 3 cells across the
 /// period (docs/equations/lattice_periodic.md PB4) [-].
@@ -191,7 +197,13 @@ public:
     const std::vector<double>& vy() const { return vy_; }
     const std::vector<double>& fx() const { return fx_; }
     const std::vector<double>& fy() const { return fy_; }
-    /// 1/m_i; 0 marks a particle whose motion is prescribed (a driven particle).
+    /// 1/m_i; 0 marks a particle whose motion is prescribed (a driven or removed particle),
+    /// which the integrators then leave to its driver.  Every particle has the mass
+    /// kParticleMass (Constants.hpp): the kinetic energy, the damping layer's energy and the
+    /// stability bound use it, also for driven particles, whose inverse mass is 0.  So
+    /// inv_mass is a driven flag as much as a mass; a lattice of unequal masses needs a mass
+    /// array of its own beside it (the drivers of the cavity, tension, biaxial and md
+    /// set-ups write inv_mass()[i] = 0 directly).
     std::vector<double>& inv_mass() { return inv_m_; }
     const std::vector<double>& inv_mass() const { return inv_m_; }
     /// Removes particle i from the dynamics (cavity nucleation): it gets no forces,
@@ -258,6 +270,8 @@ public:
     void visit_pairs(const std::function<void(const PairView&)>& visit) const;
     std::size_t active_contacts() const;
     const LatticeParams& params() const { return p_; }
+    /// The link law the force loops and the diagnostics use (link_law(params())).
+    const AnyLinkLaw& law() const { return law_; }
     /// Chooses the force loop: the gather-free stencil (default when the topology allows)
     /// or the ELL gather loop (the oracle in the tests).  Returns whether the stencil is on.
     bool set_stencil(bool on) { stencil_ = on && stencil_ok_; return stencil_; }
@@ -317,14 +331,15 @@ public:
 
 private:
     std::vector<std::shared_ptr<ForceTerm>> terms_;  ///< extra force terms, evaluated after links and contacts
-    template <class Law, class Image> void compute_forces_impl(const Law& laws, const Image& image);
+    template <class Law, class Image> void compute_forces_impl(const Law& law, const Image& image);
     void build_slots();   ///< per-particle CSR link slots from the link arrays
     void rebuild_contacts();
     void compact_slots();
     template <class F> void for_pairs(F&& visit) const;   ///< visit_pairs without std::function
-    void apply_breaks();
+    template <class Law> void apply_breaks(const Law& law);
 
     LatticeParams p_;
+    AnyLinkLaw law_;   ///< link_law(p_), visited once per compute_forces and for_pairs
     double dt_;
     int threads_;
     double t_ = 0.0;
@@ -358,7 +373,7 @@ private:
     // sit at [d][i], neighbours at fixed offsets within a row, so the force loop streams
     // contiguous arrays without gathers and evaluates each link once (its reaction is a
     // shifted add in a second pass).  Falls back to the ELL gather loop otherwise.
-    template <class Law> void compute_forces_stencil(const Law& laws);
+    template <class Law> void compute_forces_stencil(const Law& law);
     void build_stencil();
     bool stencil_ = false, stencil_ok_ = false;
     int nx_ = 0, ny_ = 0;
@@ -367,7 +382,6 @@ private:
     std::vector<double> st_fx_[3], st_fy_[3];              ///< force on the lower end
     std::vector<std::int32_t> st_link_[3];                 ///< link index (−1: none)
     std::vector<std::int64_t> link_st_;                    ///< link → d·N + i
-    std::vector<std::uint8_t> row_over_;
     // contact_only links (never linked, initially closer than λ̄) outside the ELL block
     std::vector<std::int64_t> extra_start_;
     std::vector<std::int32_t> extra_j_;
