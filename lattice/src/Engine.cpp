@@ -67,6 +67,7 @@ AnyLinkLaw link_law(const LatticeParams& p) {
     switch (p.compression) {  // no default: a new CompressionKind without a law is a compiler warning
     case CompressionKind::born_mayer: return BornMayerLink{BornMayerCompression{p.wall_B}, stretch_cr, p.breaking};
     case CompressionKind::hooke: return HookeLink{HookeCompression{}, stretch_cr, p.breaking};
+    case CompressionKind::count: break;  // the choice tables' size, never a value
     }
     throw Error("lattice: unknown compression law");
 }
