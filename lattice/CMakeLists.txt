@@ -1,26 +1,48 @@
-# brittle::lattice — particle dynamics of a disordered brittle lattice and the
-# cylindrical cavity-expansion virtual experiment (§2.2, §3.4).
+# The lattice module is three libraries, each on top of the one before it:
+#   brittle::lattice              the engine core: particle dynamics of a disordered brittle
+#                                 lattice (Engine, link laws, contacts, guards, the Integrator and
+#                                 ForceTerm interfaces), the cavity, tension and biaxial runs,
+#                                 sweeps, checkpoints (src/checkpoint) and the LAMMPS export
+#                                 (src/lammps) (§2.2, §3.4);
+#   brittle::md                   the molecular-dynamics toolbox on that engine (src/md): pair
+#                                 potentials, PairTerm and VerletList, Box, the integrators and the
+#                                 Nosé–Hoover thermostat, units, variable cells, temperature,
+#                                 stress, the [md] scene table and its checkpoint sections (§2.1);
+#   brittle::lattice_experiments  the tests of the monograph (src/experiments: §3.1, §3.2,
+#                                 Appendix D), on the core and, for the MD ones, on brittle::md.
+# brittle-lattice links the last; the core never includes md/ or experiments/ headers.
 brittle_add_module(lattice
   SOURCES src/Geometry.cpp src/Engine.cpp src/Cavity.cpp src/Config.cpp src/Output.cpp
           src/QuasiStatic.cpp src/Tension.cpp src/TensionConfig.cpp src/TensionOutput.cpp src/Biaxial.cpp src/BiaxialConfig.cpp
           src/Sweep.cpp src/RunProgress.cpp
+          src/checkpoint/Checkpoint.cpp src/checkpoint/StepLoop.cpp
+          src/lammps/LammpsExport.cpp
   PUBLIC_LIBS brittle::common
   PRIVATE_LIBS OpenMP::OpenMP_CXX fmt::fmt)
-# Areas in their own folders add their sources to brittle_lattice (target_sources) in
-# src/<area>/sources.cmake: md (issue 5 toolbox), experiments (issue 5 tests of the book), periodic (issue 5 lateral periodicity),
-# checkpoint (issue 10), lammps (issue 10 export).  The app may add files in app/<area>.cmake.
-foreach(area md experiments checkpoint lammps periodic)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/sources.cmake OPTIONAL)
+brittle_add_module(md
+  SOURCES src/md/PairTerm.cpp src/md/Integrators.cpp src/md/System.cpp src/md/Thermostat.cpp src/md/Temperature.cpp
+          src/md/VariableCell.cpp src/md/Config.cpp src/md/Stress.cpp src/md/Units.cpp src/md/Checkpoint.cpp
+  PUBLIC_LIBS brittle::lattice
+  PRIVATE_LIBS OpenMP::OpenMP_CXX fmt::fmt GSL::gsl Boost::headers)
+brittle_add_module(lattice_experiments
+  SOURCES src/experiments/Experiments.cpp src/experiments/ElasticTransition.cpp src/experiments/ConcreteImpact.cpp
+          src/experiments/MdTools.cpp src/experiments/MdExperiment.cpp src/experiments/TaylorImpact.cpp
+          src/experiments/PlateImpact.cpp src/experiments/Defects.cpp
+  PUBLIC_LIBS brittle::lattice brittle::md
+  PRIVATE_LIBS OpenMP::OpenMP_CXX fmt::fmt Boost::headers)
+brittle_add_executable(brittle-lattice SOURCES app/main.cpp LIBS brittle::lattice_experiments CLI11::CLI11 fmt::fmt)
+# The app's subcommands in their own folders add their files in app/<area>.cmake.
+foreach(area checkpoint lammps)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/app/${area}.cmake)
 endforeach()
-brittle_add_executable(brittle-lattice SOURCES app/main.cpp LIBS brittle::lattice CLI11::CLI11 fmt::fmt)
-foreach(area md experiments checkpoint lammps periodic)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/app/${area}.cmake OPTIONAL)
+# The force loops (links, contacts, the md pair term) are the hot spot: let the compiler use
+# the build machine's vector units (AVX2/AVX-512 gathers, vector sqrt) and drop errno from
+# sqrt.  The three libraries share the flags, so that code moved between them computes the
+# same bits.  Binaries are built where they run (scripts/build); switch off for a portable build.
+option(BRITTLE_LATTICE_NATIVE "Compile the lattice libraries for the build machine's CPU (-march=native)" ON)
+foreach(lib brittle_lattice brittle_md brittle_lattice_experiments)
+  target_compile_options(${lib} PRIVATE -fno-math-errno)
+  if(BRITTLE_LATTICE_NATIVE)
+    target_compile_options(${lib} PRIVATE -march=native -mprefer-vector-width=512)
+  endif()
 endforeach()
-# The force loop is the hot spot: let the compiler use the build machine's vector
-# units (AVX2/AVX-512 gathers, vector sqrt) and drop errno from sqrt.  Binaries are
-# built where they run (scripts/build); switch off for a portable build.
-option(BRITTLE_LATTICE_NATIVE "Compile brittle::lattice for the build machine's CPU (-march=native)" ON)
-target_compile_options(brittle_lattice PRIVATE -fno-math-errno)
-if(BRITTLE_LATTICE_NATIVE)
-  target_compile_options(brittle_lattice PRIVATE -march=native -mprefer-vector-width=512)
-endif()

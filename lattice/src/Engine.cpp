@@ -883,7 +883,8 @@ double Engine::stable_dt() const { return integrator_->stability_bound() / max_f
 double Engine::suggested_dt() const {
     // half the linear-stability limit, and small enough that the O((ω δt)²/4) energy
     // oscillation of Verlet stays below half the guard's threshold
-    return std::min(0.5 * integrator_->stability_bound(), std::sqrt(2.0 * guards_.max_energy_error)) / max_frequency_bound();
+    const double half = 0.5 * integrator_->stability_bound();
+    return (guards_.check_energy ? std::min(half, std::sqrt(2.0 * guards_.max_energy_error)) : half) / max_frequency_bound();
 }
 
 void Engine::check(const char* where) {
@@ -913,7 +914,7 @@ void Engine::check(const char* where) {
     const double scale = std::max({std::abs(e.work_in), std::abs(energy0_), guards_.energy_floor});
     const double err = std::abs(e.total() - energy0_) / scale;
     if (!std::isfinite(err)) fail(2, "non-finite energy", suggested_dt());
-    if (err > guards_.max_energy_error) {
+    if (guards_.check_energy && err > guards_.max_energy_error) {
         std::ostringstream c;
         c << "energy error " << err << " exceeds " << guards_.max_energy_error
           << " (E_total = K + V + rupture + damped - work = " << e.total() << ", initially " << energy0_ << ")";

@@ -1,7 +1,7 @@
 brittle_add_test(lattice_tests
   SOURCES test_laws.cpp test_engine.cpp test_cavity.cpp test_cavity_rim.cpp test_tension.cpp test_biaxial.cpp
           test_progress.cpp
-  LIBS brittle::lattice
+  LIBS brittle::lattice_experiments
   LABELS lattice)
 # Sweeps (issue 10): the rows run the brittle-lattice binary, so build it first.
 brittle_add_test(lattice_sweep_tests

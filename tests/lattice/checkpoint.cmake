@@ -9,6 +9,6 @@ add_dependencies(lattice_checkpoint_tests brittle-lattice)
 brittle_add_test(lattice_checkpoint_experiment_tests
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/checkpoint/test_checkpoint_experiments.cpp
           ${CMAKE_CURRENT_LIST_DIR}/checkpoint/test_checkpoint_md.cpp
-  LIBS brittle::lattice nlohmann_json::nlohmann_json
+  LIBS brittle::lattice_experiments nlohmann_json::nlohmann_json
   LABELS lattice)
 add_dependencies(lattice_checkpoint_experiment_tests brittle-lattice)

@@ -2,8 +2,8 @@
 brittle_add_test(lattice_experiments_tests
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/experiments/test_elastic_transition.cpp
           ${CMAKE_CURRENT_LIST_DIR}/experiments/test_concrete.cpp
-          ${CMAKE_CURRENT_LIST_DIR}/experiments/test_lj_tests.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/experiments/test_md_experiments.cpp
           ${CMAKE_CURRENT_LIST_DIR}/experiments/test_defects.cpp
           ${CMAKE_CURRENT_LIST_DIR}/experiments/test_burgers.cpp
-  LIBS brittle::lattice
+  LIBS brittle::lattice_experiments
   LABELS lattice experiments)

@@ -1,6 +1,6 @@
-// Checkpoints of the step-loop runs (the LJ Taylor and planar-impact tests, issue 5):
-// CSV rows held for a checkpoint, the md pair list and snapshot frames as sections, and
-// StepLoopCheckpoints (docs/scenes/lattice_checkpoint.md).
+// Checkpoints of the step-loop runs (the MD Taylor and planar-impact tests among them): CSV
+// rows held for a checkpoint, snapshot frames as a section, and StepLoopCheckpoints
+// (docs/scenes/lattice_checkpoint.md).  The md sections are md/Checkpoint.hpp's.
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -9,7 +9,6 @@
 
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Output.hpp"
-#include "brittle/lattice/md/PairTerm.hpp"
 
 namespace brittle::lattice {
 namespace {
@@ -65,50 +64,7 @@ void CsvRows::load(std::string_view bytes, const std::string& what) {
     rows_ = std::move(rows);
 }
 
-// ---- md pair list and snapshot frames -----------------------------------------------------
-namespace {
-void put_box(ByteWriter& w, const md::Box& b) {
-    for (double v : {b.ax, b.ay, b.bx, b.by}) w.f64(v);
-    w.u8(b.periodic_a);
-    w.u8(b.periodic_b);
-}
-md::Box get_box(ByteReader& r) {
-    md::Box b;
-    for (double* v : {&b.ax, &b.ay, &b.bx, &b.by}) *v = r.f64();
-    b.periodic_a = r.u8() != 0;
-    b.periodic_b = r.u8() != 0;
-    return b;
-}
-}  // namespace
-
-std::string encode_pair_list(const md::PairTerm& pair) {
-    const md::VerletList::Reference ref = pair.list_reference();
-    ByteWriter w;
-    put_box(w, pair.box());
-    w.u8(ref.built);
-    w.i64(ref.rebuilds);
-    w.vec(ref.x);
-    w.vec(ref.y);
-    put_box(w, ref.box);
-    return std::move(w.bytes());
-}
-
-void restore_pair_list(md::PairTerm& pair, std::string_view bytes, const std::string& what) {
-    ByteReader r(bytes, what + " [pairs]");
-    const md::Box box = get_box(r);
-    md::VerletList::Reference ref;
-    ref.built = r.u8() != 0;
-    ref.rebuilds = static_cast<int>(r.i64());
-    ref.x = r.vec<double>();
-    ref.y = r.vec<double>();
-    ref.box = get_box(r);
-    r.expect_done();
-    if (ref.x.size() != ref.y.size() || (ref.built && ref.x.size() != pair.list().atoms()))
-        throw CheckpointError(what + " [pairs]: the list's reference has another number of atoms");
-    pair.set_box(box);
-    pair.restore_list(ref);
-}
-
+// ---- snapshot frames ----------------------------------------------------------------------
 std::string encode_frames(const SnapshotWriter& s) {
     ByteWriter w;
     w.u64(s.frames().size());

@@ -15,7 +15,8 @@
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
 #include "brittle/lattice/experiments/ElasticTransition.hpp"
-#include "brittle/lattice/experiments/LjTests.hpp"
+#include "brittle/lattice/experiments/PlateImpact.hpp"
+#include "brittle/lattice/experiments/TaylorImpact.hpp"
 
 namespace fs = std::filesystem;
 
@@ -138,7 +139,7 @@ int run_taylor_scene(Scene& scene, const SceneRunOptions& o) {
     TaylorConfig c = read_taylor_config(scene);
     scene.finish();
     if (o.quick) c = quick_taylor(c);
-    c.md.threads = o.threads;
+    c.threads = o.threads;
     const fs::path out = prepare_output(scene, o);
     const TaylorResult r = run_taylor(c, out, resumable_hooks(o));
     if (stopped_for_resume(r.stop_reason)) return static_cast<int>(ExitCode::interrupted);  // outputs on --resume
@@ -154,7 +155,7 @@ int run_plate_scene(Scene& scene, const SceneRunOptions& o) {
     PlateImpactConfig c = read_plate_impact_config(scene);
     scene.finish();
     if (o.quick) c = quick_plate_impact(c);
-    c.md.threads = o.threads;
+    c.threads = o.threads;
     const fs::path out = prepare_output(scene, o);
     const PlateImpactResult r = run_plate_impact(c, out, resumable_hooks(o));
     if (stopped_for_resume(r.stop_reason)) return static_cast<int>(ExitCode::interrupted);  // outputs on --resume

@@ -1,4 +1,5 @@
-// md: the integrators of §2.1 behind the lattice Integrator interface (issue 5).
+// md: the integrators of §2.1 behind the lattice Integrator interface, their checkpointed
+// history and the registry a scene selects them from.
 #include "brittle/lattice/md/Integrators.hpp"
 
 #include <algorithm>
@@ -9,26 +10,13 @@
 #include <utility>
 
 #include "brittle/common/Error.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
 
 namespace brittle::lattice::md {
 namespace {
 
 using State = std::vector<double>;
 
-/// Whether the engine still holds the x, v an integrator left after its last step.
-bool untouched(const Engine& e, const State& xs, const State& ys, const State& us, const State& ws) {
-    const std::size_t n = e.size();
-    if (xs.size() != n) return false;
-    const std::size_t b = n * sizeof(double);
-    return std::memcmp(xs.data(), e.x().data(), b) == 0 && std::memcmp(ys.data(), e.y().data(), b) == 0 &&
-           std::memcmp(us.data(), e.vx().data(), b) == 0 && std::memcmp(ws.data(), e.vy().data(), b) == 0;
-}
-void remember(const Engine& e, State& xs, State& ys, State& us, State& ws) {
-    xs = e.x();
-    ys = e.y();
-    us = e.vx();
-    ws = e.vy();
-}
 /// Moves every particle by (dx, dy) through Engine::drift (so the engine's list travel and
 /// step-size bookkeeping see it); dx, dy come back unchanged.
 void displace(Engine& e, State& dx, State& dy) {
@@ -47,12 +35,45 @@ void finish(Engine& e, Driver* driver, double h) {
 }
 }  // namespace
 
+// ---- StepRecord -------------------------------------------------------------------------------
+bool StepRecord::matches(const Engine& e) const {
+    const std::size_t n = e.size();
+    if (x.size() != n) return false;
+    const std::size_t b = n * sizeof(double);
+    return std::memcmp(x.data(), e.x().data(), b) == 0 && std::memcmp(y.data(), e.y().data(), b) == 0 &&
+           std::memcmp(vx.data(), e.vx().data(), b) == 0 && std::memcmp(vy.data(), e.vy().data(), b) == 0;
+}
+void StepRecord::take(const Engine& e) {
+    x = e.x();
+    y = e.y();
+    vx = e.vx();
+    vy = e.vy();
+}
+void StepRecord::save(ByteWriter& w) const {
+    for (const auto* v : {&x, &y, &vx, &vy}) w.vec(*v);
+}
+void StepRecord::load(ByteReader& r) {
+    for (auto* v : {&x, &y, &vx, &vy}) *v = r.vec<double>();
+}
+
+namespace {
+/// Each vector of `vs`, then the record.
+void save_history(ByteWriter& w, std::initializer_list<const State*> vs, const StepRecord& left) {
+    for (const State* v : vs) w.vec(*v);
+    left.save(w);
+}
+void load_history(ByteReader& r, std::initializer_list<State*> vs, StepRecord& left) {
+    for (State* v : vs) *v = r.vec<double>();
+    left.load(r);
+}
+}  // namespace
+
 // ---- position Verlet (2.3) ------------------------------------------------------------------
 void PositionVerlet::step(Engine& e, Driver* driver) {
     const std::size_t n = e.size();
     const double h = e.dt(), h2 = h * h;
     const auto& im = e.inv_mass();
-    if (!untouched(e, xs_, ys_, us_, ws_)) {  // (re)start: x_{n−1} from x_n, v_n, a_n (Taylor, O(h³))
+    if (!left_.matches(e)) {  // (re)start: x_{n−1} from x_n, v_n, a_n (Taylor, O(h³))
         xp_.resize(n);
         yp_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -77,15 +98,18 @@ void PositionVerlet::step(Engine& e, Driver* driver) {
     }
     refresh_vmax(e);
     finish(e, driver, h);
-    remember(e, xs_, ys_, us_, ws_);
+    left_.take(e);
 }
+
+void PositionVerlet::save(ByteWriter& w) const { save_history(w, {&xp_, &yp_}, left_); }
+void PositionVerlet::load(ByteReader& r) { load_history(r, {&xp_, &yp_}, left_); }
 
 // ---- leap-frog ------------------------------------------------------------------------------
 void LeapFrog::step(Engine& e, Driver* driver) {
     const std::size_t n = e.size();
     const double h = e.dt();
     const auto& im = e.inv_mass();
-    if (!untouched(e, xs_, ys_, us_, ws_)) {  // (re)start: v_{n+1/2} = v_n + h a_n/2
+    if (!left_.matches(e)) {  // (re)start: v_{n+1/2} = v_n + h a_n/2
         uh_.resize(n);
         wh_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -111,15 +135,18 @@ void LeapFrog::step(Engine& e, Driver* driver) {
     }
     refresh_vmax(e);
     finish(e, driver, h);
-    remember(e, xs_, ys_, us_, ws_);
+    left_.take(e);
 }
+
+void LeapFrog::save(ByteWriter& w) const { save_history(w, {&uh_, &wh_}, left_); }
+void LeapFrog::load(ByteReader& r) { load_history(r, {&uh_, &wh_}, left_); }
 
 // ---- Beeman ---------------------------------------------------------------------------------
 void Beeman::step(Engine& e, Driver* driver) {
     const std::size_t n = e.size();
     const double h = e.dt(), h2 = h * h;
     const auto& im = e.inv_mass();
-    if (!untouched(e, xs_, ys_, us_, ws_)) {  // (re)start: a_{n−1} = a_n
+    if (!left_.matches(e)) {  // (re)start: a_{n−1} = a_n
         axp_.resize(n);
         ayp_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -147,8 +174,11 @@ void Beeman::step(Engine& e, Driver* driver) {
     ayp_.swap(ay);
     refresh_vmax(e);
     finish(e, driver, h);
-    remember(e, xs_, ys_, us_, ws_);
+    left_.take(e);
 }
+
+void Beeman::save(ByteWriter& w) const { save_history(w, {&axp_, &ayp_}, left_); }
+void Beeman::load(ByteReader& r) { load_history(r, {&axp_, &ayp_}, left_); }
 
 // ---- Gear 5-value predictor–corrector -----------------------------------------------------------
 namespace {
@@ -242,7 +272,7 @@ void Gear5::step(Engine& e, Driver* driver) {
     const auto& im = e.inv_mass();
     const State* pos[2] = {&e.x(), &e.y()};
     const State* frc[2] = {&e.fx(), &e.fy()};
-    if (!untouched(e, xs_, ys_, us_, ws_)) restart(e);
+    if (!left_.matches(e)) restart(e);
     // predictor (Taylor / Pascal triangle), then move the engine to the predicted positions
     dx_.resize(n);
     dy_.resize(n);
@@ -277,7 +307,18 @@ void Gear5::step(Engine& e, Driver* driver) {
     }
     refresh_vmax(e);
     finish(e, driver, h);
-    remember(e, xs_, ys_, us_, ws_);
+    left_.take(e);
+}
+
+void Gear5::save(ByteWriter& w) const {
+    for (const auto& k : r_)
+        for (const auto& c : k) w.vec(c);
+    left_.save(w);
+}
+void Gear5::load(ByteReader& r) {
+    for (auto& k : r_)
+        for (auto& c : k) c = r.vec<double>();
+    left_.load(r);
 }
 
 // ---- Boost.Odeint steppers ------------------------------------------------------------------------
@@ -308,7 +349,9 @@ void unpack_velocities(Engine& e, const State& v) {
 
 struct OdeintVelocityVerlet::Impl {
     boost::numeric::odeint::velocity_verlet<State> stepper;
-    State q, v, dx, dy, xs, ys, us, ws;
+    State q, v, dx, dy;
+    State a;  ///< the stepper's acceleration at the end of the last step (its history; empty before the first)
+    StepRecord left;
 };
 OdeintVelocityVerlet::OdeintVelocityVerlet() : impl_(std::make_unique<Impl>()) {}
 OdeintVelocityVerlet::~OdeintVelocityVerlet() = default;
@@ -317,7 +360,7 @@ void OdeintVelocityVerlet::step(Engine& e, Driver* driver) {
     Impl& m = *impl_;
     const std::size_t n = e.size();
     const double h = e.dt();
-    if (!untouched(e, m.xs, m.ys, m.us, m.ws)) m.stepper.reset();  // its stored acceleration is stale
+    if (!m.left.matches(e)) m.stepper.reset();  // its stored acceleration is stale
     if (driver) driver->apply(e, e.time() + h);  // driven particles (inv_mass 0) sit at their end-of-step place
     pack(e.x(), e.y(), m.q);
     pack(e.vx(), e.vy(), m.v);
@@ -331,11 +374,25 @@ void OdeintVelocityVerlet::step(Engine& e, Driver* driver) {
         }
     };
     m.stepper.do_step(system, std::make_pair(std::ref(m.q), std::ref(m.v)), e.time(), h);
-    // the stepper's last force call was at the end-of-step positions: the engine is there
+    // the stepper's last force call was at the end-of-step positions: the engine is there, and
+    // its forces give the acceleration the stepper keeps (the same products, so the same bits)
     unpack_velocities(e, m.v);
+    m.a.resize(2 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        m.a[i] = e.fx()[i] * im[i];
+        m.a[n + i] = e.fy()[i] * im[i];
+    }
     refresh_vmax(e);
     finish(e, driver, h);
-    remember(e, m.xs, m.ys, m.us, m.ws);
+    m.left.take(e);
+}
+
+void OdeintVelocityVerlet::save(ByteWriter& w) const { save_history(w, {&impl_->a}, impl_->left); }
+void OdeintVelocityVerlet::load(ByteReader& r) {
+    Impl& m = *impl_;
+    load_history(r, {&m.a}, m.left);
+    if (m.a.empty()) m.stepper.reset();
+    else m.stepper.initialize(m.a);
 }
 
 struct OdeintMcLachlan::Impl {
@@ -382,27 +439,50 @@ void OdeintMcLachlan::step(Engine& e, Driver* driver) {
 }
 
 // ---- registry ---------------------------------------------------------------------------------------
-int force_evaluations(const Integrator& integ) {
-    const std::string n = integ.name();
-    if (n == "odeint_mclachlan_sb3a") return 6;  // 6 stages (the last with b = 0 still evaluates)
-    return 1;
+namespace {
+/// One line per selectable integrator, in IntegratorKind order.
+struct Entry {
+    IntegratorKind kind;
+    std::string_view name;
+    std::unique_ptr<Integrator> (*make)();
+};
+template <class T> std::unique_ptr<Integrator> make() { return std::make_unique<T>(); }
+constexpr Entry kRegistry[] = {
+    {IntegratorKind::velocity_verlet, "velocity_verlet", make<VelocityVerlet>},
+    {IntegratorKind::position_verlet, "position_verlet", make<PositionVerlet>},
+    {IntegratorKind::leapfrog, "leapfrog", make<LeapFrog>},
+    {IntegratorKind::beeman, "beeman", make<Beeman>},
+    {IntegratorKind::gear5, "gear5", make<Gear5>},
+    {IntegratorKind::odeint_velocity_verlet, "odeint_velocity_verlet", make<OdeintVelocityVerlet>},
+    {IntegratorKind::odeint_mclachlan_sb3a, "odeint_mclachlan_sb3a", make<OdeintMcLachlan>},
+};
+constexpr bool registry_in_kind_order() {
+    for (std::size_t k = 0; k < std::size(kRegistry); ++k)
+        if (static_cast<std::size_t>(kRegistry[k].kind) != k) return false;
+    return true;
 }
+static_assert(registry_in_kind_order(), "kRegistry lists every IntegratorKind once, in order");
+static_assert(static_cast<std::size_t>(IntegratorKind::odeint_mclachlan_sb3a) + 1 == std::size(kRegistry));
+}  // namespace
+
+std::string_view integrator_name(IntegratorKind kind) { return kRegistry[static_cast<std::size_t>(kind)].name; }
 
 std::vector<std::string> integrator_names() {
-    return {"velocity_verlet", "position_verlet", "leapfrog", "beeman", "gear5", "odeint_velocity_verlet", "odeint_mclachlan_sb3a"};
+    std::vector<std::string> n;
+    for (const auto& e : kRegistry) n.emplace_back(e.name);
+    return n;
 }
 
-std::unique_ptr<Integrator> make_integrator(const std::string& name) {
-    if (name == "velocity_verlet") return std::make_unique<VelocityVerlet>();
-    if (name == "position_verlet") return std::make_unique<PositionVerlet>();
-    if (name == "leapfrog") return std::make_unique<LeapFrog>();
-    if (name == "beeman") return std::make_unique<Beeman>();
-    if (name == "gear5") return std::make_unique<Gear5>();
-    if (name == "odeint_velocity_verlet") return std::make_unique<OdeintVelocityVerlet>();
-    if (name == "odeint_mclachlan_sb3a") return std::make_unique<OdeintMcLachlan>();
+IntegratorKind integrator_kind(std::string_view name) {
+    for (const auto& e : kRegistry)
+        if (e.name == name) return e.kind;
     std::string all;
     for (const auto& s : integrator_names()) all += (all.empty() ? "" : ", ") + s;
-    throw Error("md: unknown integrator '" + name + "' (expected one of: " + all + ")");
+    throw Error("md: unknown integrator '" + std::string(name) + "' (expected one of: " + all + ")");
 }
+
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind) { return kRegistry[static_cast<std::size_t>(kind)].make(); }
+
+std::unique_ptr<Integrator> make_integrator(const std::string& name) { return make_integrator(integrator_kind(name)); }
 
 }  // namespace brittle::lattice::md

@@ -1,10 +1,11 @@
-// md: Nosé–Hoover thermostat (2.18)–(2.19) as an Integrator decorator (issue 5).
+// md: Nosé–Hoover thermostat (2.18)–(2.19) as an Integrator decorator.
 #include "brittle/lattice/md/Thermostat.hpp"
 
 #include <cmath>
 #include <string>
 
 #include "brittle/common/Error.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
 
 namespace brittle::lattice::md {
 
@@ -50,6 +51,22 @@ void NoseHoover::step(Engine& e, Driver* driver) {
     half(e, h);
     e.drift(0.0);  // refresh the engine's max |v| after the scaling
     xi_ += 0.5 * h * w2 * (kinetic_temperature(e) / T0_ - 1.0);  // ξ_{n+1/2} → ξ_{n+1}
+}
+
+void NoseHoover::save(ByteWriter& w) const {
+    for (double v : {xi_, xi_int_, T0_}) w.f64(v);
+    w.str(inner_->name());
+    inner_->save(w);
+}
+
+void NoseHoover::load(ByteReader& r) {
+    xi_ = r.f64();
+    xi_int_ = r.f64();
+    T0_ = r.f64();
+    const std::string inner = r.str();
+    if (inner != inner_->name())
+        throw CheckpointError("md: a Nosé–Hoover history around '" + inner + "', this run's thermostat wraps '" + inner_->name() + "'");
+    inner_->load(r);
 }
 
 double NoseHoover::extended_energy(const Engine& e) const {

@@ -15,7 +15,8 @@
 #include "TestFiles.hpp"
 #include "brittle/common/Random.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
-#include "brittle/lattice/experiments/LjTests.hpp"
+#include "brittle/lattice/experiments/PlateImpact.hpp"
+#include "brittle/lattice/experiments/TaylorImpact.hpp"
 #include "brittle/lattice/md/PairTerm.hpp"
 #include "brittle/lattice/md/Potentials.hpp"
 #include "brittle/lattice/md/System.hpp"
@@ -33,14 +34,14 @@ using brittle::testing::slurp;
 /// gauges, the temperature probe and two field maps, snapshots, Maxwell–Boltzmann tests and
 /// defect frames (about 2000 steps, 40 sample points).
 TaylorConfig tiny_taylor() {
-    return {.md = {.tungsten = true}, .nx = 7, .ny = 41, .v_over_CL = 0.15, .t_end_over_transit = 2.0,
+    return {.md = lj_test_md(md::UnitSystem::tungsten), .nx = 7, .ny = 41, .v_over_CL = 0.15, .t_end_over_transit = 2.0,
             .temperature_radii = {2.0, 3.0}, .field_times_over_transit = {0.5, 1.5}, .samples = 40, .snapshots = 3,
             .mb_samples = 4, .mb_region_radius = 6.0, .defect_frames = 3};
 }
 
 /// A 15 × 7 flyer at 700 m/s onto a 15 × 25 target (about 1800 steps, 40 sample points).
 PlateImpactConfig tiny_plate() {
-    return {.md = {.tungsten = true}, .flyer_nx = 15, .flyer_ny = 7, .target_nx = 15, .target_ny = 25, .gauge_radius = 1.5, .samples = 40};
+    return {.flyer_nx = 15, .flyer_ny = 7, .target_nx = 15, .target_ny = 25, .gauge_radius = 1.5, .samples = 40};
 }
 
 /// Two sample points drawn from a fixed seed: the first session stops at poll `first`, the

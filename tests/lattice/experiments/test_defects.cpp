@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "brittle/lattice/experiments/Defects.hpp"
-#include "brittle/lattice/experiments/LjTests.hpp"
+#include "brittle/lattice/experiments/TaylorImpact.hpp"
 
 using namespace brittle::lattice;
 

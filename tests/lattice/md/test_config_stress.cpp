@@ -18,7 +18,7 @@ using namespace brittle::lattice;
 using namespace brittle::lattice::md;
 
 TEST_CASE("md config: [md] keys, defaults, thermostat decoration and bad values", "[md]") {
-    Scene s = Scene::parse("[md]\npotential = \"morse\"\nmorse_alpha = 5.0\nintegrator = \"beeman\"\ndt = 0.004\n"
+    Scene s = Scene::parse("[md]\npotential = \"morse\"\nmorse_alpha = 5.0\nintegrator = \"beeman\"\n"
                            "run_anyway = true\nthermostat = true\nT0 = 0.02\nunits = \"tungsten\"\n",
                            "test.toml");
     const MdConfig c = read_md_config(s);
@@ -35,7 +35,7 @@ TEST_CASE("md config: [md] keys, defaults, thermostat decoration and bad values"
     CHECK_FALSE(e.guards().allow_unstable);
     Scene b = Scene::parse("[md]\nintegrator = \"rk4\"\n", "bad.toml");
     CHECK_THROWS_AS(read_md_config(b), ConfigError);
-    Scene n = Scene::parse("[md]\ndt = -1.0\n", "bad.toml");
+    Scene n = Scene::parse("[integrator]\ndt = -1.0\n", "bad.toml");
     CHECK_THROWS_AS(read_md_config(n), ConfigError);
 }
 

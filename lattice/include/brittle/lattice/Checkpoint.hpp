@@ -34,9 +34,6 @@
 
 namespace brittle::lattice {
 
-namespace md {
-class PairTerm;
-}
 class SnapshotWriter;
 
 /// Format version of the checkpoint file; bump on any change of a section's layout.
@@ -211,10 +208,6 @@ private:
     std::vector<std::vector<CsvCell>> rows_;
 };
 
-/// The md pair term's Verlet-list reference (md::VerletList::Reference) and cell as a
-/// checkpoint section, and back: the restored list is the one the run had, pair for pair.
-std::string encode_pair_list(const md::PairTerm& pair);
-void restore_pair_list(md::PairTerm& pair, std::string_view bytes, const std::string& what);
 /// A SnapshotWriter's frame list as a section, and back (SnapshotWriter::resume_frames).
 std::string encode_frames(const SnapshotWriter& w);
 void restore_frames(SnapshotWriter& w, std::string_view bytes, const std::string& what);

@@ -144,6 +144,9 @@ public:
     virtual void after_forces(Engine& /*engine*/, double /*t*/) {}
 };
 
+class ByteWriter;  // Checkpoint.hpp
+class ByteReader;
+
 /// A time integrator (§2.1 eq. 2.3/2.4).  One step advances the engine by dt.
 class Integrator {
 public:
@@ -153,6 +156,13 @@ public:
     /// Linear-stability limit ω_max δt < this value (2 for Verlet/leapfrog).
     virtual double stability_bound() const = 0;
     virtual void step(Engine& engine, Driver* driver) = 0;
+    /// Force evaluations (Engine::compute_forces calls) of one step, for cost comparisons.
+    virtual int force_evaluations_per_step() const { return 1; }
+    /// The history a multistep integrator carries from one step to the next, as a checkpoint
+    /// section: load() reads what save() wrote, after which the next step is the one the
+    /// saved integrator would have taken, bit for bit.  Empty for a one-step method.
+    virtual void save(ByteWriter& /*out*/) const {}
+    virtual void load(ByteReader& /*in*/) {}
 };
 
 /// Velocity Verlet in Störmer form (2.4): half kick, drift, forces, half kick.
@@ -167,7 +177,8 @@ public:
 /// Run-time guards (§ Integrator in the issue): a step that exceeds the stability
 /// limit, produces NaN, or whose energy error passes the threshold throws NumericalError.
 struct Guards {
-    double max_energy_error = 0.02;    ///< |ΔE_total| / E_scale allowed [-]
+    bool check_energy = true;          ///< the energy-error test on (off where E is not conserved: a thermostat, a moving cell)
+    double max_energy_error = 0.02;    ///< |ΔE_total| / E_scale allowed when check_energy [-]
     double energy_floor = 1e-9;        ///< E_scale = max(work_in, initial K+V, energy_floor)
     int check_every = 100;             ///< steps between frequency and energy checks
     double max_step_displacement = 0.1;///< |v| δt larger than this [l_c] is an instability
@@ -216,6 +227,7 @@ public:
     std::int64_t step_count() const { return steps_; }
     void set_integrator(std::unique_ptr<Integrator> integ);
     Integrator& integrator() { return *integrator_; }
+    const Integrator& integrator() const { return *integrator_; }
     void set_guards(const Guards& g) { guards_ = g; }
     const Guards& guards() const { return guards_; }
     /// Advances one step with the integrator, then runs the guards.
@@ -247,7 +259,8 @@ public:
     double max_frequency_bound() const;
     /// Largest δt that the stability bound allows now.
     double stable_dt() const;
-    /// The δt an error message proposes: min(1, sqrt(2 max_energy_error)) / ω_max.
+    /// The δt an error message proposes: min(bound/2, sqrt(2 max_energy_error)) / ω_max, with the
+    /// integrator's stability bound (bound/2 / ω_max without the energy test).
     double suggested_dt() const;
     /// Checks stability bound, NaN and energy; throws NumericalError naming step, cause and a δt.
     void check(const char* where);

@@ -10,17 +10,32 @@
 /// (docs/equations/md.md §"Stability"): Verlet family 2, Beeman 2, McLachlan SB3A 2.922,
 /// Gear 5-value 1.114 (below it Gear grows weakly, |λ| − 1 ≈ (ωδt)⁶/27 for small ωδt).
 ///
-/// Multistep methods (position Verlet's x_{n−1}, Beeman's a_{n−1}, Gear's higher
-/// derivatives) keep history; when the engine's positions or velocities were changed
-/// between steps by anyone else (a thermostat, a driver, the user) they restart it from the
-/// current x, v, a — so they compose with decorators, at the cost of their history.
+/// Multistep methods (position Verlet's x_{n−1}, leap-frog's half-step velocities, Beeman's
+/// a_{n−1}, Gear's higher derivatives) keep history; when the engine's positions or velocities
+/// were changed between steps by anyone else (a thermostat, a driver, the user) they restart it
+/// from the current x, v, a — so they compose with decorators, at the cost of their history.
+/// They notice such a change by comparing the engine's x, v with a copy of what they left
+/// (StepRecord).  save()/load() carry the history and that copy through a checkpoint, so a
+/// resumed run takes the steps the uninterrupted one took (tests/lattice/md/test_integrators.cpp).
+#include <array>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "brittle/lattice/Engine.hpp"
 
 namespace brittle::lattice::md {
+
+/// The x, v an integrator left in the engine after its last step: the next step restarts
+/// the history unless the engine still holds exactly these.
+struct StepRecord {
+    std::vector<double> x, y, vx, vy;
+    bool matches(const Engine& e) const;  ///< the engine's x, v equal these, bit for bit
+    void take(const Engine& e);           ///< copies the engine's x, v
+    void save(ByteWriter& w) const;
+    void load(ByteReader& r);
+};
 
 /// Position (Störmer) Verlet (2.3): x_{n+1} = 2 x_n − x_{n−1} + δt² a_n; the velocity the
 /// engine holds after a step is v_{n+1} = (x_{n+1} − x_n)/δt + δt a_{n+1}/2.
@@ -30,11 +45,13 @@ public:
     int order() const override { return 2; }
     double stability_bound() const override { return 2.0; }
     void step(Engine& e, Driver* driver) override;
+    void save(ByteWriter& w) const override;
+    void load(ByteReader& r) override;
 
 private:
-    std::vector<double> xp_, yp_;        ///< x_{n−1}
-    std::vector<double> xs_, ys_, us_, ws_;  ///< the x, v this integrator left (restart check)
-    std::vector<double> dx_, dy_;
+    std::vector<double> xp_, yp_;  ///< x_{n−1}
+    StepRecord left_;
+    std::vector<double> dx_, dy_;  ///< scratch
 };
 
 /// Leap-frog: v_{n+1/2} = v_{n−1/2} + δt a_n, x_{n+1} = x_n + δt v_{n+1/2}; kept velocities at
@@ -45,10 +62,12 @@ public:
     int order() const override { return 2; }
     double stability_bound() const override { return 2.0; }
     void step(Engine& e, Driver* driver) override;
+    void save(ByteWriter& w) const override;
+    void load(ByteReader& r) override;
 
 private:
-    std::vector<double> uh_, wh_;            ///< v_{n+1/2}
-    std::vector<double> xs_, ys_, us_, ws_;  ///< restart check
+    std::vector<double> uh_, wh_;  ///< v_{n+1/2}
+    StepRecord left_;
 };
 
 /// Beeman (1976): x_{n+1} = x_n + δt v_n + δt² (4 a_n − a_{n−1})/6,
@@ -60,11 +79,13 @@ public:
     int order() const override { return 2; }
     double stability_bound() const override { return 2.0; }
     void step(Engine& e, Driver* driver) override;
+    void save(ByteWriter& w) const override;
+    void load(ByteReader& r) override;
 
 private:
-    std::vector<double> axp_, ayp_;          ///< a_{n−1}
-    std::vector<double> xs_, ys_, us_, ws_;
-    std::vector<double> dx_, dy_;
+    std::vector<double> axp_, ayp_;  ///< a_{n−1}
+    StepRecord left_;
+    std::vector<double> dx_, dy_;    ///< scratch
 };
 
 /// Gear predictor–corrector, 5 values (x, δt v, δt² a/2, δt³ x'''/6, δt⁴ x''''/24) for a
@@ -77,15 +98,18 @@ public:
     int order() const override { return 5; }  ///< local error O(δt⁶); measured 4.8 at δt = 0.05–0.025 ω⁻¹
     double stability_bound() const override { return 1.114; }
     void step(Engine& e, Driver* driver) override;
+    void save(ByteWriter& w) const override;
+    void load(ByteReader& r) override;
 
 private:
     void restart(Engine& e);  ///< starting derivatives from 5 extra force evaluations
-    std::vector<double> r_[5][2];            ///< scaled derivatives, x and y
-    std::vector<double> xs_, ys_, us_, ws_;
-    std::vector<double> dx_, dy_;
+    std::vector<double> r_[5][2];  ///< scaled derivatives, x and y
+    StepRecord left_;
+    std::vector<double> dx_, dy_;  ///< scratch
 };
 
-/// Boost.Odeint's velocity_verlet stepper on (x, v) with the engine's forces.
+/// Boost.Odeint's velocity_verlet stepper on (x, v) with the engine's forces.  Its history is
+/// the acceleration it keeps from the end of the last step.
 class OdeintVelocityVerlet final : public Integrator {
 public:
     OdeintVelocityVerlet();
@@ -94,14 +118,18 @@ public:
     int order() const override { return 2; }
     double stability_bound() const override { return 2.0; }
     void step(Engine& e, Driver* driver) override;
+    void save(ByteWriter& w) const override;
+    void load(ByteReader& r) override;
 
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
 
-/// Boost.Odeint's symplectic_rkn_sb3a_mclachlan (McLachlan 1995, order 4, 6 stages: 5 force
-/// evaluations per step).
+/// Boost.Odeint's symplectic_rkn_sb3a_mclachlan (McLachlan 1995, order 4, 6 stages).  Each
+/// stage evaluates the forces once, the last one too (its momentum weight is 0, but Odeint's
+/// stage loop calls the force function at every stage): 6 force evaluations per step, as the
+/// counting test in tests/lattice/md/test_integrators.cpp measures.  A one-step method: no history.
 class OdeintMcLachlan final : public Integrator {
 public:
     OdeintMcLachlan();
@@ -109,19 +137,26 @@ public:
     const char* name() const override { return "odeint_mclachlan_sb3a"; }
     int order() const override { return 4; }
     double stability_bound() const override { return 2.922; }
+    int force_evaluations_per_step() const override { return kStages; }
     void step(Engine& e, Driver* driver) override;
+    static constexpr int kStages = 6;  ///< stages of SB3A (the length of Odeint's coefficient arrays)
 
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
 
-/// Force evaluations per step (for cost comparisons).
-int force_evaluations(const Integrator& integ);
+/// The integrators a scene can select (`md.integrator`), in the order of integrator_names().
+enum class IntegratorKind { velocity_verlet, position_verlet, leapfrog, beeman, gear5, odeint_velocity_verlet, odeint_mclachlan_sb3a };
 
-/// Names accepted by make_integrator: velocity_verlet, position_verlet, leapfrog, beeman,
-/// gear5, odeint_velocity_verlet, odeint_mclachlan_sb3a.
+/// The scene name of each kind (the name() of the integrator it makes).
+std::string_view integrator_name(IntegratorKind kind);
+/// Every selectable name, in IntegratorKind order: velocity_verlet, position_verlet, leapfrog,
+/// beeman, gear5, odeint_velocity_verlet, odeint_mclachlan_sb3a.
 std::vector<std::string> integrator_names();
+/// The kind of that name; Error naming the accepted ones otherwise.
+IntegratorKind integrator_kind(std::string_view name);
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind);
 /// The integrator of that name; Error naming the accepted ones otherwise.
 std::unique_ptr<Integrator> make_integrator(const std::string& name);
 

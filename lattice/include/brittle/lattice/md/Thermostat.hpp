@@ -8,7 +8,8 @@
 /// into two half-updates around the inner step, and the friction acts as the exact factor
 /// exp(−ξ δt/2) on the velocities before and after it — a symmetric, time-reversible splitting,
 /// second order with any inner integrator (docs/equations/md.md, 2.18–2.19).
-/// With multistep inner integrators (Beeman, Gear) the history restarts every step.
+/// With multistep inner integrators (Beeman, Gear) the history restarts every step.  Its
+/// checkpointed history is ξ, ∫ξ dt, the set point and the inner integrator's history.
 #include <memory>
 
 #include "brittle/lattice/Engine.hpp"
@@ -26,7 +27,10 @@ public:
     const char* name() const override { return "nose_hoover"; }
     int order() const override { return inner_->order() < 2 ? inner_->order() : 2; }
     double stability_bound() const override { return inner_->stability_bound(); }
+    int force_evaluations_per_step() const override { return inner_->force_evaluations_per_step(); }
     void step(Engine& e, Driver* driver) override;
+    void save(ByteWriter& w) const override;
+    void load(ByteReader& r) override;
 
     double xi() const { return xi_; }            ///< ξ_H [1/t0]
     /// ∫ ξ dt (for the conserved extended energy E + N_f T0 (∫ξ dt + ξ²/(2ϑ²)), N_f = 2N).

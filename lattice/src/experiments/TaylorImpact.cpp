@@ -1,6 +1,5 @@
-// The LJ Taylor test (§3.1) and planar impact (§3.2) on the Engine + md::PairTerm
-// (docs/equations/md_experiments.md M1–M9).
-#include "brittle/lattice/experiments/LjTests.hpp"
+// The LJ Taylor test (§3.1) on the Engine + md::PairTerm (docs/equations/md_experiments.md M1–M9).
+#include "brittle/lattice/experiments/TaylorImpact.hpp"
 
 #include <algorithm>
 #include <array>
@@ -15,14 +14,12 @@
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
-#include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/Output.hpp"
 #include "brittle/lattice/experiments/Defects.hpp"
 #include "brittle/lattice/experiments/MdTools.hpp"
 #include "brittle/lattice/md/PairTerm.hpp"
-#include "brittle/lattice/md/Potentials.hpp"
 #include "brittle/lattice/md/System.hpp"
 #include "brittle/lattice/md/Temperature.hpp"
 #include "brittle/lattice/md/Units.hpp"
@@ -32,12 +29,8 @@ namespace fs = std::filesystem;
 namespace brittle::lattice {
 namespace {
 
-/// Row spacing of the triangular crystal √3/2 r0.
-constexpr double kRow = 0.5 * kSqrt3;
 /// Initial clearance between the projectile nose and the wall's range r0 [r0].
 constexpr double kWallClearance = 0.01;
-/// Initial clearance between flyer and target beyond the pair cutoff [r0] (no force at t = 0).
-constexpr double kPlateClearance = 0.05;
 /// Gauges M1–M6 along the axis, distance from the nose / L0 (§3.1.3: M1 ≈ 0.1 L0 from the
 /// nose, M6 ≈ 0.1 L0 from the distal end; the local pairs M1–M2, M3–M4, M5–M6 ≈ 0.05 L0 apart).
 constexpr double kGaugeFractions[6] = {0.10, 0.15, 0.475, 0.525, 0.85, 0.90};
@@ -49,36 +42,11 @@ constexpr int kMbBins = 10;
 constexpr double kMbLevel = 0.95;
 /// Fewest atoms in an averaging circle for a reported field value.
 constexpr std::size_t kMinFieldAtoms = 3;
-/// Initial nearest-neighbour bonds for the damage profile: pairs closer than this [r0].
-constexpr double kNeighbourShell = 1.2;
-/// Shock arrival at a gauge: −σ_y first reaches this fraction of that gauge's compressive peak.
-constexpr double kArrivalFraction = 0.5;
-/// A row counts as a spall plane when at least this fraction of its initial bonds is lost [-].
-constexpr double kSpallLoss = 0.25;
-/// The planar-impact p_m = (1+ν)² σ_y / 3 with the triangular lattice's ν^(ε) = 1/3 (§3.2).
-constexpr double kPlaneStrainNu = 1.0 / 3.0;
-/// Quick variants: Taylor 7 × 101 (Table 3.1's second size), plate 21 × 13 onto 21 × 33.
 /// Degrees per radian and half a turn [deg] (the dislocations' angles in dislocations.csv).
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kHalfTurnDeg = 180.0;
+/// Quick variant: 7 × 101 (Table 3.1's second size).
 constexpr int kQuickTaylorNx = 7, kQuickTaylorNy = 101;
-constexpr int kQuickFlyerNx = 21, kQuickFlyerNy = 13, kQuickTargetNx = 21, kQuickTargetNy = 33;
-
-/// A big non-periodic box: on a free axis the edge vectors only orient the cell list.
-md::Box free_box(const Geometry& g) {
-    return md::Box::rectangular(g.xmax - g.xmin + 10.0, g.ymax - g.ymin + 10.0, false, false);
-}
-
-LjCommon read_common(Scene& s) {
-    LjCommon c;
-    c.cutoff = s.number("md.cutoff", 1.5, Range::open(1.0, 5.0), "r0");
-    c.dt = s.number("integrator.dt", 0.005, Range::open(0.0, 0.05), "t0");
-    c.bond_cutoff = s.number("md.bond_cutoff", 1.5, Range::open(1.0, 5.0), "r0");
-    if (c.bond_cutoff > c.cutoff) throw s.error("md.bond_cutoff", "a bond cutoff <= md.cutoff");
-    const std::string units = s.string("md.units", "reduced", {"reduced", "tungsten"});
-    c.tungsten = units == "tungsten";
-    return c;
-}
 
 double mean_vy(const Engine& e, const std::vector<std::int32_t>& idx) {
     double s = 0.0;
@@ -90,31 +58,8 @@ void write_snapshot(std::unique_ptr<SnapshotWriter>& w, const Engine& e) {
     if (w) w->write(Frame{e.step_count(), e.time(), e, 0.0});
 }
 
-// ---- checkpoints (docs/scenes/lattice_checkpoint.md) ------------------------------------
-/// The series of a run (section name, rows; null: not kept, as without an output folder).
-using Series = std::vector<std::pair<std::string, CsvRows*>>;
-
-/// What both MD runs save besides the engine: the pair list, the snapshot frames, the series.
-void save_md_run(StepLoopCheckpoints::Sections& s, const md::PairTerm& pair, const SnapshotWriter* snaps, const Series& series) {
-    s["pairs"] = encode_pair_list(pair);
-    if (snaps) s["frames"] = encode_frames(*snaps);
-    for (const auto& [name, rows] : series)
-        if (rows) s[name] = rows->save();
-}
-void load_md_run(const CheckpointData& d, const std::string& what, md::PairTerm& pair, SnapshotWriter* snaps, const Series& series) {
-    restore_pair_list(pair, d.section("pairs"), what);
-    if (snaps) restore_frames(*snaps, d.section("frames"), what);
-    for (const auto& [name, rows] : series)
-        if (rows) rows->load(d.section(name), what + " [" + name + "]");
-}
-
 void put_f64s(ByteWriter& w, std::initializer_list<double> v) {
     for (double x : v) w.f64(x);
-}
-
-void hash_common(ByteWriter& w, const LjCommon& m) {
-    put_f64s(w, {m.cutoff, m.dt, m.bond_cutoff});
-    w.u8(m.tungsten);
 }
 
 /// The Taylor loop's accumulators: arrivals, t_rest, the field count and maximum, the
@@ -160,7 +105,8 @@ void load_taylor_progress(std::string_view bytes, const std::string& what, Taylo
 std::uint64_t taylor_config_hash(const TaylorConfig& c) {
     ByteWriter w;
     w.str("taylor");
-    hash_common(w, c.md);
+    md::hash_md_config(w, c.md);
+    w.f64(c.bond_cutoff);
     for (int v : {c.nx, c.ny, c.samples, c.snapshots, c.mb_samples, c.defect_frames}) w.i64(v);
     put_f64s(w, {c.v_over_CL, c.t_end_over_transit, c.stop_at_eroded, c.gauge_radius, c.arrival_fraction, c.field_radius,
                  c.field_spacing, c.mb_center_over_L0, c.mb_region_radius, c.mb_radius, c.defect_cutoff});
@@ -171,25 +117,15 @@ std::uint64_t taylor_config_hash(const TaylorConfig& c) {
     return fnv1a64(w.bytes());
 }
 
-std::uint64_t plate_config_hash(const PlateImpactConfig& c) {
-    ByteWriter w;
-    w.str("plate_impact");
-    hash_common(w, c.md);
-    for (int v : {c.flyer_nx, c.flyer_ny, c.target_nx, c.target_ny, c.support_atoms, c.samples}) w.i64(v);
-    put_f64s(w, {c.v_m_s, c.gauge_radius, c.t_end_over_transit});
-    w.vec(c.gauge_depths);
-    return fnv1a64(w.bytes());
-}
-
 TaylorConfig read_taylor_config(Scene& s) {
     TaylorConfig c;
-    c.md = read_common(s);
+    c.md = read_lj_test_md(s, c.md, c.bond_cutoff);
     c.nx = static_cast<int>(s.integer("taylor.nx", 19, 2, 10000));
     c.ny = static_cast<int>(s.integer("taylor.ny", 301, 3, 100000));
     const auto v_ms = s.optional_number("taylor.v_m_s", Range::positive(), "m/s");
     c.v_over_CL = s.number("taylor.v_over_CL", 0.22, Range::open(0.0, 2.0), "C_L");
     if (v_ms) {
-        if (!c.md.tungsten) throw s.error("taylor.v_m_s", "md.units = \"tungsten\" for a velocity in m/s");
+        if (!c.md.tungsten()) throw s.error("taylor.v_m_s", "md.units = \"tungsten\" for a velocity in m/s");
         c.v_over_CL = md::kTungsten.velocity_reduced(*v_ms) / kLjCL;
     }
     c.t_end_over_transit = s.number("taylor.t_end_over_transit", 4.0, Range::positive(), "L0/C_L");
@@ -219,45 +155,17 @@ TaylorConfig quick_taylor(TaylorConfig c) {
     return c;
 }
 
-PlateImpactConfig read_plate_impact_config(Scene& s) {
-    PlateImpactConfig c;
-    c.md = read_common(s);
-    c.md.tungsten = true;  // the planar impact is posed in SI (tungsten, §3.2)
-    c.flyer_nx = static_cast<int>(s.integer("flyer.nx", c.flyer_nx, 2, 100000));
-    c.flyer_ny = static_cast<int>(s.integer("flyer.ny", c.flyer_ny, 2, 100000));
-    c.target_nx = static_cast<int>(s.integer("target.nx", c.target_nx, 2, 100000));
-    c.target_ny = static_cast<int>(s.integer("target.ny", c.target_ny, 3, 100000));
-    c.v_m_s = s.number("flyer.v_m_s", 700.0, Range::positive(), "m/s");
-    c.support_atoms = static_cast<int>(s.integer("target.support_atoms", 2, 0, 1000));
-    if (2 * c.support_atoms > c.target_nx) throw s.error("target.support_atoms", "at most target.nx / 2 atoms per corner");
-    c.gauge_depths = s.numbers("gauges.depths", c.gauge_depths, Range::open(0.0, 1.0), "target thickness");
-    c.gauge_radius = s.number("gauges.radius", 2.5, Range::positive(), "r0");
-    c.t_end_over_transit = s.number("impact.t_end_over_transit", 3.0, Range::positive(), "h_target/C_L");
-    c.samples = static_cast<int>(s.integer("output.samples", 600, 2, 10000000));
-    if (c.gauge_depths.size() != 5) throw s.error("gauges.depths", "five depths (P1–P5)");
-    return c;
-}
-
-PlateImpactConfig quick_plate_impact(PlateImpactConfig c) {
-    c.flyer_nx = kQuickFlyerNx;
-    c.flyer_ny = kQuickFlyerNy;
-    c.target_nx = kQuickTargetNx;
-    c.target_ny = kQuickTargetNy;
-    c.gauge_radius = std::min(c.gauge_radius, 2.0);
-    return c;
-}
-
 TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const TensionHooks& hooks) {
     const auto wall0 = std::chrono::steady_clock::now();
     TaylorResult r;
     Geometry g;
     const double y_nose = 1.0 + kWallClearance;  // wall at y = 0, range r0
     append_block(g, c.nx, c.ny, 0.0, y_nose);
-    Engine e(g, md::md_params(), c.md.dt, c.md.threads);
-    auto pair = md::attach_pair_term(e, md::LennardJones{}, c.md.cutoff, free_box(g));
+    Engine e(g, md::md_params(), c.md.dt, c.threads);
+    auto pair = set_up_md(e, g, c.md);
     auto wall = std::make_shared<WallTerm>(0.0);
     e.add_force_term(wall);
-    r.L0 = (c.ny - 1) * kRow;
+    r.L0 = (c.ny - 1) * kLjRow;
     r.W0 = c.nx - 1 + (c.ny > 1 ? 0.5 : 0.0);
     r.v = c.v_over_CL * kLjCL;
     for (std::size_t i = 0; i < e.size(); ++i) e.vy()[i] = -r.v;
@@ -291,9 +199,9 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
         }
         if (!c.temperature_radii.empty()) {
             std::vector<std::string> cols{"time"};
-            if (c.md.tungsten) cols.push_back("time_ps");
+            if (c.md.tungsten()) cols.push_back("time_ps");
             for (double R : c.temperature_radii) cols.push_back(fmt::format("T_R{}", R));
-            if (c.md.tungsten)
+            if (c.md.tungsten())
                 for (double R : c.temperature_radii) cols.push_back(fmt::format("T_R{}_K", R));
             tcsv = std::make_unique<CsvRows>(cols);
         }
@@ -310,7 +218,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
             y0 = std::min(y0, e.y()[i]), y1 = std::max(y1, e.y()[i]);
         }
         std::vector<std::string> cols{"x", "y", "T"};
-        if (c.md.tungsten) cols.push_back("T_K");
+        if (c.md.tungsten()) cols.push_back("T_K");
         CsvWriter f(out / fmt::format("field_{}.csv", field_no++), cols);
         for (double y = y0; y <= y1; y += c.field_spacing)
             for (double x = x0; x <= x1; x += c.field_spacing) {
@@ -318,7 +226,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
                 if (idx.size() < kMinFieldAtoms) continue;
                 const double T = local_temperature(e, idx);
                 r.max_temperature = std::max(r.max_temperature, T);
-                if (c.md.tungsten) f.row({x, y, T, md::kTungsten.temperature_K(T)});
+                if (c.md.tungsten()) f.row({x, y, T, md::kTungsten.temperature_K(T)});
                 else f.row({x, y, T});
             }
         f.commit();
@@ -333,11 +241,11 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
         }
         if (tcsv) {
             std::vector<double> row{e.time()};
-            if (c.md.tungsten) row.push_back(md::kTungsten.time_s(e.time()) * 1e12);
+            if (c.md.tungsten()) row.push_back(md::kTungsten.time_s(e.time()) * 1e12);
             std::vector<double> Ts;
             for (double R : c.temperature_radii) Ts.push_back(local_temperature(e, atoms_in_circle(e, xc, y_nose + kProbeFraction * r.L0, R)));
             row.insert(row.end(), Ts.begin(), Ts.end());
-            if (c.md.tungsten)
+            if (c.md.tungsten())
                 for (double T : Ts) row.push_back(md::kTungsten.temperature_K(T));
             tcsv->row(row);
         }
@@ -392,7 +300,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
     std::unique_ptr<CsvRows> dcsv, dncsv, bcsv;
     if (!out.empty() && defect_every > 0) {
         std::vector<std::string> cols{"frame", "time"};
-        if (c.md.tungsten) cols.push_back("time_ps");
+        if (c.md.tungsten()) cols.push_back("time_ps");
         auto cols_n = cols, cols_b = cols;
         cols.insert(cols.end(), {"atom", "x", "y", "coordination"});
         cols_n.insert(cols_n.end(), {"defects", "dislocations", "closed_regions", "open_regions", "max_rotation_deg"});
@@ -418,7 +326,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
         r.dislocation_counts.push_back(static_cast<std::int64_t>(disl.size()));
         if (!dcsv) return;
         std::vector<CsvCell> head{frame, e.time()};
-        if (c.md.tungsten) head.emplace_back(md::kTungsten.time_s(e.time()) * 1e12);
+        if (c.md.tungsten()) head.emplace_back(md::kTungsten.time_s(e.time()) * 1e12);
         auto row_n = head;
         row_n.insert(row_n.end(), {CsvCell{static_cast<std::int64_t>(d.size())}, CsvCell{static_cast<std::int64_t>(disl.size())},
                                    CsvCell{static_cast<std::int64_t>(ba.regions.size())}, CsvCell{static_cast<std::int64_t>(ba.open_regions)},
@@ -445,16 +353,16 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
     };
     // checkpoints (docs/scenes/lattice_checkpoint.md): what the loop accumulated, the pair
     // list and the series; the gauges, corners and E0 above are of the initial state
-    const Series series{{"rows.history", hist.get()},         {"rows.gauges", gcsv.get()},  {"rows.temperature", tcsv.get()},
+    const MdSeries series{{"rows.history", hist.get()},         {"rows.gauges", gcsv.get()},  {"rows.temperature", tcsv.get()},
                         {"rows.defects", dcsv.get()},         {"rows.defect_counts", dncsv.get()},
                         {"rows.dislocations", bcsv.get()}};
     StepLoopCheckpoints ckpt(e, hooks.checkpoint, hooks.stop_requested, "taylor", [&] { return taylor_config_hash(c); },
                              [&](StepLoopCheckpoints::Sections& s) {
-                                 save_md_run(s, *pair, snaps.get(), series);
+                                 save_md_run(s, e, *pair, snaps.get(), series);
                                  s["taylor"] = save_taylor_progress(r, field_no);
                              });
     const bool resumed = ckpt.resume([&](const CheckpointData& d, const std::string& what) {
-        load_md_run(d, what, *pair, snaps.get(), series);
+        load_md_run(d, what, e, *pair, snaps.get(), series);
         load_taylor_progress(d.section("taylor"), what, r, field_no);
     });
     if (!resumed) {
@@ -497,7 +405,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
                 if (c.stop_at_rest) break;
             }
             if (c.stop_at_eroded > 0.0) {
-                const auto sz = fragment_sizes(fragment_labels(e, *pair, c.md.bond_cutoff));
+                const auto sz = fragment_sizes(fragment_labels(e, *pair, c.bond_cutoff));
                 if (1.0 - static_cast<double>(sz.front()) / static_cast<double>(e.size()) >= c.stop_at_eroded) break;
             }
             if (k < nsteps && ckpt.poll(r.stop_reason)) {  // the last work of the step: resume at k + 1
@@ -517,7 +425,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
     }
     ckpt.finish(r.stop_reason);
     // fragments and the final length (largest fragment's extent along y)
-    const auto labels = fragment_labels(e, *pair, c.md.bond_cutoff);
+    const auto labels = fragment_labels(e, *pair, c.bond_cutoff);
     r.fragment_sizes = fragment_sizes(labels);
     std::vector<std::int64_t> count(r.fragment_sizes.size() + 1, 0);
     for (auto l : labels) ++count[l];
@@ -578,6 +486,7 @@ nlohmann::json taylor_summary_json(const TaylorConfig& c, const TaylorResult& r)
                         {"v_reduced", r.v},
                         {"cutoff", c.md.cutoff},
                         {"dt", c.md.dt},
+                        {"md", md::md_config_json(c.md)},
                         {"steps", r.steps},
                         {"t_rest", r.t_rest},
                         {"L1", r.L1},
@@ -613,199 +522,12 @@ nlohmann::json taylor_summary_json(const TaylorConfig& c, const TaylorResult& r)
                         {"counts", r.defect_counts}, {"max_count", r.defect_counts[most]}, {"time_of_max", r.defect_times[most]},
                         {"dislocations", r.dislocation_counts}};
     }
-    if (c.md.tungsten) {
+    if (c.md.tungsten()) {
         j["v_m_s"] = md::kTungsten.velocity_m_s(r.v);
         j["max_field_temperature_K"] = md::kTungsten.temperature_K(r.max_temperature);
         j["c_disturbance_m_s"] = md::kTungsten.velocity_m_s(r.c_disturbance);
     }
     return j;
-}
-
-PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const fs::path& out, const TensionHooks& hooks) {
-    const auto wall0 = std::chrono::steady_clock::now();
-    PlateImpactResult r;
-    Geometry g;
-    // target rows 0 … ny_t − 1 from y = 0 up; flyer below it, centred, moving +y
-    const std::size_t t0i = append_block(g, c.target_nx, c.target_ny, 0.0, 0.0);
-    const double flyer_top = -(c.md.cutoff + kPlateClearance);
-    double fx0 = 0.5 * ((c.target_nx - 1) - (c.flyer_nx - 1));
-    // continue the stacking: the flyer's top row is offset by r0/2 from the target's row 0
-    if ((c.flyer_ny - 1) % 2 == 0) fx0 += 0.5;
-    const std::size_t f0 = append_block(g, c.flyer_nx, c.flyer_ny, fx0, flyer_top - (c.flyer_ny - 1) * kRow);
-    const std::size_t nt = f0 - t0i, n = g.size();
-    Engine e(g, md::md_params(), c.md.dt, c.md.threads);
-    auto pair = md::attach_pair_term(e, md::LennardJones{}, c.md.cutoff, free_box(g));
-    r.v = md::kTungsten.velocity_reduced(c.v_m_s);
-    for (std::size_t i = f0; i < n; ++i) e.vy()[i] = r.v;
-    // supports: the outermost atoms of the target's far (top) row held in y (Fig. 3.10)
-    std::vector<std::int32_t> sup;
-    std::vector<double> sy0;
-    const std::size_t top = static_cast<std::size_t>(c.target_ny - 1) * c.target_nx;
-    for (int k = 0; k < c.support_atoms; ++k) {
-        sup.push_back(static_cast<std::int32_t>(top + k));
-        sup.push_back(static_cast<std::int32_t>(top + c.target_nx - 1 - k));
-    }
-    for (auto i : sup) sy0.push_back(g.y[i]);
-    SupportDriver drive(sup, sy0);
-    r.flyer_thickness = (c.flyer_ny - 1) * kRow;
-    r.target_thickness = (c.target_ny - 1) * kRow;
-    const double xc = 0.5 * (c.target_nx - 1) + 0.25;
-    std::vector<double> gx, gy;
-    for (double d : c.gauge_depths) {
-        gx.push_back(xc);
-        gy.push_back(d * r.target_thickness);
-        r.gauge_depth.push_back(d * r.target_thickness);
-    }
-    const StressGauges gauges(e, gx, gy, c.gauge_radius);
-    // initial nearest-neighbour bonds of the target (damage profile, spall plane)
-    std::vector<std::pair<std::int32_t, std::int32_t>> bonds;
-    pair->visit_pairs(e, [&](const PairView& p) {
-        if (p.r < kNeighbourShell && static_cast<std::size_t>(p.i) < nt && static_cast<std::size_t>(p.j) < nt) bonds.emplace_back(p.i, p.j);
-    });
-    const double t_end = c.t_end_over_transit * (r.target_thickness + r.flyer_thickness) / kLjCL;
-    const std::int64_t nsteps = static_cast<std::int64_t>(std::ceil(t_end / c.md.dt));
-    const std::int64_t every = std::max<std::int64_t>(1, nsteps / c.samples);
-    std::vector<double> times;
-    std::vector<std::vector<double>> sig(5);
-    auto sample = [&]() {
-        const auto s = gauges.measure(e, *pair);
-        times.push_back(e.time());
-        for (int k = 0; k < 5; ++k) sig[k].push_back(s[k].yy);
-    };
-    std::unique_ptr<SnapshotWriter> snaps;
-    if (!out.empty()) snaps = std::make_unique<SnapshotWriter>(out / "snapshots");
-    // checkpoints (docs/scenes/lattice_checkpoint.md): the σ_y series, the pair list and the
-    // frames; the supports, gauges and bonds above are of the initial state
-    StepLoopCheckpoints ckpt(e, hooks.checkpoint, hooks.stop_requested, "plate_impact", [&] { return plate_config_hash(c); },
-                             [&](StepLoopCheckpoints::Sections& s) {
-                                 save_md_run(s, *pair, snaps.get(), {});
-                                 ByteWriter w;
-                                 w.vec(times);
-                                 for (const auto& g : sig) w.vec(g);
-                                 s["plate"] = std::move(w.bytes());
-                             });
-    const bool resumed = ckpt.resume([&](const CheckpointData& d, const std::string& what) {
-        load_md_run(d, what, *pair, snaps.get(), {});
-        ByteReader b(d.section("plate"), what + " [plate]");
-        times = b.vec<double>();
-        for (auto& g : sig)
-            if ((g = b.vec<double>()).size() != times.size()) throw CheckpointError(what + " [plate]: series of unequal length");
-        b.expect_done();
-    });
-    if (!resumed) {
-        write_snapshot(snaps, e);
-        sample();
-    }
-    bool stopped = false;
-    constexpr std::uint64_t kRealization = 0;  // one specimen per run
-    const auto progress = [&] {  // steps done over the run's steps
-        report_progress(hooks.progress, kRealization, ckpt.finished_before() ? 1.0 : static_cast<double>(e.step_count()),
-                        ckpt.finished_before() ? 1.0 : static_cast<double>(nsteps));
-    };
-    progress();
-    for (std::int64_t k = e.step_count() + 1; !ckpt.finished_before() && k <= nsteps; ++k) {
-        e.step(&drive);
-        const bool sampled = k % every == 0 || k == nsteps;
-        if (sampled) sample();
-        if (snaps && k == nsteps / 2) write_snapshot(snaps, e);
-        if (sampled && k < nsteps && ckpt.poll(r.stop_reason)) {  // the last work of the step: resume at k + 1
-            stopped = true;
-            break;
-        }
-        if (sampled) progress();
-    }
-    if (!stopped) report_progress(hooks.progress, kRealization, 1.0, 1.0);
-    r.resumed_from_step = ckpt.resumed_from_step();
-    r.steps = e.step_count();
-    r.atoms = n;
-    if (stopped) {  // no outputs: the run continues from the checkpoint
-        r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-        return r;
-    }
-    ckpt.finish(r.stop_reason);
-    // the first compressive pulse at each gauge: from the first interaction (the faces enter the
-    // cutoff, t_c; the attraction then pulls them together) until the first reflection can
-    // arrive — from the target's free surface or the flyer's rear, at C_L (M8)
-    const double t_contact = kPlateClearance / r.v;
-    std::vector<double> window(5);
-    for (int k = 0; k < 5; ++k)
-        window[k] = t_contact + std::min(2.0 * r.target_thickness - r.gauge_depth[k], 2.0 * r.flyer_thickness + r.gauge_depth[k]) / kLjCL;
-    r.peak_sigma_y.assign(5, 0.0);
-    for (int k = 0; k < 5; ++k)
-        for (std::size_t q = 0; q < times.size() && times[q] <= window[k]; ++q) r.peak_sigma_y[k] = std::max(r.peak_sigma_y[k], -sig[k][q]);
-    r.arrival.assign(5, -1.0);
-    for (int k = 0; k < 5; ++k)
-        for (std::size_t q = 0; q < times.size() && times[q] <= window[k]; ++q)
-            if (-sig[k][q] >= kArrivalFraction * r.peak_sigma_y[k]) {
-                r.arrival[k] = times[q];
-                break;
-            }
-    if (r.arrival[0] >= 0 && r.arrival[4] > r.arrival[0])
-        r.shock_velocity = (r.gauge_depth[4] - r.gauge_depth[0]) / (r.arrival[4] - r.arrival[0]);
-    // bond loss per target row; the spall plane is the row with the largest loss
-    std::vector<double> row_b(c.target_ny, 0.0), row_l(c.target_ny, 0.0);
-    std::vector<std::uint8_t> held(n, 0);
-    for (auto i : sup) held[i] = 1;
-    for (const auto& [i, j] : bonds) {
-        if (held[i] || held[j]) continue;  // the supports tear their neighbours locally
-        const int row = static_cast<int>(std::min(i, j)) / c.target_nx;
-        row_b[row] += 1.0;
-        if (std::hypot(e.x()[j] - e.x()[i], e.y()[j] - e.y()[i]) > c.md.bond_cutoff) row_l[row] += 1.0;
-    }
-    int best = -1;
-    for (int q = 0; q < c.target_ny; ++q)
-        if (row_b[q] > 0 && (best < 0 || row_l[q] / row_b[q] > row_l[best] / row_b[best])) best = q;
-    if (best >= 0 && row_l[best] >= kSpallLoss * row_b[best]) {
-        r.spall_depth = (c.target_ny - 1 - best) * kRow + 0.5 * kRow;  // bond between rows best and best+1
-        r.spall_damage = row_l[best] / row_b[best];
-    }
-    if (!out.empty()) {
-        const md::MdPreset& W = md::kTungsten;
-        CsvWriter sc(out / "stress.csv", {"time", "time_ps", "P1_sigma_y_GPa", "P2_sigma_y_GPa", "P3_sigma_y_GPa", "P4_sigma_y_GPa",
-                                          "P5_sigma_y_GPa"});
-        for (std::size_t q = 0; q < times.size(); ++q) {
-            std::vector<double> row{times[q], W.time_s(times[q]) * 1e12};
-            for (int k = 0; k < 5; ++k) row.push_back(W.stress_Pa(sig[k][q]) * 1e-9);
-            sc.row(row);
-        }
-        sc.commit();
-        CsvWriter dc(out / "damage_profile.csv", {"depth_from_free_surface", "bond_loss"});
-        for (int q = c.target_ny - 1; q >= 0; --q)
-            if (row_b[q] > 0) dc.row({(c.target_ny - 1 - q) * kRow + 0.5 * kRow, row_l[q] / row_b[q]});
-        dc.commit();
-        write_snapshot(snaps, e);
-        snaps->finish();
-    }
-    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    return r;
-}
-
-nlohmann::json plate_summary_json(const PlateImpactConfig& c, const PlateImpactResult& r) {
-    const md::MdPreset& W = md::kTungsten;
-    std::vector<double> peak_GPa;
-    for (double s : r.peak_sigma_y) peak_GPa.push_back(W.stress_Pa(s) * 1e-9);
-    const double pm = (1.0 + kPlaneStrainNu) * (1.0 + kPlaneStrainNu) * peak_GPa.front() / 3.0;
-    return {{"experiment", "plate_impact"},
-            {"flyer", {c.flyer_nx, c.flyer_ny}},
-            {"target", {c.target_nx, c.target_ny}},
-            {"atoms", r.atoms},
-            {"v_m_s", c.v_m_s},
-            {"v_reduced", r.v},
-            {"v_over_CL", r.v / kLjCL},
-            {"cutoff", c.md.cutoff},
-            {"dt", c.md.dt},
-            {"steps", r.steps},
-            {"flyer_thickness", r.flyer_thickness},
-            {"target_thickness", r.target_thickness},
-            {"gauge_depth", r.gauge_depth},
-            {"peak_sigma_y_GPa", peak_GPa},
-            {"p_m_GPa", pm},
-            {"arrival", r.arrival},
-            {"shock_velocity", r.shock_velocity},
-            {"shock_velocity_m_s", W.velocity_m_s(r.shock_velocity)},
-            {"spall_depth_from_free_surface", r.spall_depth},
-            {"spall_bond_loss", r.spall_damage},
-            {"C_L_m_s", W.velocity_m_s(kLjCL)}};
 }
 
 }  // namespace brittle::lattice

@@ -3,7 +3,8 @@
 
 #include <cmath>
 
-#include "brittle/lattice/experiments/LjTests.hpp"
+#include "brittle/lattice/experiments/PlateImpact.hpp"
+#include "brittle/lattice/experiments/TaylorImpact.hpp"
 #include "brittle/lattice/experiments/MdTools.hpp"
 #include "brittle/lattice/md/PairTerm.hpp"
 #include "brittle/lattice/md/System.hpp"

@@ -1,16 +1,11 @@
 #pragma once
-/// \file LjTests.hpp
-/// The two Lennard-Jones tests of the monograph on the lattice Engine with an md::PairTerm
-/// (nearest-neighbour cutoff, the book's "first-nearest neighbors approximation"):
-///  - the Taylor (rigid-anvil) test of §3.1: a flat-nosed nx × ny projectile (nx atoms
-///    across, ny rows along its axis y) against a rigid wall (WallTerm): fragment sizes
-///    (Fig. 3.1), L1/L0 (Fig. 3.2), disturbance velocity from the axis gauges M1–M6
-///    (Figs. 3.3–3.4, Table 3.1), temperature at 0.2 L0 for several R_av and the
-///    temperature field (Figs. 3.6–3.9, tungsten preset);
-///  - the planar impact of §3.2 (Figs. 3.10–3.15): a flyer nx_f × ny_f at v onto a target
-///    nx_t × ny_t held at its far corners; σ_y at P1–P5, shock velocity, p_m, spall plane.
-/// Reduced MD units (ε = 1, r0 = 1, m = 1); SI through md::kTungsten.  Equations and
-/// measurement rules: docs/equations/md_experiments.md (M1–M9).
+/// \file TaylorImpact.hpp
+/// The Taylor (rigid-anvil) test of §3.1 on the lattice Engine with an md::PairTerm
+/// (MdExperiment.hpp): a flat-nosed nx × ny LJ projectile (nx atoms across, ny rows along its
+/// axis y) against a rigid wall (WallTerm): fragment sizes (Fig. 3.1), L1/L0 (Fig. 3.2),
+/// disturbance velocity from the axis gauges M1–M6 (Figs. 3.3–3.4, Table 3.1), temperature at
+/// 0.2 L0 for several R_av and the temperature field (Figs. 3.6–3.9, tungsten preset).
+/// Equations and measurement rules: docs/equations/md_experiments.md (M1–M9).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -19,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "brittle/lattice/Tension.hpp"
+#include "brittle/lattice/experiments/MdExperiment.hpp"
 
 namespace brittle {
 class Scene;
@@ -26,20 +22,10 @@ class Scene;
 
 namespace brittle::lattice {
 
-/// Exact longitudinal wave speed of the nearest-neighbour LJ triangular crystal,
-/// C_L = sqrt(9 V''(r0)/8 m) r0 = sqrt(9·72/8) = 9 r0/t0 (§3.1.3; docs M2).
-inline constexpr double kLjCL = 9.0;
-
-struct LjCommon {
-    double cutoff = 1.5;          ///< pair cutoff [r0] (between the first and second neighbours 1 and √3)
-    double dt = 0.005;            ///< time step [t0] (book: (1/30 … 1/60) 2π/ω_E ≈ 0.01)
-    double bond_cutoff = 1.5;     ///< fragments / damage: atoms closer than this are bonded [r0]
-    bool tungsten = false;        ///< report SI values with md::kTungsten
-    int threads = 1;
-};
-
 struct TaylorConfig {
-    LjCommon md;
+    md::MdConfig md = lj_test_md();  ///< the [md] table (cutoff, δt, integrator, thermostat, units)
+    double bond_cutoff = kLjBondCutoff;  ///< fragments: atoms closer than this are bonded [r0]
+    int threads = 1;
     int nx = 19, ny = 301;        ///< atoms across × rows along the axis (book Fig. 3.1: 19 × 301)
     double v_over_CL = 0.22;      ///< striking velocity v / C_L (C_L = 9) [-]
     double t_end_over_transit = 4.0;  ///< run length in L0 / C_L [-]
@@ -91,54 +77,20 @@ struct TaylorResult {
     std::int64_t resumed_from_step = -1;   ///< step of the checkpoint it continued (-1: a fresh run)
 };
 
-struct PlateImpactConfig {
-    LjCommon md;
-    int flyer_nx = 351, flyer_ny = 21;    ///< book (a): 351 × 21 (printed "21351×"; docs/scenes/md_experiments.md)
-    int target_nx = 351, target_ny = 41;  ///< book (a): 351 × 41 (printed "41351×")
-    double v_m_s = 700.0;                 ///< impact velocity [m/s] (tungsten preset)
-    int support_atoms = 2;                ///< atoms held in y at each far corner of the target
-    std::vector<double> gauge_depths = {1.0 / 6, 2.0 / 6, 3.0 / 6, 4.0 / 6, 5.0 / 6};  ///< P1–P5: depth / target thickness from the impact face
-    double gauge_radius = 2.5;            ///< [r0] (below half the gauge spacing)
-    double t_end_over_transit = 3.0;      ///< run length in target thickness / C_L [-]
-    int samples = 600;
-};
-
-struct PlateImpactResult {
-    double v = 0;                         ///< [r0/t0]
-    double flyer_thickness = 0, target_thickness = 0;  ///< [r0]
-    std::vector<double> peak_sigma_y;     ///< compressive peak of −σ_y at P1–P5 in the first pulse (before any release can arrive) [ε/r0²]
-    std::vector<double> arrival;          ///< time −σ_y first reaches half of the gauge's own peak [t0]
-    std::vector<double> gauge_depth;      ///< [r0]
-    double shock_velocity = 0;            ///< (depth P5 − depth P1) / (t5 − t1) [r0/t0]
-    double spall_depth = -1;              ///< distance of the most damaged row from the target's free surface [r0]
-    double spall_damage = 0;              ///< bond-loss fraction of that row [-]
-    double nu = 1.0 / 3.0;                ///< ν of p_m = (1+ν)² σ_y / 3 (the lattice's ν^(ε)) [-]
-    double wall_time_s = 0;
-    std::int64_t steps = 0;
-    std::size_t atoms = 0;
-    std::string stop_reason = "finished";  ///< or "interrupted" / "max walltime reached" (a checkpoint to resume from)
-    std::int64_t resumed_from_step = -1;   ///< step of the checkpoint it continued (-1: a fresh run)
-};
-
 TaylorConfig read_taylor_config(Scene& scene);
-PlateImpactConfig read_plate_impact_config(Scene& scene);
 TaylorConfig quick_taylor(TaylorConfig c);
-PlateImpactConfig quick_plate_impact(PlateImpactConfig c);
 
 /// Hash of every configuration value that changes the run's results (not threads): the
-/// scene hash of its checkpoints.
+/// scene hash of its checkpoints.  The [md] table goes in whole (md::hash_md_config).
 std::uint64_t taylor_config_hash(const TaylorConfig& c);
-std::uint64_t plate_config_hash(const PlateImpactConfig& c);
 
 /// Runs the test and writes its files into `out` (if not empty): history.csv, gauges.csv,
-/// fragments.csv, temperature.csv, field_K.csv, defects.csv, defect_counts.csv, snapshots/ (Taylor); stress.csv,
-/// damage_profile.csv, snapshots/ (plate impact).  With hooks.checkpoint (docs/scenes/lattice_checkpoint.md)
+/// fragments.csv, temperature.csv, field_K.csv, defects.csv, defect_counts.csv, snapshots/.
+/// With hooks.checkpoint (docs/scenes/lattice_checkpoint.md)
 /// it writes checkpoints at its sample points and resumes from one bit-identically; a stop
 /// request or the deadline ends it after a checkpoint with stop_reason "interrupted" /
 /// "max walltime reached" and no outputs (field_K.csv and snapshot frames written so far stay).
 TaylorResult run_taylor(const TaylorConfig& c, const std::filesystem::path& out = {}, const TensionHooks& hooks = {});
-PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const std::filesystem::path& out = {}, const TensionHooks& hooks = {});
 nlohmann::json taylor_summary_json(const TaylorConfig& c, const TaylorResult& r);
-nlohmann::json plate_summary_json(const PlateImpactConfig& c, const PlateImpactResult& r);
 
 }  // namespace brittle::lattice

@@ -1,0 +1,66 @@
+#pragma once
+/// \file PlateImpact.hpp
+/// The planar impact of §3.2 (Figs. 3.10–3.15) on the lattice Engine with an md::PairTerm
+/// (MdExperiment.hpp): an LJ tungsten flyer nx_f × ny_f at v onto a target nx_t × ny_t held at
+/// its far corners; σ_y at P1–P5, shock velocity, p_m, spall plane.  Equations and
+/// measurement rules: docs/equations/md_experiments.md (M1–M9).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "brittle/lattice/Tension.hpp"
+#include "brittle/lattice/experiments/MdExperiment.hpp"
+
+namespace brittle {
+class Scene;
+}
+
+namespace brittle::lattice {
+
+struct PlateImpactConfig {
+    md::MdConfig md = lj_test_md(md::UnitSystem::tungsten);  ///< the [md] table; posed in SI (tungsten, §3.2)
+    double bond_cutoff = kLjBondCutoff;  ///< lost bonds: atoms farther apart than this [r0]
+    int threads = 1;
+    int flyer_nx = 351, flyer_ny = 21;    ///< book (a): 351 × 21 (printed "21351×"; docs/scenes/md_experiments.md)
+    int target_nx = 351, target_ny = 41;  ///< book (a): 351 × 41 (printed "41351×")
+    double v_m_s = 700.0;                 ///< impact velocity [m/s] (tungsten preset)
+    int support_atoms = 2;                ///< atoms held in y at each far corner of the target
+    std::vector<double> gauge_depths = {1.0 / 6, 2.0 / 6, 3.0 / 6, 4.0 / 6, 5.0 / 6};  ///< P1–P5: depth / target thickness from the impact face
+    double gauge_radius = 2.5;            ///< [r0] (below half the gauge spacing)
+    double t_end_over_transit = 3.0;      ///< run length in target thickness / C_L [-]
+    int samples = 600;
+};
+
+struct PlateImpactResult {
+    double v = 0;                         ///< [r0/t0]
+    double flyer_thickness = 0, target_thickness = 0;  ///< [r0]
+    std::vector<double> peak_sigma_y;     ///< compressive peak of −σ_y at P1–P5 in the first pulse (before any release can arrive) [ε/r0²]
+    std::vector<double> arrival;          ///< time −σ_y first reaches half of the gauge's own peak [t0]
+    std::vector<double> gauge_depth;      ///< [r0]
+    double shock_velocity = 0;            ///< (depth P5 − depth P1) / (t5 − t1) [r0/t0]
+    double spall_depth = -1;              ///< distance of the most damaged row from the target's free surface [r0]
+    double spall_damage = 0;              ///< bond-loss fraction of that row [-]
+    double nu = 1.0 / 3.0;                ///< ν of p_m = (1+ν)² σ_y / 3 (the lattice's ν^(ε)) [-]
+    double wall_time_s = 0;
+    std::int64_t steps = 0;
+    std::size_t atoms = 0;
+    std::string stop_reason = "finished";  ///< or "interrupted" / "max walltime reached" (a checkpoint to resume from)
+    std::int64_t resumed_from_step = -1;   ///< step of the checkpoint it continued (-1: a fresh run)
+};
+
+PlateImpactConfig read_plate_impact_config(Scene& scene);
+PlateImpactConfig quick_plate_impact(PlateImpactConfig c);
+
+/// Hash of every configuration value that changes the run's results (not threads): the
+/// scene hash of its checkpoints.  The [md] table goes in whole (md::hash_md_config).
+std::uint64_t plate_config_hash(const PlateImpactConfig& c);
+
+/// Runs the test and writes its files into `out` (if not empty): stress.csv,
+/// damage_profile.csv, snapshots/.  Checkpoints as run_taylor's (TaylorImpact.hpp).
+PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const std::filesystem::path& out = {}, const TensionHooks& hooks = {});
+nlohmann::json plate_summary_json(const PlateImpactConfig& c, const PlateImpactResult& r);
+
+}  // namespace brittle::lattice

@@ -1,4 +1,0 @@
-# Checkpoints of lattice runs (issue 10): docs/scenes/lattice_checkpoint.md.
-target_sources(brittle_lattice PRIVATE ${CMAKE_CURRENT_LIST_DIR}/Checkpoint.cpp)
-# ... and of the step-loop runs (LJ Taylor, planar impact; issue 5)
-target_sources(brittle_lattice PRIVATE ${CMAKE_CURRENT_LIST_DIR}/StepLoop.cpp)

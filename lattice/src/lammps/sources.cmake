@@ -1,2 +1,0 @@
-# The hand-off to LAMMPS (issue 10): docs/scenes/lattice_lammps.md.
-target_sources(brittle_lattice PRIVATE ${CMAKE_CURRENT_LIST_DIR}/LammpsExport.cpp)
