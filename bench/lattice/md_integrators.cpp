@@ -66,7 +66,7 @@ Result run(const std::string& sys, const std::string& integ, double dt, double t
     e->set_integrator(md::make_integrator(integ));
     Guards g;
     g.allow_unstable = true;  // this study measures where it goes unstable
-    g.max_energy_error = 1e300;
+    g.check_energy = false;
     g.max_step_displacement = 1e300;
     g.check_every = 0;
     e->set_guards(g);

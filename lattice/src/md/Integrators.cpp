@@ -43,6 +43,12 @@ bool StepRecord::matches(const Engine& e) const {
     return std::memcmp(x.data(), e.x().data(), b) == 0 && std::memcmp(y.data(), e.y().data(), b) == 0 &&
            std::memcmp(vx.data(), e.vx().data(), b) == 0 && std::memcmp(vy.data(), e.vy().data(), b) == 0;
 }
+bool StepRecord::matches_positions(const Engine& e) const {
+    const std::size_t n = e.size();
+    if (x.size() != n) return false;
+    const std::size_t b = n * sizeof(double);
+    return std::memcmp(x.data(), e.x().data(), b) == 0 && std::memcmp(y.data(), e.y().data(), b) == 0;
+}
 void StepRecord::take(const Engine& e) {
     x = e.x();
     y = e.y();
@@ -195,6 +201,10 @@ void Gear5::restart(Engine& e) {
     const std::size_t n = e.size();
     const double h = e.dt(), h2 = h * h;
     const auto& im = e.inv_mass();
+    // a at x0: after a Gear step the engine's forces are those of the predicted positions, not
+    // of the corrected ones it holds (a restart under a decorator would difference stale
+    // forces against fresh probes, which blows up within a few steps)
+    e.compute_forces();
     const State x0 = e.x(), y0 = e.y();
     State a0x(n), a0y(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -360,7 +370,7 @@ void OdeintVelocityVerlet::step(Engine& e, Driver* driver) {
     Impl& m = *impl_;
     const std::size_t n = e.size();
     const double h = e.dt();
-    if (!m.left.matches(e)) m.stepper.reset();  // its stored acceleration is stale
+    if (!m.left.matches_positions(e)) m.stepper.reset();  // its stored acceleration is stale
     if (driver) driver->apply(e, e.time() + h);  // driven particles (inv_mass 0) sit at their end-of-step place
     pack(e.x(), e.y(), m.q);
     pack(e.vx(), e.vy(), m.v);

@@ -1,9 +1,12 @@
-// Checkpoints of the LJ molecular-dynamics runs (issue 5; docs/scenes/lattice_checkpoint.md):
-// the Taylor bar (§3.1) and the planar impact (§3.2), stopped twice at seeded sample points
-// and resumed, give every output file of the uninterrupted run byte for byte; a checkpoint
-// of another configuration is refused; the md pair list restored from a checkpoint is the
-// uninterrupted run's list, pair for pair; the binary continues a Taylor scene stopped at
-// --max-walltime.  Tiny sizes (well under a second each in Release).
+// Checkpoints of the LJ molecular-dynamics runs (docs/scenes/lattice_checkpoint.md): the
+// Taylor bar (§3.1) and the planar impact (§3.2), stopped twice at seeded sample points and
+// resumed, give every output file of the uninterrupted run byte for byte — with velocity
+// Verlet, with Beeman (whose a_{n−1} the checkpoint carries) and under the Nosé–Hoover
+// thermostat (its ξ); a checkpoint of another configuration is refused; the md pair list
+// restored from a checkpoint is the uninterrupted run's list, pair for pair; the binary
+// continues a Taylor scene stopped at --max-walltime, runs the integrator a scene selects and
+// records it, and refuses an unknown one naming the choices.  Tiny sizes (well under a second
+// each in Release).
 #include <catch2/catch.hpp>
 
 #include <cstring>
@@ -17,6 +20,8 @@
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/experiments/PlateImpact.hpp"
 #include "brittle/lattice/experiments/TaylorImpact.hpp"
+#include "brittle/lattice/md/Checkpoint.hpp"
+#include "brittle/lattice/md/Integrators.hpp"
 #include "brittle/lattice/md/PairTerm.hpp"
 #include "brittle/lattice/md/Potentials.hpp"
 #include "brittle/lattice/md/System.hpp"
@@ -198,4 +203,58 @@ TEST_CASE("lattice checkpoint: brittle-lattice run --resume continues a Taylor s
     auto a = nlohmann::json::parse(slurp(d / "full" / "run.json")), b = nlohmann::json::parse(slurp(part / "run.json"));
     for (const char* k : {"wall_time_s", "written_utc", "scene_name"}) a.erase(k), b.erase(k);
     CHECK(a == b);
+}
+
+TEST_CASE("lattice checkpoint: a Taylor bar with the Beeman integrator, and one under the Nose-Hoover thermostat, resume byte-identically",
+          "[lattice][checkpoint][md]") {
+    const TaylorResult vv = run_taylor(tiny_taylor());
+    TaylorConfig beeman = tiny_taylor();
+    beeman.md.integrator = md::IntegratorKind::beeman;
+    const auto [full, resumed] = full_and_resumed("taylor_beeman", 2, beeman,
+                                                  [](TaylorConfig& o) { o.md.integrator = md::IntegratorKind::gear5; }, run_taylor);
+    CHECK(std::memcmp(&resumed.L1, &full.L1, sizeof(double)) == 0);
+    // Beeman is really the one that ran: its trajectory is not velocity Verlet's
+    CHECK(full.energy_drift != vv.energy_drift);
+    TaylorConfig nh = tiny_taylor();
+    nh.md.thermostat = true;
+    nh.md.T0 = 0.02;
+    const auto [nh_full, nh_resumed] = full_and_resumed("taylor_nose_hoover", 3, nh, [](TaylorConfig& o) { o.md.T0 = 0.03; }, run_taylor);
+    CHECK(std::memcmp(&nh_resumed.max_temperature, &nh_full.max_temperature, sizeof(double)) == 0);
+    CHECK(nh_full.energy_drift != vv.energy_drift);  // the thermostat acted
+}
+
+TEST_CASE("lattice checkpoint: brittle-lattice runs the md.integrator a Taylor scene names, records it, resumes it; an unknown one is exit 2",
+          "[lattice][checkpoint][md]") {
+    const fs::path exe = brittle::testing::program_path("brittle-lattice");
+    REQUIRE(fs::exists(exe));
+    const fs::path d = fresh_dir("taylor_cli_beeman");
+    std::string scene = "'";
+    scene.append((fs::path(BRITTLE_SOURCE_DIR) / "scenes" / "taylor_wave_speed.toml").string())
+        .append("' --set taylor.nx=5 --set taylor.ny=41 --set output.samples=30");
+    auto run = [&](const std::string& args, const char* log) { return brittle::testing::run_program(exe, args, d / log); };
+    REQUIRE(run("run " + scene + " --out '" + (d / "vv").string() + "'", "vv.log") == 0);
+    const std::string beeman = scene + " --set md.integrator=beeman --set md.thermostat=true --set md.T0=0.02";
+    REQUIRE(run("run " + beeman + " --out '" + (d / "full").string() + "'", "full.log") == 0);
+    const fs::path part = d / "part";
+    REQUIRE(run("run " + beeman + " --out '" + part.string() + "' --max-walltime 1e-9", "part.log") == 130);
+    REQUIRE(run("run --resume '" + part.string() + "'", "resume.log") == 0);
+    for (const char* f : {"history.csv", "gauges.csv", "fragments.csv", "scene.resolved.toml"}) {
+        INFO(f);
+        CHECK(slurp(part / f) == slurp(d / "full" / f));
+    }
+    CHECK(slurp(d / "full" / "history.csv") != slurp(d / "vv" / "history.csv"));
+    const std::string resolved = slurp(d / "full" / "scene.resolved.toml");
+    CHECK_THAT(resolved, Catch::Contains("integrator = \"beeman\"") && Catch::Contains("thermostat = true"));
+    CHECK_THAT(slurp(d / "vv" / "scene.resolved.toml"), Catch::Contains("integrator = \"velocity_verlet\""));
+    const auto j = nlohmann::json::parse(slurp(part / "run.json"));
+    CHECK(j.at("md").at("integrator") == "beeman");
+    CHECK(j.at("md").at("thermostat") == true);
+    CHECK(j.at("md").at("T0") == 0.02);
+    CHECK(j.at("md").at("cutoff") == 1.5);
+    CHECK(j.at("md").at("dt") == 0.005);
+    // an unknown integrator: a scene error (exit 2) naming the key and every choice
+    REQUIRE(run("run " + scene + " --set md.integrator=rk4 --out '" + (d / "bad").string() + "'", "bad.log") == 2);
+    const std::string log = slurp(d / "bad.log");
+    CHECK_THAT(log, Catch::Contains("md.integrator"));
+    for (const auto& n : md::integrator_names()) CHECK_THAT(log, Catch::Contains(n));
 }

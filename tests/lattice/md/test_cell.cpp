@@ -34,7 +34,7 @@ CellRun run(CellDynamics kind, double p_e, double T) {
     // W: the cell's period under the imbalance should be several t0 (Andersen: ~ L/C_L)
     e.set_integrator(std::make_unique<VariableCell>(pair, kind, 5.0, p_e));
     Guards gd;
-    gd.max_energy_error = 1e300;
+    gd.check_energy = false;
     e.set_guards(gd);
     CellRun out;
     for (int s = 0; s < 4000; ++s) {

@@ -19,7 +19,7 @@ using namespace brittle::lattice::md;
 
 TEST_CASE("md config: [md] keys, defaults, thermostat decoration and bad values", "[md]") {
     Scene s = Scene::parse("[md]\npotential = \"morse\"\nmorse_alpha = 5.0\nintegrator = \"beeman\"\n"
-                           "run_anyway = true\nthermostat = true\nT0 = 0.02\nunits = \"tungsten\"\n",
+                           "run_anyway = true\nthermostat = true\nT0 = 0.02\nunits = \"tungsten\"\n[integrator]\ndt = 0.004\n",
                            "test.toml");
     const MdConfig c = read_md_config(s);
     s.finish();
@@ -27,14 +27,37 @@ TEST_CASE("md config: [md] keys, defaults, thermostat decoration and bad values"
     CHECK(std::get<Morse>(c.pair_potential()).alpha == 5.0);
     CHECK(std::string(c.make_integrator()->name()) == "nose_hoover");
     CHECK(c.guards().allow_unstable);
+    CHECK_FALSE(c.guards().check_energy);  // E is not conserved under the thermostat
+    CHECK(c.dt == 0.004);
+    CHECK(c.integrator == IntegratorKind::beeman);
     CHECK(c.preset() == &kTungsten);
     Scene d = Scene::parse("", "empty.toml");
     const MdConfig e = read_md_config(d);
     CHECK(std::holds_alternative<LennardJones>(e.pair_potential()));
     CHECK(std::string(e.make_integrator()->name()) == "velocity_verlet");
     CHECK_FALSE(e.guards().allow_unstable);
+    CHECK(e.guards().check_energy);
     Scene b = Scene::parse("[md]\nintegrator = \"rk4\"\n", "bad.toml");
-    CHECK_THROWS_AS(read_md_config(b), ConfigError);
+    // an unknown integrator is a scene error naming the registry's choices
+    CHECK_THROWS_MATCHES(read_md_config(b), ConfigError,
+                         Catch::Matchers::Predicate<ConfigError>([](const ConfigError& x) {
+                             const std::string m = x.what();
+                             for (const auto& n : integrator_names())
+                                 if (m.find(n) == std::string::npos) return false;
+                             return m.find("md.integrator") != std::string::npos;
+                         }, "names md.integrator and every integrator"));
+    // a starting instance gives the defaults; MdKeys without the potential leaves md.potential unread
+    MdConfig start;
+    start.cutoff = 1.5;
+    start.integrator = IntegratorKind::gear5;
+    Scene p = Scene::parse("[md]\npotential = \"morse\"\n", "fixed.toml");
+    MdKeys fixed;
+    fixed.potential = false;
+    const MdConfig f = read_md_config(p, start, fixed);
+    CHECK(f.cutoff == 1.5);
+    CHECK(f.integrator == IntegratorKind::gear5);
+    CHECK(f.potential == PotentialKind::lennard_jones);
+    CHECK_THROWS_AS(p.finish(), ConfigError);  // md.potential is not a key of that run
     Scene n = Scene::parse("[integrator]\ndt = -1.0\n", "bad.toml");
     CHECK_THROWS_AS(read_md_config(n), ConfigError);
 }

@@ -86,7 +86,7 @@ TEST_CASE("md integrators: declared stability bound separates bounded from growi
             Oscillator o(f * bound, name);
             Guards g;
             g.allow_unstable = true;
-            g.max_energy_error = 1e300;
+            g.check_energy = false;
             g.max_step_displacement = 1e300;
             o.e->set_guards(g);
             double amp = 0;

@@ -26,7 +26,7 @@ double nvt_mean_temperature(int nx, int ny, double T0, const char* inner, double
     NoseHoover* p = nh.get();
     e.set_integrator(std::move(nh));
     Guards g;
-    g.max_energy_error = 1e300;  // E is not conserved under a thermostat: the extended energy is
+    g.check_energy = false;  // E is not conserved under a thermostat: the extended energy is
     e.set_guards(g);
     for (int s = 0; s < 2000; ++s) e.step();  // equilibrate: 10 t0
     const double H0 = p->extended_energy(e);
@@ -117,7 +117,7 @@ TEST_CASE("md Maxwell-Boltzmann test: thermalised velocities pass at 95 %, a non
     attach_pair_term(e, LennardJones{}, kLammpsLjCutoff, c.box);
     e.set_integrator(std::make_unique<NoseHoover>(make_integrator("velocity_verlet"), 0.05, 2.0));
     Guards g;
-    g.max_energy_error = 1e300;
+    g.check_energy = false;
     e.set_guards(g);
     for (int s = 0; s < 3000; ++s) e.step();
     std::vector<double> vx, vy;

@@ -31,7 +31,8 @@ namespace brittle::lattice::md {
 /// the history unless the engine still holds exactly these.
 struct StepRecord {
     std::vector<double> x, y, vx, vy;
-    bool matches(const Engine& e) const;  ///< the engine's x, v equal these, bit for bit
+    bool matches(const Engine& e) const;            ///< the engine's x, v equal these, bit for bit
+    bool matches_positions(const Engine& e) const;  ///< the engine's x equal these, bit for bit
     void take(const Engine& e);           ///< copies the engine's x, v
     void save(ByteWriter& w) const;
     void load(ByteReader& r);
@@ -90,8 +91,9 @@ private:
 
 /// Gear predictor–corrector, 5 values (x, δt v, δt² a/2, δt³ x'''/6, δt⁴ x''''/24) for a
 /// second-order equation; corrector coefficients 19/120, 3/4, 1, 1/2, 1/12 (Gear 1971; Allen
-/// and Tildesley 1987, App. E).  One force evaluation per step (five more at a (re)start,
-/// for the third and fourth derivatives); not symplectic.
+/// and Tildesley 1987, App. E).  One force evaluation per step (kRestartEvaluations more at a
+/// (re)start: the acceleration at the current positions, then four probes and the return for
+/// the third and fourth derivatives); not symplectic.
 class Gear5 final : public Integrator {
 public:
     const char* name() const override { return "gear5"; }
@@ -100,16 +102,18 @@ public:
     void step(Engine& e, Driver* driver) override;
     void save(ByteWriter& w) const override;
     void load(ByteReader& r) override;
+    static constexpr int kRestartEvaluations = 6;  ///< force evaluations of restart()
 
 private:
-    void restart(Engine& e);  ///< starting derivatives from 5 extra force evaluations
+    void restart(Engine& e);  ///< starting derivatives from kRestartEvaluations extra force evaluations
     std::vector<double> r_[5][2];  ///< scaled derivatives, x and y
     StepRecord left_;
     std::vector<double> dx_, dy_;  ///< scratch
 };
 
 /// Boost.Odeint's velocity_verlet stepper on (x, v) with the engine's forces.  Its history is
-/// the acceleration it keeps from the end of the last step.
+/// the acceleration it keeps from the end of the last step, a function of the positions only:
+/// it is kept when someone else changed only the velocities (a thermostat).
 class OdeintVelocityVerlet final : public Integrator {
 public:
     OdeintVelocityVerlet();

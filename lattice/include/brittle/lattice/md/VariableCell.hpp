@@ -14,7 +14,7 @@
 /// Integration: a velocity-Verlet-type splitting (half kicks of cell and particles, drift of
 /// s and h, forces, half kicks), with the velocity-dependent G⁻¹Ġṡ term taken explicitly:
 /// second order in δt for the cell, first order in that coupling term.  The engine's energy
-/// guard does not apply (E is not conserved when the cell moves): raise Guards::max_energy_error.
+/// guard does not apply (E is not conserved when the cell moves): switch off Guards::check_energy.
 /// Hydrostatic load only (Σ = 0 in C2; the general applied stress of C4 is not implemented).
 #include <array>
 #include <memory>
