@@ -223,7 +223,7 @@ TEST_CASE("lattice checkpoint: a Taylor bar with the Beeman integrator, and one 
     CHECK(nh_full.energy_drift != vv.energy_drift);  // the thermostat acted
 }
 
-TEST_CASE("lattice checkpoint: brittle-lattice runs the md.integrator a Taylor scene names, records it, resumes it; an unknown one is exit 2",
+TEST_CASE("lattice checkpoint: brittle-lattice runs the md.integrator a Taylor scene names, records it and resumes it, and exits 2 on an unknown one",
           "[lattice][checkpoint][md]") {
     const fs::path exe = brittle::testing::program_path("brittle-lattice");
     REQUIRE(fs::exists(exe));
