@@ -14,7 +14,7 @@
 brittle_add_module(lattice
   SOURCES src/Geometry.cpp src/Engine.cpp src/Cavity.cpp src/Config.cpp src/Output.cpp
           src/QuasiStatic.cpp src/Tension.cpp src/TensionConfig.cpp src/TensionOutput.cpp src/Biaxial.cpp src/BiaxialConfig.cpp
-          src/Sweep.cpp src/RunProgress.cpp
+          src/Sweep.cpp src/RunProgress.cpp src/SceneKeys.cpp
           src/checkpoint/Checkpoint.cpp src/checkpoint/StepLoop.cpp
           src/lammps/LammpsExport.cpp
   PUBLIC_LIBS brittle::common
