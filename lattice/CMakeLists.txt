@@ -10,7 +10,8 @@
 #                                 stress, the [md] scene table and its checkpoint sections (§2.1);
 #   brittle::lattice_experiments  the tests of the monograph (src/experiments: §3.1, §3.2,
 #                                 Appendix D), on the core and, for the MD ones, on brittle::md.
-# brittle-lattice links the last; the core never includes md/ or experiments/ headers.
+# brittle-lattice links the last.  The core never includes md/ headers; of experiments/ it
+# includes only the two lattice experiments' config structs (SceneKeys declares their keys).
 brittle_add_module(lattice
   SOURCES src/Geometry.cpp src/Engine.cpp src/Cavity.cpp src/Config.cpp src/Output.cpp
           src/QuasiStatic.cpp src/Tension.cpp src/TensionConfig.cpp src/TensionOutput.cpp src/Biaxial.cpp src/BiaxialConfig.cpp

@@ -31,12 +31,16 @@ md::MdConfig lj_test_md(md::UnitSystem units) {
     return c;
 }
 
-md::MdConfig read_lj_test_md(Scene& s, const md::MdConfig& start, double& bond_cutoff) {
+md::MdKeys lj_test_md_keys() {
     md::MdKeys keys;
     keys.potential = false;
     keys.cutoff = Range::open(kLjTestMinCutoff, kLjTestMaxCutoff);
     keys.dt = Range::open(0.0, kLjTestMaxDt);
-    const md::MdConfig c = md::read_md_config(s, start, keys);
+    return keys;
+}
+
+md::MdConfig read_lj_test_md(Scene& s, const md::MdConfig& start, double& bond_cutoff) {
+    const md::MdConfig c = md::read_md_config(s, start, lj_test_md_keys());
     bond_cutoff = s.number("md.bond_cutoff", bond_cutoff, Range::open(kLjTestMinCutoff, kLjTestMaxCutoff), "r0");
     if (bond_cutoff > c.cutoff) throw s.error("md.bond_cutoff", "a bond cutoff <= md.cutoff");
     return c;

@@ -43,7 +43,7 @@ void write_snapshot(std::unique_ptr<SnapshotWriter>& w, const Engine& e) {
 std::uint64_t plate_config_hash(const PlateImpactConfig& c) {
     ByteWriter w;
     w.str("plate_impact");
-    md::hash_md_config(w, c.md);
+    md::hash_md_config(w, c.md, lj_test_md_keys());
     w.f64(c.bond_cutoff);
     for (int v : {c.flyer_nx, c.flyer_ny, c.target_nx, c.target_ny, c.support_atoms, c.samples}) w.i64(v);
     for (double v : {c.v_m_s, c.gauge_radius, c.t_end_over_transit}) w.f64(v);

@@ -105,7 +105,7 @@ void load_taylor_progress(std::string_view bytes, const std::string& what, Taylo
 std::uint64_t taylor_config_hash(const TaylorConfig& c) {
     ByteWriter w;
     w.str("taylor");
-    md::hash_md_config(w, c.md);
+    md::hash_md_config(w, c.md, lj_test_md_keys());
     w.f64(c.bond_cutoff);
     for (int v : {c.nx, c.ny, c.samples, c.snapshots, c.mb_samples, c.defect_frames}) w.i64(v);
     put_f64s(w, {c.v_over_CL, c.t_end_over_transit, c.stop_at_eroded, c.gauge_radius, c.arrival_fraction, c.field_radius,

@@ -472,8 +472,15 @@ constexpr bool registry_in_kind_order() {
     return true;
 }
 static_assert(registry_in_kind_order(), "kRegistry lists every IntegratorKind once, in order");
-static_assert(static_cast<std::size_t>(IntegratorKind::odeint_mclachlan_sb3a) + 1 == std::size(kRegistry));
+static_assert(static_cast<std::size_t>(IntegratorKind::count) == std::size(kRegistry), "kRegistry lists every IntegratorKind");
+constexpr auto kChoices = [] {
+    schema::ChoiceTable<IntegratorKind, std::size(kRegistry)> t;
+    for (std::size_t k = 0; k < std::size(kRegistry); ++k) t.names[k] = kRegistry[k].name;
+    return t;
+}();
 }  // namespace
+
+const schema::ChoiceTable<IntegratorKind, static_cast<std::size_t>(IntegratorKind::count)>& integrator_choices() { return kChoices; }
 
 std::string_view integrator_name(IntegratorKind kind) { return kRegistry[static_cast<std::size_t>(kind)].name; }
 

@@ -17,6 +17,7 @@
 
 #include "TestFiles.hpp"
 #include "brittle/common/Random.hpp"
+#include "brittle/common/Schema.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/experiments/PlateImpact.hpp"
 #include "brittle/lattice/experiments/TaylorImpact.hpp"
@@ -257,4 +258,25 @@ TEST_CASE("lattice checkpoint: brittle-lattice runs the md.integrator a Taylor s
     const std::string log = slurp(d / "bad.log");
     CHECK_THAT(log, Catch::Contains("md.integrator"));
     for (const auto& n : md::integrator_names()) CHECK_THAT(log, Catch::Contains(n));
+}
+
+TEST_CASE("lattice checkpoint: the Taylor and planar-impact scene hashes follow every [md] key the tests read", "[lattice][checkpoint][md]") {
+    // each declared key of the tests' md key set changed in turn (schema::Perturb): both
+    // configuration hashes change, so a checkpoint of another integrator, thermostat, T0,
+    // cutoff, skin or time step is refused
+    schema::KeyList list;
+    md::MdConfig base = lj_test_md();
+    describe(list, base, lj_test_md_keys());
+    REQUIRE(list.keys().size() == 9);
+    for (std::size_t k = 0; k < list.keys().size(); ++k) {
+        INFO(list.keys()[k].name);
+        TaylorConfig t = tiny_taylor();
+        PlateImpactConfig p = tiny_plate();
+        schema::Perturb pt(k), pp(k);
+        describe(pt, t.md, lj_test_md_keys());
+        describe(pp, p.md, lj_test_md_keys());
+        REQUIRE(pt.changed());
+        CHECK(taylor_config_hash(t) != taylor_config_hash(tiny_taylor()));
+        CHECK(plate_config_hash(p) != plate_config_hash(tiny_plate()));
+    }
 }

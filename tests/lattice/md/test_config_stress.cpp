@@ -2,9 +2,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
+#include "brittle/common/Schema.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/md/Config.hpp"
 #include "brittle/lattice/md/PairTerm.hpp"
@@ -60,6 +64,23 @@ TEST_CASE("md config: [md] keys, defaults, thermostat decoration and bad values"
     CHECK_THROWS_AS(p.finish(), ConfigError);  // md.potential is not a key of that run
     Scene n = Scene::parse("[integrator]\ndt = -1.0\n", "bad.toml");
     CHECK_THROWS_AS(read_md_config(n), ConfigError);
+}
+
+TEST_CASE("md config: every declared key enters the hash, and docs/scenes/md.md lists every key", "[md]") {
+    // the schema's coverage check: changing any one key changes the hash (none is marked no_hash)
+    CHECK(schema::hash_coverage_failures(MdConfig{}).empty());
+    schema::KeyList keys;
+    MdConfig c;
+    describe(keys, c);
+    REQUIRE(keys.keys().size() == 15);  // the six potential keys and nine of the run
+    std::ifstream in(std::filesystem::path(BRITTLE_SOURCE_DIR) / "docs" / "scenes" / "md.md");
+    REQUIRE(in);
+    std::stringstream doc;
+    doc << in.rdbuf();
+    for (const auto& k : keys.keys()) {
+        INFO(k.name);
+        CHECK(doc.str().find("| `" + k.name + "` |") != std::string::npos);
+    }
 }
 
 TEST_CASE("md stress and stiffness: nearest-neighbour LJ crystal gives C11 = (3 sqrt3/4) 72, Cauchy C12 = C66 = C11/3", "[md]") {

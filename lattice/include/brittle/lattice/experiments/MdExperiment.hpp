@@ -38,9 +38,11 @@ inline constexpr double kLjBondCutoff = 1.5;
 /// ε = r0 = 1, cutoff 1.5 r0 (between the first and second neighbours 1 and √3), δt = 0.005 t0
 /// (book: (1/30 … 1/60) 2π/ω_E ≈ 0.01), velocity Verlet, no thermostat; `units` as given.
 md::MdConfig lj_test_md(md::UnitSystem units = md::UnitSystem::reduced);
-/// The md keys both tests read: md::read_md_config from `start` without the potential keys (the
-/// LJ potential is part of the tests' definition: C_L = 9 is its crystal's), the cutoff in
-/// (1, 5) r0, δt in (0, 0.05) t0; then md.bond_cutoff (≤ md.cutoff) into `bond_cutoff`.
+/// The md keys both tests read: no potential keys (the LJ potential is part of the tests'
+/// definition: C_L = 9 is its crystal's), the cutoff in (1, 5) r0, δt in (0, 0.05) t0.
+md::MdKeys lj_test_md_keys();
+/// md::read_md_config from `start` with lj_test_md_keys(); then md.bond_cutoff (≤ md.cutoff)
+/// into `bond_cutoff`.
 md::MdConfig read_lj_test_md(Scene& scene, const md::MdConfig& start, double& bond_cutoff);
 
 /// The MD part of a test's engine: the LJ pair term of `c` over a large free box around

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "brittle/common/Scene.hpp"
+#include "brittle/common/Schema.hpp"
 #include "brittle/lattice/Engine.hpp"
 #include "brittle/lattice/md/Integrators.hpp"
 #include "brittle/lattice/md/Potentials.hpp"
@@ -26,9 +27,9 @@ class ByteWriter;
 
 namespace brittle::lattice::md {
 
-enum class PotentialKind { lennard_jones, morse, born_mayer };
+enum class PotentialKind { lennard_jones, morse, born_mayer, count };  ///< count: the number of kinds (scene choice table)
 /// The outputs' units: reduced only, or with SI columns from the tungsten preset (§3.1.4).
-enum class UnitSystem { reduced, tungsten };
+enum class UnitSystem { reduced, tungsten, count };
 
 std::string_view potential_name(PotentialKind kind);  ///< lennard_jones | morse | born_mayer
 std::string_view units_name(UnitSystem units);         ///< reduced | tungsten
@@ -70,12 +71,19 @@ struct MdKeys {
     Range dt = Range::positive();             ///< of integrator.dt [t0]
 };
 
-/// Reads the md keys of `scene` (all optional; defaults from `start`): md.* and the time step
-/// integrator.dt (the key every lattice and MD run of the suite uses for δt).
+/// The md keys, each declared once (brittle/common/Schema.hpp): md.* and the time step
+/// integrator.dt (the key every lattice and MD run of the suite uses for δt); `keys` picks
+/// the set and the ranges.  The two-argument form (found by schema::read, schema::hash,
+/// schema::markdown) declares the toolbox's: all keys, its ranges.
+void describe(schema::Visitor& v, MdConfig& c, const MdKeys& keys);
+void describe(schema::Visitor& v, MdConfig& c);
+
+/// Reads the md keys of `scene` (all optional; defaults from `start`).
 MdConfig read_md_config(Scene& scene, MdConfig start = {}, const MdKeys& keys = {});
 
-/// Appends every MdConfig field, in a fixed order (the md part of a run's configuration hash).
-void hash_md_config(ByteWriter& w, const MdConfig& c);
+/// Appends the canonical text (schema::Canonical) of every declared key of `keys`, hashed:
+/// the md part of a run's configuration hash, every key by construction.
+void hash_md_config(ByteWriter& w, const MdConfig& c, const MdKeys& keys = {});
 /// The run's MD settings for run.json: potential, cutoff, skin, integrator, dt, run_anyway,
 /// thermostat, T0, coupling_rate, units.
 nlohmann::json md_config_json(const MdConfig& c);

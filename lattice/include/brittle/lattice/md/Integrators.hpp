@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "brittle/common/Schema.hpp"
 #include "brittle/lattice/Engine.hpp"
 
 namespace brittle::lattice::md {
@@ -151,7 +152,18 @@ private:
 };
 
 /// The integrators a scene can select (`md.integrator`), in the order of integrator_names().
-enum class IntegratorKind { velocity_verlet, position_verlet, leapfrog, beeman, gear5, odeint_velocity_verlet, odeint_mclachlan_sb3a };
+enum class IntegratorKind {
+    velocity_verlet,
+    position_verlet,
+    leapfrog,
+    beeman,
+    gear5,
+    odeint_velocity_verlet,
+    odeint_mclachlan_sb3a,
+    count,  ///< the number of kinds (the scene choice table)
+};
+/// The names of the kinds as a scene choice table (brittle/common/Schema.hpp), from the registry.
+const schema::ChoiceTable<IntegratorKind, static_cast<std::size_t>(IntegratorKind::count)>& integrator_choices();
 
 /// The scene name of each kind (the name() of the integrator it makes).
 std::string_view integrator_name(IntegratorKind kind);
