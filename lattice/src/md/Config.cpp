@@ -1,7 +1,6 @@
 // md: the [md] scene table, one MdConfig for every MD run.
 #include "brittle/lattice/md/Config.hpp"
 
-#include <array>
 #include <utility>
 
 #include "brittle/lattice/Checkpoint.hpp"
