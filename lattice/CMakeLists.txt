@@ -10,8 +10,9 @@
 #                                 stress, the [md] scene table and its checkpoint sections (§2.1);
 #   brittle::lattice_experiments  the tests of the monograph (src/experiments: §3.1, §3.2,
 #                                 Appendix D), on the core and, for the MD ones, on brittle::md.
-# brittle-lattice links the last.  The core never includes md/ headers; of experiments/ it
-# includes only the two lattice experiments' config structs (SceneKeys declares their keys).
+# brittle-lattice links the last.  The core never includes md/ headers and needs nothing of
+# the other two to link; of experiments/ it includes only the two lattice experiments' config
+# structs (SceneKeys declares their keys; their key tables are in the experiments library).
 brittle_add_module(lattice
   SOURCES src/Geometry.cpp src/Engine.cpp src/Cavity.cpp src/Config.cpp src/Output.cpp
           src/QuasiStatic.cpp src/Tension.cpp src/TensionConfig.cpp src/TensionOutput.cpp src/Biaxial.cpp src/BiaxialConfig.cpp
@@ -28,7 +29,7 @@ brittle_add_module(md
 brittle_add_module(lattice_experiments
   SOURCES src/experiments/Experiments.cpp src/experiments/ElasticTransition.cpp src/experiments/ConcreteImpact.cpp
           src/experiments/MdTools.cpp src/experiments/MdExperiment.cpp src/experiments/TaylorImpact.cpp
-          src/experiments/PlateImpact.cpp src/experiments/Defects.cpp
+          src/experiments/PlateImpact.cpp src/experiments/Defects.cpp src/experiments/ExperimentKeys.cpp
   PUBLIC_LIBS brittle::lattice brittle::md
   PRIVATE_LIBS OpenMP::OpenMP_CXX fmt::fmt Boost::headers)
 brittle_add_executable(brittle-lattice SOURCES app/main.cpp LIBS brittle::lattice_experiments CLI11::CLI11 fmt::fmt)

@@ -204,17 +204,4 @@ void describe(schema::Visitor& v, ElasticTransitionConfig& c) {
     v.integer("transition.realization", c.realization, {0, kMaxSeed}, "-", "disorder realization");
 }
 
-std::vector<std::string> keyed_experiments() {
-    return {"cavity", "tension", "biaxial", "concrete_impact", "elastic_transition"};
-}
-
-std::string key_table(const std::string& experiment) {
-    if (experiment == "cavity") return schema::markdown(CavityConfig{});
-    if (experiment == "tension") return schema::markdown(tension_scene_defaults());
-    if (experiment == "biaxial") return schema::markdown(BiaxialConfig{});
-    if (experiment == "concrete_impact") return schema::markdown(ConcreteImpactConfig{});
-    if (experiment == "elastic_transition") return schema::markdown(ElasticTransitionConfig{});
-    throw Error("lattice: no key table for experiment '" + experiment + "'");
-}
-
 }  // namespace brittle::lattice

@@ -61,7 +61,8 @@ std::uint64_t experiment_config_hash(std::string_view experiment, T c) {
 }
 
 /// The Markdown key tables of the lattice experiments ("cavity", "tension", "biaxial",
-/// "concrete_impact", "elastic_transition"), as docs/scenes/*.md show them.
+/// "concrete_impact", "elastic_transition"), as docs/scenes/*.md show them (defined in
+/// brittle::lattice_experiments, which holds the experiments' default configurations).
 std::vector<std::string> keyed_experiments();
 /// The key table of one of keyed_experiments() (Error for another name).
 std::string key_table(const std::string& experiment);
