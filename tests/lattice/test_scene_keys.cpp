@@ -12,7 +12,8 @@
 #include "brittle/common/Scene.hpp"
 #include "brittle/lattice/SceneKeys.hpp"
 #include "brittle/lattice/experiments/Experiments.hpp"
-#include "brittle/lattice/experiments/LjTests.hpp"
+#include "brittle/lattice/experiments/PlateImpact.hpp"
+#include "brittle/lattice/experiments/TaylorImpact.hpp"
 
 namespace fs = std::filesystem;
 namespace sc = brittle::schema;
