@@ -1,15 +1,29 @@
-// md: the [md] scene table.
+// md: the [md] scene table, one MdConfig for every MD run.
 #include "brittle/lattice/md/Config.hpp"
 
-#include "brittle/lattice/md/Integrators.hpp"
+#include <utility>
+
+#include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/md/Thermostat.hpp"
 
 namespace brittle::lattice::md {
+namespace {
+constexpr auto kPotentials = schema::choices<PotentialKind>(
+    {{"lennard_jones", PotentialKind::lennard_jones}, {"morse", PotentialKind::morse}, {"born_mayer", PotentialKind::born_mayer}});
+constexpr auto kUnits = schema::choices<UnitSystem>({{"reduced", UnitSystem::reduced}, {"tungsten", UnitSystem::tungsten}});
+}  // namespace
+
+std::string_view potential_name(PotentialKind kind) { return kPotentials.name(kind); }
+std::string_view units_name(UnitSystem units) { return kUnits.name(units); }
 
 PairPotential MdConfig::pair_potential() const {
-    if (potential == "morse") return Morse{epsilon, r0, morse_alpha};
-    if (potential == "born_mayer") return BornMayer{born_mayer_A, born_mayer_B};
-    return LennardJones{epsilon, r0};
+    switch (potential) {
+        case PotentialKind::lennard_jones: return LennardJones{epsilon, r0};
+        case PotentialKind::morse: return Morse{epsilon, r0, morse_alpha};
+        case PotentialKind::born_mayer: return BornMayer{born_mayer_A, born_mayer_B};
+        case PotentialKind::count: break;
+    }
+    throw Error("md: unknown potential kind");
 }
 
 std::unique_ptr<Integrator> MdConfig::make_integrator() const {
@@ -20,30 +34,52 @@ std::unique_ptr<Integrator> MdConfig::make_integrator() const {
 
 Guards MdConfig::guards(Guards base) const {
     base.allow_unstable = run_anyway;
-    if (thermostat) base.max_energy_error = 1e300;  // E is not conserved under a thermostat
+    if (thermostat) base.check_energy = false;  // E is not conserved under a thermostat
     return base;
 }
 
-const MdPreset* MdConfig::preset() const { return units == "tungsten" ? &kTungsten : nullptr; }
+const MdPreset* MdConfig::preset() const { return tungsten() ? &kTungsten : nullptr; }
 
-MdConfig read_md_config(Scene& s) {
-    MdConfig c;
-    c.potential = s.string("md.potential", c.potential, {"lennard_jones", "morse", "born_mayer"});
-    c.epsilon = s.number("md.epsilon", c.epsilon, Range::positive(), "eps");
-    c.r0 = s.number("md.r0", c.r0, Range::positive(), "r0");
-    c.morse_alpha = s.number("md.morse_alpha", c.morse_alpha, Range::positive(), "-");
-    c.born_mayer_A = s.number("md.born_mayer_A", c.born_mayer_A, Range::positive(), "eps");
-    c.born_mayer_B = s.number("md.born_mayer_B", c.born_mayer_B, Range::positive(), "1/r0");
-    c.cutoff = s.number("md.cutoff", c.cutoff, Range::positive(), "r0");
-    c.skin = s.number("md.skin", c.skin, Range::non_negative(), "r0");
-    c.integrator = s.string("md.integrator", c.integrator, integrator_names());
-    c.dt = s.number("md.dt", c.dt, Range::positive(), "t0");
-    c.run_anyway = s.boolean("md.run_anyway", c.run_anyway);
-    c.thermostat = s.boolean("md.thermostat", c.thermostat);
-    c.T0 = s.number("md.T0", c.thermostat ? 0.01 : 0.0, c.thermostat ? Range::positive() : Range::non_negative(), "eps/kB");
-    c.coupling_rate = s.number("md.coupling_rate", c.coupling_rate, Range::positive(), "1/t0");
-    c.units = s.string("md.units", c.units, {"reduced", "tungsten"});
+void describe(schema::Visitor& v, MdConfig& c, const MdKeys& keys) {
+    if (keys.potential) {
+        v.choice("md.potential", c.potential, kPotentials, "pair potential (2.5), (2.6), (2.7)");
+        v.number("md.epsilon", c.epsilon, Range::positive(), "eps", "well depth (LJ, Morse)");
+        v.number("md.r0", c.r0, Range::positive(), "r0", "equilibrium distance (LJ, Morse)");
+        v.number("md.morse_alpha", c.morse_alpha, Range::positive(), "-", "alpha_M of (2.6)");
+        v.number("md.born_mayer_A", c.born_mayer_A, Range::positive(), "eps", "A_b of (2.7)");
+        v.number("md.born_mayer_B", c.born_mayer_B, Range::positive(), "1/r0", "B_b of (2.7)");
+    }
+    v.number("md.cutoff", c.cutoff, keys.cutoff, "r0", "pair cutoff, energy shifted to 0 there");
+    v.number("md.skin", c.skin, Range::non_negative(), "r0", "Verlet-list skin");
+    v.choice("md.integrator", c.integrator, integrator_choices(), "time integrator");
+    v.number("integrator.dt", c.dt, keys.dt, "t0", "time step");
+    v.boolean("md.run_anyway", c.run_anyway, "run beyond the integrator's linear stability bound");
+    v.boolean("md.thermostat", c.thermostat, "Nose-Hoover thermostat (2.18) around the integrator");
+    v.number("md.T0", c.T0, Range::positive(), "eps/kB", "thermostat set point");
+    v.number("md.coupling_rate", c.coupling_rate, Range::positive(), "1/t0", "coupling rate of (2.18b)");
+    v.choice("md.units", c.units, kUnits, "SI conversion preset of the outputs");
+}
+
+void describe(schema::Visitor& v, MdConfig& c) { describe(v, c, MdKeys{}); }
+
+MdConfig read_md_config(Scene& s, MdConfig c, const MdKeys& keys) {
+    schema::SceneReader r(s);
+    describe(r, c, keys);
     return c;
+}
+
+void hash_md_config(ByteWriter& w, const MdConfig& c, const MdKeys& keys) {
+    schema::Canonical text(true);
+    MdConfig copy = c;
+    describe(text, copy, keys);
+    w.str(text.text());
+}
+
+nlohmann::json md_config_json(const MdConfig& c) {
+    return {{"potential", potential_name(c.potential)}, {"cutoff", c.cutoff},         {"skin", c.skin},
+            {"integrator", integrator_name(c.integrator)}, {"dt", c.dt},              {"run_anyway", c.run_anyway},
+            {"thermostat", c.thermostat},               {"T0", c.T0},                 {"coupling_rate", c.coupling_rate},
+            {"units", units_name(c.units)}};
 }
 
 }  // namespace brittle::lattice::md

@@ -2,9 +2,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Scene.hpp"
+#include "brittle/common/Schema.hpp"
 #include "brittle/lattice/Constants.hpp"
 #include "brittle/lattice/md/Config.hpp"
 #include "brittle/lattice/md/PairTerm.hpp"
@@ -18,8 +22,8 @@ using namespace brittle::lattice;
 using namespace brittle::lattice::md;
 
 TEST_CASE("md config: [md] keys, defaults, thermostat decoration and bad values", "[md]") {
-    Scene s = Scene::parse("[md]\npotential = \"morse\"\nmorse_alpha = 5.0\nintegrator = \"beeman\"\ndt = 0.004\n"
-                           "run_anyway = true\nthermostat = true\nT0 = 0.02\nunits = \"tungsten\"\n",
+    Scene s = Scene::parse("[md]\npotential = \"morse\"\nmorse_alpha = 5.0\nintegrator = \"beeman\"\n"
+                           "run_anyway = true\nthermostat = true\nT0 = 0.02\nunits = \"tungsten\"\n[integrator]\ndt = 0.004\n",
                            "test.toml");
     const MdConfig c = read_md_config(s);
     s.finish();
@@ -27,16 +31,56 @@ TEST_CASE("md config: [md] keys, defaults, thermostat decoration and bad values"
     CHECK(std::get<Morse>(c.pair_potential()).alpha == 5.0);
     CHECK(std::string(c.make_integrator()->name()) == "nose_hoover");
     CHECK(c.guards().allow_unstable);
+    CHECK_FALSE(c.guards().check_energy);  // E is not conserved under the thermostat
+    CHECK(c.dt == 0.004);
+    CHECK(c.integrator == IntegratorKind::beeman);
     CHECK(c.preset() == &kTungsten);
     Scene d = Scene::parse("", "empty.toml");
     const MdConfig e = read_md_config(d);
     CHECK(std::holds_alternative<LennardJones>(e.pair_potential()));
     CHECK(std::string(e.make_integrator()->name()) == "velocity_verlet");
     CHECK_FALSE(e.guards().allow_unstable);
+    CHECK(e.guards().check_energy);
     Scene b = Scene::parse("[md]\nintegrator = \"rk4\"\n", "bad.toml");
-    CHECK_THROWS_AS(read_md_config(b), ConfigError);
-    Scene n = Scene::parse("[md]\ndt = -1.0\n", "bad.toml");
+    // an unknown integrator is a scene error naming the registry's choices
+    CHECK_THROWS_MATCHES(read_md_config(b), ConfigError,
+                         Catch::Matchers::Predicate<ConfigError>([](const ConfigError& x) {
+                             const std::string m = x.what();
+                             for (const auto& n : integrator_names())
+                                 if (m.find(n) == std::string::npos) return false;
+                             return m.find("md.integrator") != std::string::npos;
+                         }, "names md.integrator and every integrator"));
+    // a starting instance gives the defaults; MdKeys without the potential leaves md.potential unread
+    MdConfig start;
+    start.cutoff = 1.5;
+    start.integrator = IntegratorKind::gear5;
+    Scene p = Scene::parse("[md]\npotential = \"morse\"\n", "fixed.toml");
+    MdKeys fixed;
+    fixed.potential = false;
+    const MdConfig f = read_md_config(p, start, fixed);
+    CHECK(f.cutoff == 1.5);
+    CHECK(f.integrator == IntegratorKind::gear5);
+    CHECK(f.potential == PotentialKind::lennard_jones);
+    CHECK_THROWS_AS(p.finish(), ConfigError);  // md.potential is not a key of that run
+    Scene n = Scene::parse("[integrator]\ndt = -1.0\n", "bad.toml");
     CHECK_THROWS_AS(read_md_config(n), ConfigError);
+}
+
+TEST_CASE("md config: every declared key enters the hash, and docs/scenes/md.md lists every key", "[md]") {
+    // the schema's coverage check: changing any one key changes the hash (none is marked no_hash)
+    CHECK(schema::hash_coverage_failures(MdConfig{}).empty());
+    schema::KeyList keys;
+    MdConfig c;
+    describe(keys, c);
+    REQUIRE(keys.keys().size() == 15);  // the six potential keys and nine of the run
+    std::ifstream in(std::filesystem::path(BRITTLE_SOURCE_DIR) / "docs" / "scenes" / "md.md");
+    REQUIRE(in);
+    std::stringstream doc;
+    doc << in.rdbuf();
+    for (const auto& k : keys.keys()) {
+        INFO(k.name);
+        CHECK(doc.str().find("| `" + k.name + "` |") != std::string::npos);
+    }
 }
 
 TEST_CASE("md stress and stiffness: nearest-neighbour LJ crystal gives C11 = (3 sqrt3/4) 72, Cauchy C12 = C66 = C11/3", "[md]") {
