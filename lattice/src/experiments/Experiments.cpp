@@ -143,7 +143,11 @@ namespace {
 int run_taylor_scene(Scene& scene, const SceneRunOptions& o) {
     TaylorConfig c = read_taylor_config(scene);
     scene.finish();
-    if (o.quick) c = quick_taylor(c);
+    if (o.quick) {  // the resolved scene holds the quick variant that runs
+        c = quick_taylor(c);
+        scene.record("taylor.nx", std::int64_t{c.nx});
+        scene.record("taylor.ny", std::int64_t{c.ny});
+    }
     c.threads = o.threads;
     const fs::path out = prepare_output(scene, o);
     const TaylorResult r = run_taylor(c, out, resumable_hooks(o));
@@ -159,7 +163,14 @@ int run_taylor_scene(Scene& scene, const SceneRunOptions& o) {
 int run_plate_scene(Scene& scene, const SceneRunOptions& o) {
     PlateImpactConfig c = read_plate_impact_config(scene);
     scene.finish();
-    if (o.quick) c = quick_plate_impact(c);
+    if (o.quick) {  // the resolved scene holds the quick variant that runs
+        c = quick_plate_impact(c);
+        scene.record("flyer.nx", std::int64_t{c.flyer_nx});
+        scene.record("flyer.ny", std::int64_t{c.flyer_ny});
+        scene.record("target.nx", std::int64_t{c.target_nx});
+        scene.record("target.ny", std::int64_t{c.target_ny});
+        scene.record("gauges.radius", c.gauge_radius, "r0");
+    }
     c.threads = o.threads;
     const fs::path out = prepare_output(scene, o);
     const PlateImpactResult r = run_plate_impact(c, out, resumable_hooks(o));
