@@ -11,6 +11,7 @@
 
 #include "brittle/lattice/Engine.hpp"
 #include "brittle/lattice/LinkLaws.hpp"
+#include "brittle/lattice/SceneKeys.hpp"
 
 using namespace brittle::lattice;
 
@@ -156,7 +157,7 @@ TEST_CASE("lattice: link_law maps lattice.compression, eps_cr and breaking onto 
         const AnyLinkLaw law = link_law(p);
         std::visit([&](const auto& l) {
             INFO(l.kName);
-            CHECK(std::string(l.kName) == (kind == CompressionKind::hooke ? "hooke" : "born_mayer"));
+            CHECK(std::string_view(l.kName) == kCompressionChoices.name(kind));  // the law's name is its scene choice
             // the book's rupture test: (λ − λ0)/λ0 ≥ ε_cr, i.e. r ≥ r0 (1 + ε_cr)
             const double r0 = 0.98, k = 50.0;
             CHECK(l.rupture_length(r0) == r0 * (1.0 + 0.002));

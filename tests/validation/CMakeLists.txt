@@ -6,6 +6,7 @@
 #     Chromium rendering, both on that report (fixture required).  Registered with
 #     add_test rather than brittle_add_test because they need FIXTURES_REQUIRED and the
 #     browser test SKIP_RETURN_CODE (no chromium: exit 77, shown as skipped, never passed).
+#     `--warn NoTests`: a name that matches no TEST_CASE fails (Catch2 would pass it).
 brittle_add_test(test_validation
   SOURCES test_harness.cpp test_scene_keys.cpp
   LIBS brittle::validation fmt::fmt
@@ -28,17 +29,17 @@ target_link_libraries(test_validation_report PRIVATE brittle::validation brittle
 add_dependencies(test_validation_report brittle-validate)
 foreach(case lattice_kromm_elastic lattice_peak saturation resistance_curve penetration work_precision)
   set(_name "validation: regression ${case} (quick)")
-  add_test(NAME "${_name}" COMMAND test_validation_report "${_name}" WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  add_test(NAME "${_name}" COMMAND test_validation_report "${_name}" --warn NoTests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties("${_name}" PROPERTIES FIXTURES_REQUIRED validation_quick_report LABELS "validation;regression"
                        ENVIRONMENT "${_env}")
 endforeach()
 set(_name "validation: the quick report renders in headless Chromium")
-add_test(NAME "${_name}" COMMAND test_validation_report "${_name}" WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME "${_name}" COMMAND test_validation_report "${_name}" --warn NoTests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties("${_name}" PROPERTIES FIXTURES_REQUIRED validation_quick_report SKIP_RETURN_CODE 77
                      LABELS "validation;browser" TIMEOUT 300 ENVIRONMENT "${_env}")
 
 set(_name "validation: the Chromium check sees a broken image")
-add_test(NAME "${_name}" COMMAND test_validation_report "${_name}" WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME "${_name}" COMMAND test_validation_report "${_name}" --warn NoTests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties("${_name}" PROPERTIES SKIP_RETURN_CODE 77 LABELS "validation;browser" TIMEOUT 300 ENVIRONMENT "${_env}")
 if(GNUPLOT_EXECUTABLE)
   target_compile_definitions(test_validation_report PRIVATE BRITTLE_TEST_GNUPLOT="${GNUPLOT_EXECUTABLE}")
