@@ -315,18 +315,6 @@ template std::vector<std::int32_t> ByteReader::vec();
 template std::vector<std::int64_t> ByteReader::vec();
 template std::vector<std::uint8_t> ByteReader::vec();
 
-
-void hash_lattice_params(ByteWriter& w, const LatticeParams& l) {
-    w.i64(l.nx);
-    w.i64(l.ny);
-    for (double v : {l.k_mean, l.alpha_l, l.beta_l, l.eps_cr, l.wall_B, l.contact_skin}) w.f64(v);
-    w.u8(l.breaking);
-    w.u8(static_cast<std::uint8_t>(l.compression));
-    w.u8(l.contacts);
-    w.u8(static_cast<std::uint8_t>(l.disorder_model));
-    w.u8(l.stress_free_overlaps);
-}
-
 std::optional<CheckpointData> load_checkpoint_of(const CheckpointPolicy& policy, const std::string& experiment,
                                                  std::optional<std::uint64_t> realization) {
     auto d = load_checkpoint(policy);

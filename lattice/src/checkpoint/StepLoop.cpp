@@ -89,8 +89,8 @@ void restore_frames(SnapshotWriter& s, std::string_view bytes, const std::string
 // ---- StepLoopCheckpoints ----------------------------------------------------------------
 StepLoopCheckpoints::StepLoopCheckpoints(Engine& engine, const CheckpointPolicy& policy, std::function<bool()> stop_requested,
                                          std::string experiment, const std::function<std::uint64_t()>& hash,
-                                         std::function<void(Sections&)> save)
-    : e_(engine), files_(policy, hash), save_(std::move(save)), experiment_(std::move(experiment)),
+                                         int hash_version, std::function<void(Sections&)> save)
+    : e_(engine), files_(policy, hash, hash_version), save_(std::move(save)), experiment_(std::move(experiment)),
       stop_requested_(std::move(stop_requested)) {
     poller_.emplace(files_.policy(), stop_requested_, e_.step_count());
 }

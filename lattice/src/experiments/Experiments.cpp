@@ -143,10 +143,9 @@ namespace {
 int run_taylor_scene(Scene& scene, const SceneRunOptions& o) {
     TaylorConfig c = read_taylor_config(scene);
     scene.finish();
-    if (o.quick) {  // the resolved scene holds the quick variant that runs
+    if (o.quick) {
         c = quick_taylor(c);
-        scene.record("taylor.nx", std::int64_t{c.nx});
-        scene.record("taylor.ny", std::int64_t{c.ny});
+        schema::record(scene, c);  // the resolved scene holds the quick variant that runs
     }
     c.threads = o.threads;
     const fs::path out = prepare_output(scene, o);
@@ -155,7 +154,7 @@ int run_taylor_scene(Scene& scene, const SceneRunOptions& o) {
     write_run_json(out, scene, 0, kNoRealization, r.wall_time_s, taylor_summary_json(c, r), o.quick);
     fmt::print("brittle-lattice taylor: {} x {} at {:.4g} C_L: L1/L0 {:.4g}, {} fragments (largest {}), disturbance velocity {:.4g} "
                "(C_L = 9), energy drift {:.2g}, {:.2f} s -> {}\n",
-               c.nx, c.ny, c.v_over_CL, r.L1 / r.L0, r.fragment_sizes.size(), r.fragment_sizes.empty() ? 0 : r.fragment_sizes.front(),
+               c.nx, c.ny, c.striking_v_over_CL(), r.L1 / r.L0, r.fragment_sizes.size(), r.fragment_sizes.empty() ? 0 : r.fragment_sizes.front(),
                r.c_disturbance, r.energy_drift, r.wall_time_s, out.string());
     return 0;
 }
@@ -163,13 +162,9 @@ int run_taylor_scene(Scene& scene, const SceneRunOptions& o) {
 int run_plate_scene(Scene& scene, const SceneRunOptions& o) {
     PlateImpactConfig c = read_plate_impact_config(scene);
     scene.finish();
-    if (o.quick) {  // the resolved scene holds the quick variant that runs
+    if (o.quick) {
         c = quick_plate_impact(c);
-        scene.record("flyer.nx", std::int64_t{c.flyer_nx});
-        scene.record("flyer.ny", std::int64_t{c.flyer_ny});
-        scene.record("target.nx", std::int64_t{c.target_nx});
-        scene.record("target.ny", std::int64_t{c.target_ny});
-        scene.record("gauges.radius", c.gauge_radius, "r0");
+        schema::record(scene, c);  // the resolved scene holds the quick variant that runs
     }
     c.threads = o.threads;
     const fs::path out = prepare_output(scene, o);

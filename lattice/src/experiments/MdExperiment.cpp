@@ -39,9 +39,16 @@ md::MdKeys lj_test_md_keys() {
     return keys;
 }
 
+void describe_lj_test_md(schema::Visitor& v, md::MdConfig& c, double& bond_cutoff) {
+    md::describe(v, c, lj_test_md_keys());
+    v.number("md.bond_cutoff", bond_cutoff, Range::open(kLjTestMinCutoff, kLjTestMaxCutoff), "r0",
+             "fragments and lost bonds: atoms closer than this are bonded");
+}
+
 md::MdConfig read_lj_test_md(Scene& s, const md::MdConfig& start, double& bond_cutoff) {
-    const md::MdConfig c = md::read_md_config(s, start, lj_test_md_keys());
-    bond_cutoff = s.number("md.bond_cutoff", bond_cutoff, Range::open(kLjTestMinCutoff, kLjTestMaxCutoff), "r0");
+    md::MdConfig c = start;
+    schema::SceneReader reader(s);
+    describe_lj_test_md(reader, c, bond_cutoff);
     if (bond_cutoff > c.cutoff) throw s.error("md.bond_cutoff", "a bond cutoff <= md.cutoff");
     return c;
 }

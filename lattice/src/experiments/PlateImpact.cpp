@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "brittle/common/Error.hpp"
+#include "brittle/common/Schema.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
@@ -40,32 +41,35 @@ void write_snapshot(std::unique_ptr<SnapshotWriter>& w, const Engine& e) {
 
 }  // namespace
 
+void describe(schema::Visitor& v, PlateImpactConfig& c) {
+    v.integer("flyer.nx", c.flyer_nx, {2, 100000}, "-", "flyer atoms across");
+    v.integer("flyer.ny", c.flyer_ny, {2, 100000}, "-", "flyer rows");
+    v.integer("target.nx", c.target_nx, {2, 100000}, "-", "target atoms across");
+    v.integer("target.ny", c.target_ny, {3, 100000}, "-", "target rows");
+    v.number("flyer.v_m_s", c.v_m_s, Range::positive(), "m/s", "impact velocity");
+    v.integer("target.support_atoms", c.support_atoms, {0, 1000}, "-", "atoms held in y at each far corner of the target");
+    v.numbers("gauges.depths", c.gauge_depths, Range::open(0.0, 1.0), "target thickness",
+              "P1-P5: depth / target thickness from the impact face");
+    v.number("gauges.radius", c.gauge_radius, Range::positive(), "r0", "gauge circle");
+    v.number("impact.t_end_over_transit", c.t_end_over_transit, Range::positive(), "h_target/C_L", "run length");
+    v.integer("output.samples", c.samples, {2, 10000000}, "-", "stress rows");
+}
+
 std::uint64_t plate_config_hash(const PlateImpactConfig& c) {
-    ByteWriter w;
-    w.str("plate_impact");
-    md::hash_md_config(w, c.md, lj_test_md_keys());
-    w.f64(c.bond_cutoff);
-    for (int v : {c.flyer_nx, c.flyer_ny, c.target_nx, c.target_ny, c.support_atoms, c.samples}) w.i64(v);
-    for (double v : {c.v_m_s, c.gauge_radius, c.t_end_over_transit}) w.f64(v);
-    w.vec(c.gauge_depths);
-    return fnv1a64(w.bytes());
+    PlateImpactConfig copy = c;
+    schema::Hasher h;
+    h.add("experiment", "plate_impact");
+    describe_lj_test_md(h, copy.md, copy.bond_cutoff);
+    describe(h, copy);
+    return h.value();
 }
 
 PlateImpactConfig read_plate_impact_config(Scene& s) {
     PlateImpactConfig c;
     c.md = read_lj_test_md(s, c.md, c.bond_cutoff);
     if (!c.md.tungsten()) throw s.error("md.units", "\"tungsten\" (the planar impact is posed in SI, §3.2)");
-    c.flyer_nx = static_cast<int>(s.integer("flyer.nx", c.flyer_nx, 2, 100000));
-    c.flyer_ny = static_cast<int>(s.integer("flyer.ny", c.flyer_ny, 2, 100000));
-    c.target_nx = static_cast<int>(s.integer("target.nx", c.target_nx, 2, 100000));
-    c.target_ny = static_cast<int>(s.integer("target.ny", c.target_ny, 3, 100000));
-    c.v_m_s = s.number("flyer.v_m_s", 700.0, Range::positive(), "m/s");
-    c.support_atoms = static_cast<int>(s.integer("target.support_atoms", 2, 0, 1000));
+    schema::read(s, c);
     if (2 * c.support_atoms > c.target_nx) throw s.error("target.support_atoms", "at most target.nx / 2 atoms per corner");
-    c.gauge_depths = s.numbers("gauges.depths", c.gauge_depths, Range::open(0.0, 1.0), "target thickness");
-    c.gauge_radius = s.number("gauges.radius", 2.5, Range::positive(), "r0");
-    c.t_end_over_transit = s.number("impact.t_end_over_transit", 3.0, Range::positive(), "h_target/C_L");
-    c.samples = static_cast<int>(s.integer("output.samples", 600, 2, 10000000));
     if (c.gauge_depths.size() != 5) throw s.error("gauges.depths", "five depths (P1–P5)");
     return c;
 }
@@ -135,6 +139,7 @@ PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const fs::path& o
     // checkpoints (docs/scenes/lattice_checkpoint.md): the σ_y series, the pair list and the
     // frames; the supports, gauges and bonds above are of the initial state
     StepLoopCheckpoints ckpt(e, hooks.checkpoint, hooks.stop_requested, "plate_impact", [&] { return plate_config_hash(c); },
+                             schema::kHashVersion,
                              [&](StepLoopCheckpoints::Sections& s) {
                                  save_md_run(s, e, *pair, snaps.get(), {});
                                  ByteWriter w;

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "brittle/common/Error.hpp"
+#include "brittle/common/Schema.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
@@ -102,50 +103,56 @@ void load_taylor_progress(std::string_view bytes, const std::string& what, Taylo
 
 }  // namespace
 
+void describe(schema::Visitor& v, TaylorConfig& c) {
+    v.integer("taylor.nx", c.nx, {2, 10000}, "-", "atoms across the projectile");
+    v.integer("taylor.ny", c.ny, {3, 100000}, "-", "rows along the projectile's axis");
+    v.optional_number("taylor.v_m_s", c.v_m_s, Range::positive(), "m/s",
+                      "striking velocity in m/s (md.units = \"tungsten\"); replaces taylor.v_over_CL");
+    v.number("taylor.v_over_CL", c.v_over_CL, Range::open(0.0, 2.0), "C_L", "striking velocity v / C_L");
+    v.number("taylor.t_end_over_transit", c.t_end_over_transit, Range::positive(), "L0/C_L", "run length");
+    v.boolean("taylor.stop_at_rest", c.stop_at_rest, "stop when the mean v_y of all atoms reaches 0");
+    v.number("taylor.stop_at_eroded", c.stop_at_eroded, Range::right_open(0.0, 1.0), "-",
+             "stop when this fraction of the atoms left the largest fragment (0: off)");
+    v.boolean("gauges.enabled", c.gauges, "axis gauges M1-M6");
+    v.number("gauges.radius", c.gauge_radius, Range::positive(), "r0", "gauge circle");
+    v.number("gauges.arrival_fraction", c.arrival_fraction, Range::open(0.0, 1.0), "v",
+             "a gauge sees the signal when its mean v_y changed by this times v");
+    v.numbers("temperature.radii", c.temperature_radii, Range::positive(), "r0", "R_av at 0.2 L0 from the nose");
+    v.numbers("temperature.field_times_over_transit", c.field_times_over_transit, Range::positive(), "L0/C_L",
+              "temperature-field snapshots");
+    v.number("temperature.field_radius", c.field_radius, Range::positive(), "r0", "R_av of the field maps");
+    v.number("temperature.field_spacing", c.field_spacing, Range::positive(), "r0", "grid spacing of the field maps");
+    v.integer("output.samples", c.samples, {2, 10000000}, "-", "history rows");
+    v.integer("output.snapshots", c.snapshots, {0, 10000}, "-", "snapshots besides the final one");
+    v.integer("maxwell_boltzmann.samples", c.mb_samples, {0, 100000}, "-",
+              "Maxwell-Boltzmann tests of the proximal area (0: off)");
+    v.number("maxwell_boltzmann.center_over_L0", c.mb_center_over_L0, Range::left_open(0.0, 1.0), "L0",
+             "proximal area: a disc on the axis this times L0 above the anvil");
+    v.number("maxwell_boltzmann.region_radius", c.mb_region_radius, Range::positive(), "r0", "radius of the proximal area");
+    v.number("maxwell_boltzmann.radius", c.mb_radius, Range::positive(), "r0",
+             "local mean velocity removed over this radius before the test");
+    v.integer("defects.frames", c.defect_frames, {0, 100000}, "-", "defect frames, evenly over the run (0: off)");
+    v.number("defects.cutoff", c.defect_cutoff, Range::open(1.0, 1.7), "r0", "coordination cutoff of the defect detector");
+}
+
+double TaylorConfig::striking_v_over_CL() const {
+    return v_m_s ? md::kTungsten.velocity_reduced(*v_m_s) / kLjCL : v_over_CL;
+}
+
 std::uint64_t taylor_config_hash(const TaylorConfig& c) {
-    ByteWriter w;
-    w.str("taylor");
-    md::hash_md_config(w, c.md, lj_test_md_keys());
-    w.f64(c.bond_cutoff);
-    for (int v : {c.nx, c.ny, c.samples, c.snapshots, c.mb_samples, c.defect_frames}) w.i64(v);
-    put_f64s(w, {c.v_over_CL, c.t_end_over_transit, c.stop_at_eroded, c.gauge_radius, c.arrival_fraction, c.field_radius,
-                 c.field_spacing, c.mb_center_over_L0, c.mb_region_radius, c.mb_radius, c.defect_cutoff});
-    w.u8(c.stop_at_rest);
-    w.u8(c.gauges);
-    w.vec(c.temperature_radii);
-    w.vec(c.field_times_over_transit);
-    return fnv1a64(w.bytes());
+    TaylorConfig copy = c;
+    schema::Hasher h;
+    h.add("experiment", "taylor");
+    describe_lj_test_md(h, copy.md, copy.bond_cutoff);
+    describe(h, copy);
+    return h.value();
 }
 
 TaylorConfig read_taylor_config(Scene& s) {
     TaylorConfig c;
     c.md = read_lj_test_md(s, c.md, c.bond_cutoff);
-    c.nx = static_cast<int>(s.integer("taylor.nx", 19, 2, 10000));
-    c.ny = static_cast<int>(s.integer("taylor.ny", 301, 3, 100000));
-    const auto v_ms = s.optional_number("taylor.v_m_s", Range::positive(), "m/s");
-    c.v_over_CL = s.number("taylor.v_over_CL", 0.22, Range::open(0.0, 2.0), "C_L");
-    if (v_ms) {
-        if (!c.md.tungsten()) throw s.error("taylor.v_m_s", "md.units = \"tungsten\" for a velocity in m/s");
-        c.v_over_CL = md::kTungsten.velocity_reduced(*v_ms) / kLjCL;
-    }
-    c.t_end_over_transit = s.number("taylor.t_end_over_transit", 4.0, Range::positive(), "L0/C_L");
-    c.stop_at_rest = s.boolean("taylor.stop_at_rest", false);
-    c.stop_at_eroded = s.number("taylor.stop_at_eroded", 0.0, Range::right_open(0.0, 1.0), "-");
-    c.gauges = s.boolean("gauges.enabled", true);
-    c.gauge_radius = s.number("gauges.radius", 2.0, Range::positive(), "r0");
-    c.arrival_fraction = s.number("gauges.arrival_fraction", 0.01, Range::open(0.0, 1.0), "v");
-    c.temperature_radii = s.numbers("temperature.radii", {}, Range::positive(), "r0");
-    c.field_times_over_transit = s.numbers("temperature.field_times_over_transit", {}, Range::positive(), "L0/C_L");
-    c.field_radius = s.number("temperature.field_radius", 3.0, Range::positive(), "r0");
-    c.field_spacing = s.number("temperature.field_spacing", 2.0, Range::positive(), "r0");
-    c.samples = static_cast<int>(s.integer("output.samples", 400, 2, 10000000));
-    c.snapshots = static_cast<int>(s.integer("output.snapshots", 0, 0, 10000));
-    c.mb_samples = static_cast<int>(s.integer("maxwell_boltzmann.samples", 0, 0, 100000));
-    c.mb_center_over_L0 = s.number("maxwell_boltzmann.center_over_L0", 0.1, Range::left_open(0.0, 1.0), "L0");
-    c.mb_region_radius = s.number("maxwell_boltzmann.region_radius", 9.0, Range::positive(), "r0");
-    c.mb_radius = s.number("maxwell_boltzmann.radius", 3.0, Range::positive(), "r0");
-    c.defect_frames = static_cast<int>(s.integer("defects.frames", 0, 0, 100000));
-    c.defect_cutoff = s.number("defects.cutoff", 1.3, Range::open(1.0, 1.7), "r0");
+    schema::read(s, c);
+    if (c.v_m_s && !c.md.tungsten()) throw s.error("taylor.v_m_s", "md.units = \"tungsten\" for a velocity in m/s");
     return c;
 }
 
@@ -167,7 +174,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
     e.add_force_term(wall);
     r.L0 = (c.ny - 1) * kLjRow;
     r.W0 = c.nx - 1 + (c.ny > 1 ? 0.5 : 0.0);
-    r.v = c.v_over_CL * kLjCL;
+    r.v = c.striking_v_over_CL() * kLjCL;
     for (std::size_t i = 0; i < e.size(); ++i) e.vy()[i] = -r.v;
     e.compute_forces();
     const Energies en0 = e.energies();
@@ -357,6 +364,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const fs::path& out, const Tensio
                         {"rows.defects", dcsv.get()},         {"rows.defect_counts", dncsv.get()},
                         {"rows.dislocations", bcsv.get()}};
     StepLoopCheckpoints ckpt(e, hooks.checkpoint, hooks.stop_requested, "taylor", [&] { return taylor_config_hash(c); },
+                             schema::kHashVersion,
                              [&](StepLoopCheckpoints::Sections& s) {
                                  save_md_run(s, e, *pair, snaps.get(), series);
                                  s["taylor"] = save_taylor_progress(r, field_no);
@@ -482,7 +490,7 @@ nlohmann::json taylor_summary_json(const TaylorConfig& c, const TaylorResult& r)
                         {"L0", r.L0},
                         {"W0", r.W0},
                         {"slenderness", r.L0 / r.W0},
-                        {"v_over_CL", c.v_over_CL},
+                        {"v_over_CL", c.striking_v_over_CL()},
                         {"v_reduced", r.v},
                         {"cutoff", c.md.cutoff},
                         {"dt", c.md.dt},

@@ -68,13 +68,6 @@ MdConfig read_md_config(Scene& s, MdConfig c, const MdKeys& keys) {
     return c;
 }
 
-void hash_md_config(ByteWriter& w, const MdConfig& c, const MdKeys& keys) {
-    schema::Canonical text(true);
-    MdConfig copy = c;
-    describe(text, copy, keys);
-    w.str(text.text());
-}
-
 nlohmann::json md_config_json(const MdConfig& c) {
     return {{"potential", potential_name(c.potential)}, {"cutoff", c.cutoff},         {"skin", c.skin},
             {"integrator", integrator_name(c.integrator)}, {"dt", c.dt},              {"run_anyway", c.run_anyway},

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -279,4 +280,49 @@ TEST_CASE("lattice checkpoint: the Taylor and planar-impact scene hashes follow 
         CHECK(taylor_config_hash(t) != taylor_config_hash(tiny_taylor()));
         CHECK(plate_config_hash(p) != plate_config_hash(tiny_plate()));
     }
+}
+
+namespace {
+/// Every declared key of an MD experiment's configuration hash: the [md] keys with
+/// md.bond_cutoff, then the experiment's own (describe).
+template <class T>
+void describe_all(schema::Visitor& v, T& c) {
+    describe_lj_test_md(v, c.md, c.bond_cutoff);
+    describe(v, c);
+}
+
+/// One message per declared key whose change (schema::Perturb) leaves `hash`, or whose
+/// declaration is marked no_hash (no key of these tests is: each changes the run).
+template <class T, class H>
+std::vector<std::string> unhashed_keys(const T& base, H hash) {
+    schema::KeyList list;
+    T copy = base;
+    describe_all(list, copy);
+    std::vector<std::string> failures;
+    for (std::size_t k = 0; k < list.keys().size(); ++k) {
+        if (!list.keys()[k].hashed) failures.push_back(list.keys()[k].name + ": marked no_hash");
+        T changed = base;
+        schema::Perturb p(k);
+        describe_all(p, changed);
+        if (p.changed() && hash(changed) == hash(base)) failures.push_back(list.keys()[k].name + ": leaves the hash");
+    }
+    return failures;
+}
+}  // namespace
+
+TEST_CASE("lattice checkpoint: the Taylor and planar-impact scene hashes follow every declared key and the experiment's name",
+          "[lattice][checkpoint][md]") {
+    for (const auto& f : unhashed_keys(tiny_taylor(), taylor_config_hash)) UNSCOPED_INFO(f);
+    CHECK(unhashed_keys(tiny_taylor(), taylor_config_hash).empty());
+    for (const auto& f : unhashed_keys(tiny_plate(), plate_config_hash)) UNSCOPED_INFO(f);
+    CHECK(unhashed_keys(tiny_plate(), plate_config_hash).empty());
+    // an optional key that is set (taylor.v_m_s, absent in tiny_taylor) enters the hash too
+    TaylorConfig with_v = tiny_taylor();
+    with_v.v_m_s = 700.0;
+    CHECK(taylor_config_hash(with_v) != taylor_config_hash(tiny_taylor()));
+    // the name separates two experiments whose keys print alike
+    schema::Hasher bare;
+    PlateImpactConfig p = tiny_plate();
+    describe_all(bare, p);
+    CHECK(bare.value() != plate_config_hash(tiny_plate()));
 }

@@ -67,11 +67,6 @@ private:
     std::string bytes_;
 };
 
-/// Appends the LatticeParams fields of the hand-written scene hashes (kLegacySceneHashVersion)
-/// of the MD experiments (Taylor, plate impact), in a fixed order.  The experiments on the
-/// declared scene schema hash their keys instead (SceneKeys.hpp, experiment_config_hash).
-void hash_lattice_params(ByteWriter& w, const LatticeParams& l);
-
 /// Reads what ByteWriter wrote; throws CheckpointError("… truncated") past the end.
 class ByteReader {
 public:
@@ -106,8 +101,9 @@ std::string encode_checkpoint(const CheckpointData& d);
 /// names the file's version and this build's), sizes, checksum.  `what` names the file.
 CheckpointData decode_checkpoint(std::string_view bytes, const std::string& what);
 
-/// The scene hash version of the hand-written hashes that the experiments not yet on the
-/// declared scene schema compute (schema::kHashVersion is the schema's).
+/// The scene hash version of the hand-written per-experiment hashes, which no experiment
+/// computes any more: a file without "scene_hash_version" has it, and is refused by name
+/// (schema::kHashVersion is the declared schema's).
 inline constexpr int kLegacySceneHashVersion = 1;
 
 /// How a run writes checkpoints.  An empty `dir` means none.
@@ -233,7 +229,7 @@ class StepLoopCheckpoints {
 public:
     using Sections = std::map<std::string, std::string>;
     StepLoopCheckpoints(Engine& engine, const CheckpointPolicy& policy, std::function<bool()> stop_requested,
-                        std::string experiment, const std::function<std::uint64_t()>& hash,
+                        std::string experiment, const std::function<std::uint64_t()>& hash, int hash_version,
                         std::function<void(Sections&)> save);
     StepLoopCheckpoints(const StepLoopCheckpoints&) = delete;  // the poller refers to the policy inside
     StepLoopCheckpoints& operator=(const StepLoopCheckpoints&) = delete;

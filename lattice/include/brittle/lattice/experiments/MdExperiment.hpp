@@ -41,8 +41,10 @@ md::MdConfig lj_test_md(md::UnitSystem units = md::UnitSystem::reduced);
 /// The md keys both tests read: no potential keys (the LJ potential is part of the tests'
 /// definition: C_L = 9 is its crystal's), the cutoff in (1, 5) r0, δt in (0, 0.05) t0.
 md::MdKeys lj_test_md_keys();
-/// md::read_md_config from `start` with lj_test_md_keys(); then md.bond_cutoff (≤ md.cutoff)
-/// into `bond_cutoff`.
+/// The [md] keys both tests declare (brittle/common/Schema.hpp): those of lj_test_md_keys(),
+/// then md.bond_cutoff into `bond_cutoff`.
+void describe_lj_test_md(schema::Visitor& v, md::MdConfig& c, double& bond_cutoff);
+/// Reads describe_lj_test_md's keys from `start`; md.bond_cutoff must be ≤ md.cutoff.
 md::MdConfig read_lj_test_md(Scene& scene, const md::MdConfig& start, double& bond_cutoff);
 
 /// The MD part of a test's engine: the LJ pair term of `c` over a large free box around

@@ -17,6 +17,9 @@
 namespace brittle {
 class Scene;
 }
+namespace brittle::schema {
+class Visitor;
+}
 
 namespace brittle::lattice {
 
@@ -51,11 +54,18 @@ struct PlateImpactResult {
     std::int64_t resumed_from_step = -1;   ///< step of the checkpoint it continued (-1: a fresh run)
 };
 
+/// The planar impact's scene keys besides the [md] table (flyer.*, target.*, gauges.*,
+/// impact.*, output.*), each declared once (brittle/common/Schema.hpp): the reader, the
+/// resolved scene of a --quick variant and the configuration hash.
+void describe(schema::Visitor& v, PlateImpactConfig& c);
+
+/// The [md] table (md_lj_test keys, md.bond_cutoff) and describe's keys, with the cross-key
+/// checks: md.units = "tungsten", at most target.nx / 2 support atoms per corner, five gauge depths.
 PlateImpactConfig read_plate_impact_config(Scene& scene);
 PlateImpactConfig quick_plate_impact(PlateImpactConfig c);
 
-/// Hash of every configuration value that changes the run's results (not threads): the
-/// scene hash of its checkpoints.  The [md] table goes in whole (md::hash_md_config).
+/// The configuration hash (schema::kHashVersion) that its checkpoints store: the experiment's
+/// name, the [md] keys (describe_lj_test_md) and describe's keys (not threads, which is no key).
 std::uint64_t plate_config_hash(const PlateImpactConfig& c);
 
 /// Runs the test and writes its files into `out` (if not empty): stress.csv,

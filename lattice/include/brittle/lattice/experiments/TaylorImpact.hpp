@@ -8,6 +8,7 @@
 /// Equations and measurement rules: docs/equations/md_experiments.md (M1–M9).
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@
 namespace brittle {
 class Scene;
 }
+namespace brittle::schema {
+class Visitor;
+}
 
 namespace brittle::lattice {
 
@@ -28,6 +32,7 @@ struct TaylorConfig {
     int threads = 1;
     int nx = 19, ny = 301;        ///< atoms across × rows along the axis (book Fig. 3.1: 19 × 301)
     double v_over_CL = 0.22;      ///< striking velocity v / C_L (C_L = 9) [-]
+    std::optional<double> v_m_s{};  ///< striking velocity in m/s (md.units = "tungsten"); when set it replaces v_over_CL
     double t_end_over_transit = 4.0;  ///< run length in L0 / C_L [-]
     bool stop_at_rest = false;    ///< stop when the mean v_y of all atoms reaches 0 (L1 of Fig. 3.2)
     double stop_at_eroded = 0.0;  ///< stop when this fraction of the atoms left the largest fragment (Fig. 3.1c: 0.2; 0: off)
@@ -46,6 +51,9 @@ struct TaylorConfig {
     double mb_radius = 3.0;       ///< local mean velocity removed over this radius before the test [r0]
     int defect_frames = 0;        ///< Fig. 3.8: defect atoms (Defects.hpp) written at this many instants, evenly over the run (0: off)
     double defect_cutoff = 1.3;   ///< coordination cutoff of the defect detector [r0] (Defects.hpp)
+
+    /// The striking velocity that runs, v / C_L: from v_m_s when set, else v_over_CL [-].
+    double striking_v_over_CL() const;
 };
 
 struct TaylorResult {
@@ -77,11 +85,18 @@ struct TaylorResult {
     std::int64_t resumed_from_step = -1;   ///< step of the checkpoint it continued (-1: a fresh run)
 };
 
+/// The Taylor test's scene keys besides the [md] table (taylor.*, gauges.*, temperature.*,
+/// output.*, maxwell_boltzmann.*, defects.*), each declared once (brittle/common/Schema.hpp):
+/// the reader, the resolved scene of a --quick variant and the configuration hash.
+void describe(schema::Visitor& v, TaylorConfig& c);
+
+/// The [md] table (md_lj_test keys, md.bond_cutoff) and describe's keys, with the cross-key
+/// checks: taylor.v_m_s needs md.units = "tungsten".
 TaylorConfig read_taylor_config(Scene& scene);
 TaylorConfig quick_taylor(TaylorConfig c);
 
-/// Hash of every configuration value that changes the run's results (not threads): the
-/// scene hash of its checkpoints.  The [md] table goes in whole (md::hash_md_config).
+/// The configuration hash (schema::kHashVersion) that its checkpoints store: the experiment's
+/// name, the [md] keys (describe_lj_test_md) and describe's keys (not threads, which is no key).
 std::uint64_t taylor_config_hash(const TaylorConfig& c);
 
 /// Runs the test and writes its files into `out` (if not empty): history.csv, gauges.csv,

@@ -81,9 +81,6 @@ void describe(schema::Visitor& v, MdConfig& c);
 /// Reads the md keys of `scene` (all optional; defaults from `start`).
 MdConfig read_md_config(Scene& scene, MdConfig start = {}, const MdKeys& keys = {});
 
-/// Appends the canonical text (schema::Canonical) of every declared key of `keys`, hashed:
-/// the md part of a run's configuration hash, every key by construction.
-void hash_md_config(ByteWriter& w, const MdConfig& c, const MdKeys& keys = {});
 /// The run's MD settings for run.json: potential, cutoff, skin, integrator, dt, run_anyway,
 /// thermostat, T0, coupling_rate, units.
 nlohmann::json md_config_json(const MdConfig& c);
