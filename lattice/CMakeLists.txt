@@ -40,11 +40,14 @@ foreach(area lammps)
 endforeach()
 # The force loops (links, contacts, the md pair term) are the hot spot: let the compiler use
 # the build machine's vector units (AVX2/AVX-512 gathers, vector sqrt) and drop errno from
-# sqrt.  The three libraries share the flags, so that code moved between them computes the
-# same bits.  Binaries are built where they run (scripts/build); switch off for a portable build.
+# sqrt.  -fno-trapping-math: nothing here reads the floating-point exception flags, so the
+# vectorizer may evaluate both sides of a select (r < r0 ? compression : tension) and blend;
+# without it only AVX-512's masked instructions vectorize such loops and AVX2 / SSE builds run
+# them scalar.  It changes no result (IEEE arithmetic is the same; only the flags may differ).
+# The three libraries share the flags, so that code moved between them computes the same bits.  Binaries are built where they run (scripts/build); switch off for a portable build.
 option(BRITTLE_LATTICE_NATIVE "Compile the lattice libraries for the build machine's CPU (-march=native)" ON)
 foreach(lib brittle_lattice brittle_md brittle_lattice_experiments)
-  target_compile_options(${lib} PRIVATE -fno-math-errno)
+  target_compile_options(${lib} PRIVATE -fno-math-errno -fno-trapping-math)
   if(BRITTLE_LATTICE_NATIVE)
     target_compile_options(${lib} PRIVATE -march=native -mprefer-vector-width=512)
   endif()

@@ -181,26 +181,74 @@ void Engine::kick(double h) {
     }
 }
 
-double Engine::drift(double h) {
-    const std::size_t n = size();
-    double* __restrict xs = s_.x.data();
-    double* __restrict ys = s_.y.data();
-    const double* __restrict vxs = s_.vx.data();
-    const double* __restrict vys = s_.vy.data();
-    double vmax2 = 0.0;
-    int bad = 0;
-#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static) reduction(max : vmax2) reduction(| : bad)
-    for (std::size_t i = 0; i < n; ++i) {
-        xs[i] += h * vxs[i];
-        ys[i] += h * vys[i];
-        const double v2 = vxs[i] * vxs[i] + vys[i] * vys[i];
+namespace {
+/// The largest squared speed of the particles a motion pass visited, and a probe that is 0
+/// while every speed is finite and NaN after an inf or a NaN.  Both combine in any order
+/// (max, and a sum of zeros or NaN), so the result does not depend on the thread count.
+struct MotionSummary {
+    double vmax2 = 0.0, probe = 0.0;
+};
+
+/// Drift x += h v of particles [i0, i1) (kick first, v += hk f / m, when `Kick`).  One
+/// vector loop with the speed maximum as a vector reduction (no loop-carried scalar chain).
+template <bool Kick>
+MotionSummary move_range(std::size_t i0, std::size_t i1, double hk, double hd, double* __restrict xs,
+                         double* __restrict ys, double* __restrict vxs, double* __restrict vys,
+                         const double* __restrict fxs, const double* __restrict fys, const double* __restrict im) {
+    double vmax2 = 0.0, probe = 0.0;
+#pragma omp simd reduction(max : vmax2) reduction(+ : probe)
+    for (std::size_t i = i0; i < i1; ++i) {
+        double vx = vxs[i], vy = vys[i];
+        if constexpr (Kick) {
+            vx += hk * fxs[i] * im[i];
+            vy += hk * fys[i] * im[i];
+            vxs[i] = vx;
+            vys[i] = vy;
+        }
+        xs[i] += hd * vx;
+        ys[i] += hd * vy;
+        const double v2 = vx * vx + vy * vy;
         vmax2 = v2 > vmax2 ? v2 : vmax2;
-        bad |= !(v2 < std::numeric_limits<double>::infinity());
+        probe += v2 - v2;
     }
+    return {vmax2, probe};
+}
+
+/// move_range over all n particles, split in one static chunk per thread.
+template <bool Kick>
+MotionSummary move_all(std::size_t n, int threads, double hk, double hd, ParticleState& s) {
+    double* xs = s.x.data();
+    double* ys = s.y.data();
+    double* vxs = s.vx.data();
+    double* vys = s.vy.data();
+    const double* fxs = s.fx.data();
+    const double* fys = s.fy.data();
+    const double* im = s.inv_m.data();
+    if (threads <= 1) return move_range<Kick>(0, n, hk, hd, xs, ys, vxs, vys, fxs, fys, im);
+    double vmax2 = 0.0, probe = 0.0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : vmax2) reduction(+ : probe)
+    for (int t = 0; t < threads; ++t) {
+        const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+        const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
+        const MotionSummary m = move_range<Kick>(i0, i1, hk, hd, xs, ys, vxs, vys, fxs, fys, im);
+        vmax2 = m.vmax2 > vmax2 ? m.vmax2 : vmax2;
+        probe += m.probe;
+    }
+    return {vmax2, probe};
+}
+}  // namespace
+
+double Engine::finish_motion(double vmax2, double probe, double hd) {
+    const bool bad = !(probe == 0.0);
     const double vmax = bad ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(vmax2);
-    if (contacts_) contacts_->add_travel(h * (bad ? 0.0 : vmax));
+    if (contacts_) contacts_->add_travel(hd * (bad ? 0.0 : vmax));
     last_vmax_ = vmax;
     return vmax;
+}
+
+double Engine::drift(double h) {
+    const MotionSummary m = move_all<false>(size(), threads_, 0.0, h, s_);
+    return finish_motion(m.vmax2, m.probe, h);
 }
 
 double Engine::kick_drift(double hk, double hd) {
@@ -208,31 +256,8 @@ double Engine::kick_drift(double hk, double hd) {
         kick(hk);
         return drift(hd);
     }
-    const std::size_t n = size();
-    double* __restrict xs = s_.x.data();
-    double* __restrict ys = s_.y.data();
-    double* __restrict vxs = s_.vx.data();
-    double* __restrict vys = s_.vy.data();
-    const double* __restrict fxs = s_.fx.data();
-    const double* __restrict fys = s_.fy.data();
-    const double* __restrict im = s_.inv_m.data();
-    double vmax2 = 0.0;
-    int bad = 0;
-#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static) reduction(max : vmax2) reduction(| : bad)
-    for (std::size_t i = 0; i < n; ++i) {
-        const double vx = vxs[i] + hk * fxs[i] * im[i], vy = vys[i] + hk * fys[i] * im[i];
-        vxs[i] = vx;
-        vys[i] = vy;
-        xs[i] += hd * vx;
-        ys[i] += hd * vy;
-        const double v2 = vx * vx + vy * vy;
-        vmax2 = v2 > vmax2 ? v2 : vmax2;
-        bad |= !(v2 < std::numeric_limits<double>::infinity());
-    }
-    const double vmax = bad ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(vmax2);
-    if (contacts_) contacts_->add_travel(hd * (bad ? 0.0 : vmax));
-    last_vmax_ = vmax;
-    return vmax;
+    const MotionSummary m = move_all<true>(size(), threads_, hk, hd, s_);
+    return finish_motion(m.vmax2, m.probe, hd);
 }
 
 void VelocityVerlet::step(Engine& e, Driver* driver) {

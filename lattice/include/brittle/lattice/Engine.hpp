@@ -382,6 +382,9 @@ public:
 
 private:
     template <class F> void for_pairs(F&& visit) const;   ///< visit_pairs without std::function
+    /// After a drift by hd: max |v| from the pass's largest v² (NaN when `probe` says a speed
+    /// was not finite), the contact list's travel, last_vmax_.
+    double finish_motion(double vmax2, double probe, double hd);
 
     LatticeParams p_;
     double dt_;
