@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <variant>
 
 #include <omp.h>
 
@@ -433,7 +434,7 @@ void sample_regions(const Engine& e, const CavityConfig& c, double cx, double cy
         acc[g].particles++;
         acc[g].K += 0.5 * kParticleMass * (e.vx()[i] * e.vx()[i] + e.vy()[i] * e.vy()[i]);
     }
-    const double eps2 = c.lattice.eps_cr * c.lattice.eps_cr;
+    const AnyLinkLaw& law = e.law();  // D: what each broken link has cost, by the engine's law
     e.visit_pairs([&](const PairView& p) {
         const double mx = 0.5 * (e.x()[p.i] + e.x()[p.j]) - cx, my = 0.5 * (e.y()[p.i] + e.y()[p.j]) - cy;
         const double rm = std::sqrt(mx * mx + my * my);
@@ -444,7 +445,7 @@ void sample_regions(const Engine& e, const CavityConfig& c, double cx, double cy
             a.links++;
             if (p.state == LinkState::broken) {
                 a.broken++;
-                a.D += 0.5 * p.k * p.r0 * p.r0 * eps2;
+                a.D += std::visit([&](const auto& l) { return l.nominal_rupture_energy(p.r0, p.k); }, law);
             } else {
                 a.P += -0.5 * p.force * (p.r - p.r0);  // P = Σ F Δλ / 2, F tension positive
             }

@@ -40,10 +40,9 @@ double deterministic_sum(std::size_t n, int threads, F&& f) {
 }  // namespace
 
 AnyLinkLaw link_law(const LatticeParams& p) {
-    const double stretch_cr = 1.0 + p.eps_cr;
     switch (p.compression) {  // no default: a new CompressionKind without a law is a compiler warning
-    case CompressionKind::born_mayer: return BornMayerLink{BornMayerCompression{p.wall_B}, stretch_cr, p.breaking};
-    case CompressionKind::hooke: return HookeLink{HookeCompression{}, stretch_cr, p.breaking};
+    case CompressionKind::born_mayer: return BornMayerLink(BornMayerCompression{p.wall_B}, p.eps_cr, p.breaking);
+    case CompressionKind::hooke: return HookeLink(HookeCompression{}, p.eps_cr, p.breaking);
     case CompressionKind::count: break;  // the choice tables' size, never a value
     }
     throw Error("lattice: unknown compression law");

@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "brittle/lattice/Engine.hpp"
+#include "brittle/lattice/LinkLawValues.hpp"
 #include "brittle/lattice/LinkLaws.hpp"
 #include "brittle/lattice/SceneKeys.hpp"
 
@@ -130,6 +132,18 @@ void check_law(const L& law) {
             CHECK_FALSE(law.ruptures(std::nextafter(rc, 0.0), r0));
             CHECK(law.rupture_energy(rc, r0, k) == law.energy(rc, r0, k));
             CHECK(law.rupture_energy(1.1 * rc, r0, k) == law.energy(1.1 * rc, r0, k));
+            // the nominal rupture energy is V at the rupture length (to the round-off of
+            // r0 (1 + ε_cr) − r0: ~1e-13 relative at ε_cr = 0.1 %)
+            CHECK(law.nominal_rupture_energy(r0, k) == Approx(law.energy(rc, r0, k)).epsilon(1e-9));
+            // the law is its parameters: made back from them it computes the same bits
+            const L back = L::from_parameters(law.parameters());
+            CHECK(back.parameters() == law.parameters());
+            for (double r : {0.8 * r0, r0, 1.0005 * r0, rc, 1.2 * rc}) {
+                CHECK(back.pair_force(r, r0, inv_r0, k, true) == law.pair_force(r, r0, inv_r0, k, true));
+                CHECK(back.pair_force(r, r0, inv_r0, k, false) == law.pair_force(r, r0, inv_r0, k, false));
+                CHECK(back.energy(r, r0, k) == law.energy(r, r0, k));
+                CHECK(back.ruptures(r, r0) == law.ruptures(r, r0));
+            }
         }
 }
 }  // namespace
@@ -169,6 +183,44 @@ TEST_CASE("lattice: link_law maps lattice.compression, eps_cr and breaking onto 
         p.breaking = false;
         std::visit([&](const auto& l) { CHECK_FALSE(l.ruptures(10.0, 1.0)); }, link_law(p));
     }
+}
+
+TEST_CASE("lattice: every scene law goes through its name and parameter values and back (the brittle-lammps styles)",
+          "[lattice][laws]") {
+    std::vector<std::string> names;
+    for (const LinkLawValues& d : link_law_defaults()) {
+        names.push_back(d.name);
+        CHECK(d.values.size() == d.parameters.size());
+    }
+    CHECK(names.size() == std::variant_size_v<AnyLinkLaw>);
+    std::sort(names.begin(), names.end());
+    CHECK(std::adjacent_find(names.begin(), names.end()) == names.end());  // a name finds one law
+    for (const AnyLinkLaw& law : scene_laws()) {
+        const LinkLawValues v = link_law_values(law);
+        const std::optional<AnyLinkLaw> back = make_link_law(v);
+        REQUIRE(back);
+        CHECK(back->index() == law.index());
+        CHECK(link_law_values(*back).values == v.values);
+        LinkLawValues wrong = v;
+        wrong.values.push_back(1.0);
+        CHECK_FALSE(make_link_law(wrong));  // a count that is not the law's
+        wrong = v;
+        wrong.name += "_x";
+        CHECK_FALSE(make_link_law(wrong));  // a name that is no law's
+    }
+    // the Born-Mayer scene law as the export writes it: B, eps_cr, breaking (B also of the contacts)
+    LatticeParams p;
+    p.wall_B = 8.0;
+    p.eps_cr = 0.002;
+    p.breaking = false;
+    const LinkLawValues bm = link_law_values(link_law(p));
+    CHECK(bm.name == "born_mayer");
+    REQUIRE(bm.values.size() == 3);
+    CHECK(bm.values == std::vector<double>{8.0, 0.002, 0.0});
+    CHECK(std::string(bm.parameters[0].name) == "B");
+    CHECK(bm.parameters[0].contact);
+    CHECK_FALSE(bm.parameters[1].contact);
+    CHECK(bm.parameters[2].flag);
 }
 
 TEST_CASE("lattice: Born-Mayer wall has tangent stiffness k at zero strain and stiffens", "[lattice][laws]") {

@@ -2,8 +2,10 @@
 // (BrittleStyles.hpp; docs/scenes/lattice_lammps.md, "brittle-lammps").
 #include "BrittleStyles.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <variant>
@@ -13,72 +15,77 @@ using namespace LAMMPS_NS;
 
 namespace brittle::lattice::lammps {
 
-AnyLinkLaw LawSettings::law() const {
-    LatticeParams p;
-    p.compression = compression;
-    p.wall_B = wall_B;
-    p.eps_cr = eps_cr;
-    p.breaking = breaking != 0;
-    return link_law(p);
-}
-
 namespace {
-/// The CompressionKind whose law has the scene name `name` (lattice.compression): every kind
-/// is asked for its law's kName, so a new law needs nothing here.
-CompressionKind compression_kind(LAMMPS* lmp, const char* name) {
-    std::string known;
-    for (int c = 0; c < static_cast<int>(CompressionKind::count); ++c) {
-        LatticeParams p;
-        p.compression = static_cast<CompressionKind>(c);
-        const char* kname = std::visit([](const auto& l) { return std::decay_t<decltype(l)>::kName; }, link_law(p));
-        if (std::strcmp(name, kname) == 0) return p.compression;
-        known += (known.empty() ? "" : ", ") + std::string(kname);
+/// Every law's usage, "born_mayer B EPS_CR BREAKING(yes|no) | hooke …" (its contact
+/// parameters only, for the pair style).
+std::string law_usage(bool contact_only) {
+    std::string out;
+    for (const LinkLawValues& d : link_law_defaults()) {
+        out += (out.empty() ? "" : " | ") + d.name;
+        for (const LawParameter& par : d.parameters) {
+            if (contact_only && !par.contact) continue;
+            std::string n = par.name;
+            for (char& c : n) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+            out += ' ' + n + (par.flag ? "(yes|no)" : "");
+        }
     }
-    lmp->error->all(FLERR, std::string("brittle styles: unknown compression law ") + name + " (known: " + known + ")");
+    return out;
 }
 
-/// The law settings as a restart file holds them (written and read by rank 0, broadcast).
-void write_settings(const LawSettings& s, FILE* fp) {
-    const int kind = static_cast<int>(s.compression);
-    std::fwrite(&kind, sizeof(int), 1, fp);
-    std::fwrite(&s.wall_B, sizeof(double), 1, fp);
-    std::fwrite(&s.eps_cr, sizeof(double), 1, fp);
-    std::fwrite(&s.breaking, sizeof(int), 1, fp);
+/// The law as a restart file holds it: its name, then its parameter values (written and read
+/// by rank 0, broadcast).
+void write_law(const AnyLinkLaw& law, FILE* fp) {
+    const LinkLawValues v = link_law_values(law);
+    const int len = static_cast<int>(v.name.size()), n = static_cast<int>(v.values.size());
+    std::fwrite(&len, sizeof(int), 1, fp);
+    std::fwrite(v.name.data(), 1, v.name.size(), fp);
+    std::fwrite(&n, sizeof(int), 1, fp);
+    std::fwrite(v.values.data(), sizeof(double), v.values.size(), fp);
 }
-void read_settings(LAMMPS* lmp, LawSettings& s, FILE* fp) {
-    int kind = 0;
+AnyLinkLaw read_law(LAMMPS* lmp, FILE* fp) {
+    int len = 0, n = 0;
+    LinkLawValues v;
+    if (lmp->comm->me == 0) utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, lmp->error);
+    MPI_Bcast(&len, 1, MPI_INT, 0, lmp->world);
+    v.name.resize(static_cast<std::size_t>(len));
     if (lmp->comm->me == 0) {
-        utils::sfread(FLERR, &kind, sizeof(int), 1, fp, nullptr, lmp->error);
-        utils::sfread(FLERR, &s.wall_B, sizeof(double), 1, fp, nullptr, lmp->error);
-        utils::sfread(FLERR, &s.eps_cr, sizeof(double), 1, fp, nullptr, lmp->error);
-        utils::sfread(FLERR, &s.breaking, sizeof(int), 1, fp, nullptr, lmp->error);
+        utils::sfread(FLERR, v.name.data(), 1, v.name.size(), fp, nullptr, lmp->error);
+        utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, lmp->error);
     }
-    MPI_Bcast(&kind, 1, MPI_INT, 0, lmp->world);
-    MPI_Bcast(&s.wall_B, 1, MPI_DOUBLE, 0, lmp->world);
-    MPI_Bcast(&s.eps_cr, 1, MPI_DOUBLE, 0, lmp->world);
-    MPI_Bcast(&s.breaking, 1, MPI_INT, 0, lmp->world);
-    s.compression = static_cast<CompressionKind>(kind);
+    MPI_Bcast(v.name.data(), len, MPI_CHAR, 0, lmp->world);
+    MPI_Bcast(&n, 1, MPI_INT, 0, lmp->world);
+    v.values.resize(static_cast<std::size_t>(n));
+    if (lmp->comm->me == 0) utils::sfread(FLERR, v.values.data(), sizeof(double), v.values.size(), fp, nullptr, lmp->error);
+    MPI_Bcast(v.values.data(), n, MPI_DOUBLE, 0, lmp->world);
+    const std::optional<AnyLinkLaw> law = make_link_law(v);
+    if (!law) lmp->error->all(FLERR, "brittle styles: the restart file holds link law " + v.name + " with " + std::to_string(n) +
+                                         " parameters, which this brittle-lammps does not know");
+    return *law;
 }
 
 Bond* make_bond(LAMMPS* lmp) { return new BondBrittle(lmp); }
 Pair* make_pair(LAMMPS* lmp) { return new PairBrittleContact(lmp); }
 }  // namespace
 
-LawSettings parse_law(LAMMPS* lmp, int narg, char** arg, bool with_rupture) {
-    const int need = with_rupture ? 4 : 2;
-    if (narg < need)
-        lmp->error->all(FLERR, std::string(with_rupture ? "bond_style brittle COMPRESSION B EPS_CR BREAKING(yes|no)"
-                                                        : "pair_style brittle/contact COMPRESSION B LAMBDA K"));
-    LawSettings s;
-    s.compression = compression_kind(lmp, arg[0]);
-    s.wall_B = utils::numeric(FLERR, arg[1], false, lmp);
-    if (with_rupture) {
-        s.eps_cr = utils::numeric(FLERR, arg[2], false, lmp);
-        if (std::strcmp(arg[3], "yes") == 0) s.breaking = 1;
-        else if (std::strcmp(arg[3], "no") == 0) s.breaking = 0;
-        else lmp->error->all(FLERR, std::string("bond_style brittle: BREAKING must be yes or no"));
+AnyLinkLaw parse_law(LAMMPS* lmp, const char* style, int narg, char** arg, bool contact_only, int& used) {
+    const std::string usage = std::string(style) + " " + law_usage(contact_only) + (contact_only ? " LAMBDA K" : "");
+    if (narg < 1) lmp->error->all(FLERR, "Illegal " + std::string(style) + " command: " + usage);
+    for (LinkLawValues d : link_law_defaults()) {
+        if (d.name != arg[0]) continue;
+        used = 1;
+        for (std::size_t i = 0; i < d.parameters.size(); ++i) {
+            const LawParameter& par = d.parameters[i];
+            if (contact_only && !par.contact) continue;  // the contacts do not use it: its default
+            if (used >= narg) lmp->error->all(FLERR, "Illegal " + std::string(style) + " command: " + usage);
+            const char* a = arg[used++];
+            if (!par.flag) d.values[i] = utils::numeric(FLERR, a, false, lmp);
+            else if (std::strcmp(a, "yes") == 0) d.values[i] = 1.0;
+            else if (std::strcmp(a, "no") == 0) d.values[i] = 0.0;
+            else lmp->error->all(FLERR, std::string(style) + ": " + par.name + " must be yes or no");
+        }
+        return *make_link_law(d);
     }
-    return s;
+    lmp->error->all(FLERR, std::string(style) + ": unknown link law " + arg[0] + " (" + usage + ")");
 }
 
 void register_styles(LAMMPS* lmp) {
@@ -87,7 +94,7 @@ void register_styles(LAMMPS* lmp) {
 }
 
 // ==== bond_style brittle ======================================================================
-BondBrittle::BondBrittle(LAMMPS* lmp) : Bond(lmp), law_(LawSettings{CompressionKind::hooke, 0.0, 0.0, 0}.law()) {}
+BondBrittle::BondBrittle(LAMMPS* lmp) : Bond(lmp) {}
 
 BondBrittle::~BondBrittle() {
     if (allocated) memory->destroy(setflag);
@@ -101,9 +108,9 @@ void BondBrittle::allocate() {
 }
 
 void BondBrittle::settings(int narg, char** arg) {
-    if (narg != 4) error->all(FLERR, std::string("Illegal bond_style brittle command: bond_style brittle COMPRESSION B EPS_CR BREAKING(yes|no)"));
-    settings_ = parse_law(lmp, narg, arg, true);
-    law_ = settings_.law();
+    int used = 0;
+    law_ = parse_law(lmp, "bond_style brittle", narg, arg, false, used);
+    if (used != narg) error->all(FLERR, "Illegal bond_style brittle command: bond_style brittle " + law_usage(false));
 }
 
 void BondBrittle::coeff(int narg, char** arg) {
@@ -216,18 +223,16 @@ double BondBrittle::single(int type, double rsq, int i, int j, double& fforce) {
     }, law_);
 }
 
-void BondBrittle::write_restart(FILE* fp) { write_settings(settings_, fp); }
+void BondBrittle::write_restart(FILE* fp) { write_law(law_, fp); }
 
 void BondBrittle::read_restart(FILE* fp) {
-    read_settings(lmp, settings_, fp);
-    law_ = settings_.law();
+    law_ = read_law(lmp, fp);
     allocate();
     for (int i = 1; i <= atom->nbondtypes; ++i) setflag[i] = 1;
 }
 
 // ==== pair_style brittle/contact ===============================================================
-PairBrittleContact::PairBrittleContact(LAMMPS* lmp)
-    : Pair(lmp), law_(LawSettings{CompressionKind::hooke, 0.0, 0.0, 0}.law()) {
+PairBrittleContact::PairBrittleContact(LAMMPS* lmp) : Pair(lmp) {
     single_enable = 1;
     restartinfo = 1;
     one_coeff = 1;
@@ -250,11 +255,12 @@ void PairBrittleContact::allocate() {
 }
 
 void PairBrittleContact::settings(int narg, char** arg) {
-    if (narg != 4) error->all(FLERR, std::string("Illegal pair_style brittle/contact command: pair_style brittle/contact COMPRESSION B LAMBDA K"));
-    settings_ = parse_law(lmp, narg, arg, false);
-    law_ = settings_.law();
-    lambda_ = utils::numeric(FLERR, arg[2], false, lmp);
-    k_ = utils::numeric(FLERR, arg[3], false, lmp);
+    int used = 0;
+    law_ = parse_law(lmp, "pair_style brittle/contact", narg, arg, true, used);
+    if (narg != used + 2)
+        error->all(FLERR, "Illegal pair_style brittle/contact command: pair_style brittle/contact " + law_usage(true) + " LAMBDA K");
+    lambda_ = utils::numeric(FLERR, arg[used], false, lmp);
+    k_ = utils::numeric(FLERR, arg[used + 1], false, lmp);
     if (!(lambda_ > 0.0) || !(k_ >= 0.0)) error->all(FLERR, std::string("pair_style brittle/contact: LAMBDA > 0 and K >= 0 required"));
 }
 
@@ -337,20 +343,19 @@ void PairBrittleContact::read_restart(FILE* fp) {
 }
 
 void PairBrittleContact::write_restart_settings(FILE* fp) {
-    write_settings(settings_, fp);
+    write_law(law_, fp);
     std::fwrite(&lambda_, sizeof(double), 1, fp);
     std::fwrite(&k_, sizeof(double), 1, fp);
 }
 
 void PairBrittleContact::read_restart_settings(FILE* fp) {
-    read_settings(lmp, settings_, fp);
+    law_ = read_law(lmp, fp);
     if (comm->me == 0) {
         utils::sfread(FLERR, &lambda_, sizeof(double), 1, fp, nullptr, error);
         utils::sfread(FLERR, &k_, sizeof(double), 1, fp, nullptr, error);
     }
     MPI_Bcast(&lambda_, 1, MPI_DOUBLE, 0, world);
     MPI_Bcast(&k_, 1, MPI_DOUBLE, 0, world);
-    law_ = settings_.law();
 }
 
 }  // namespace brittle::lattice::lammps

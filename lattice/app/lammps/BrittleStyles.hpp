@@ -4,7 +4,9 @@
 /// `bond_style brittle` (every link and every contact_only pair of the lattice, with its
 /// own rest length and stiffness) and `pair_style brittle/contact` (contacts between
 /// never-linked particles at λ̄).  Both compute the law object lattice::link_law makes,
-/// so LAMMPS moves the particles with the engine's own physics.
+/// so LAMMPS moves the particles with the engine's own physics.  The law comes on the style
+/// command as its name and parameters (LinkLawValues.hpp: what the export writes) and goes
+/// into restart files the same way, so any alternative of AnyLinkLaw runs here unchanged.
 ///
 /// Per-link data travel with the atoms: a bond is stored on one atom (newton_bond on),
 /// in slot m of its bond list, and the per-atom custom array `d2_brittle` (fix
@@ -16,22 +18,13 @@
 #include "LammpsHeaders.hpp"
 
 #include "brittle/lattice/Constants.hpp"
-#include "brittle/lattice/Engine.hpp"
+#include "brittle/lattice/LinkLawValues.hpp"
 #include "brittle/lattice/LinkLaws.hpp"
 
 namespace brittle::lattice::lammps {
 
 /// The name of the per-atom custom array: `fix ID all property/atom d2_brittle 2S`.
 inline constexpr const char* kLinkArray = "brittle";
-
-/// The law's parameters as the style commands and the restart files carry them.
-struct LawSettings {
-    CompressionKind compression = CompressionKind::born_mayer;
-    double wall_B = 0.0;    ///< B of (2.16) [-]
-    double eps_cr = 0.0;    ///< rupture strain [-]
-    int breaking = 1;       ///< 0: links never rupture
-    AnyLinkLaw law() const;
-};
 
 class BondBrittle : public LAMMPS_NS::Bond {
 public:
@@ -44,7 +37,7 @@ public:
     explicit BondBrittle(LAMMPS_NS::LAMMPS* lmp);
     ~BondBrittle() override;
     void compute(int eflag, int vflag) override;
-    /// bond_style brittle COMPRESSION B EPS_CR BREAKING(yes|no)
+    /// bond_style brittle LAW P1 P2 … (the law's kParameters; born_mayer: B EPS_CR BREAKING(yes|no))
     void settings(int narg, char** arg) override;
     /// bond_coeff * (no coefficients: they are per bond, in d2_brittle)
     void coeff(int narg, char** arg) override;
@@ -61,7 +54,6 @@ private:
     /// stored on i; false if i does not store it.
     bool link_data(int i, LAMMPS_NS::tagint partner, double& r0, double& k, int& slot) const;
 
-    LawSettings settings_;
     AnyLinkLaw law_;
     int array_ = -1;  ///< index of d2_brittle in atom->darray
     int slots_ = 0;   ///< bond slots d2_brittle has room for (columns / 2)
@@ -72,7 +64,7 @@ public:
     explicit PairBrittleContact(LAMMPS_NS::LAMMPS* lmp);
     ~PairBrittleContact() override;
     void compute(int eflag, int vflag) override;
-    /// pair_style brittle/contact COMPRESSION B LAMBDA K
+    /// pair_style brittle/contact LAW C1 C2 … LAMBDA K (the law's contact parameters; born_mayer: B)
     void settings(int narg, char** arg) override;
     /// pair_coeff * *
     void coeff(int narg, char** arg) override;
@@ -88,7 +80,6 @@ public:
 private:
     void allocate();
     template <class Law> void compute_law(const Law& law, bool energy);
-    LawSettings settings_;
     AnyLinkLaw law_;
     double lambda_ = 0.0;  ///< contact distance λ̄ [l_c]
     double k_ = 0.0;       ///< contact stiffness k̄ [force/length]
@@ -98,7 +89,9 @@ private:
 /// LAMMPS's plugin loader does), so that the input may name them.
 void register_styles(LAMMPS_NS::LAMMPS* lmp);
 
-/// Parses COMPRESSION B EPS_CR BREAKING (arg[0..3]); errors through lmp.
-LawSettings parse_law(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg, bool with_rupture);
+/// The law of a style command: arg[0] its name, then its parameters (all of them, or with
+/// `contact_only` those of the contact branch, the others at their defaults); `used` is set
+/// to the number of arguments taken.  Errors (unknown law, too few or bad values) through lmp.
+AnyLinkLaw parse_law(LAMMPS_NS::LAMMPS* lmp, const char* style, int narg, char** arg, bool contact_only, int& used);
 
 }  // namespace brittle::lattice::lammps

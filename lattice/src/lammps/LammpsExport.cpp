@@ -13,6 +13,7 @@
 
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Writers.hpp"
+#include "brittle/lattice/LinkLawValues.hpp"
 #include "brittle/lattice/LinkLaws.hpp"
 #include "../LatticeGeometry.hpp"
 
@@ -450,15 +451,23 @@ void write_deck_prelude(std::ostream& o, const LammpsExportOptions& opt, const L
                         bool pair_contacts, double comm_cut, double dt) {
     o << "units lj\ndimension 2\natom_style bond\nboundary s s p\n";
     if (opt.style == LammpsStyle::brittle) {
-        const char* compression = std::visit([](const auto& l) { return std::decay_t<decltype(l)>::kName; }, link_law(lp));
+        // the law's name and parameters, as it gives them (brittle-lammps makes the law back from them)
+        const LinkLawValues law = link_law_values(link_law(lp));
+        std::string bond_args = law.name, pair_args = law.name, names = "compression";
+        for (std::size_t i = 0; i < law.values.size(); ++i) {
+            const LawParameter& par = law.parameters[i];
+            const std::string v = par.flag ? (law.values[i] != 0.0 ? "yes" : "no") : num(law.values[i]);
+            bond_args += ' ' + v;
+            names += std::string(" ") + par.name;
+            if (par.contact) pair_args += ' ' + v;
+        }
         o << "newton on   # bond_style brittle: each bond stored once, on its first atom\n";
         o << "fix " << kBrittleFix << " all property/atom " << kBrittleArray << ' ' << 2 * sum.bond_slots
           << "   # r0, k of each atom's bond slots (travels with the atom, restarts with it)\n";
-        o << "bond_style brittle " << compression << ' ' << num(lp.wall_B) << ' ' << num(lp.eps_cr) << ' '
-          << (lp.breaking ? "yes" : "no") << "   # brittle's link law: compression B eps_cr breaking\n";
+        o << "bond_style brittle " << bond_args << "   # brittle's link law: " << names << "\n";
         if (pair_contacts)
-            o << "pair_style brittle/contact " << compression << ' ' << num(lp.wall_B) << ' ' << num(kContactDistance) << ' '
-              << num(lp.k_mean) << "   # never-linked contacts at lambda with k_mean\n";
+            o << "pair_style brittle/contact " << pair_args << ' ' << num(kContactDistance) << ' ' << num(lp.k_mean)
+              << "   # never-linked contacts at lambda with k_mean\n";
         else o << "pair_style none   # no never-linked contacts (lattice.contacts = false)\n";
         o << "read_data data.lammps fix " << kBrittleFix << " NULL " << kBrittleSection << "\n";
         o << "bond_coeff *   # none: r0 and k are per bond (d2_brittle); type 1 intact, 2 broken, 3 contact_only\n";

@@ -472,4 +472,11 @@ TEST_CASE("lammps export: --style brittle writes every link once with its state 
     CHECK(deck.find("read_data data.lammps fix brittle_links NULL BrittleLinks") != std::string::npos);
     CHECK(deck.find("thermo_modify lost/bond ignore") != std::string::npos);
     CHECK(deck.find("include breaks.lammps") == std::string::npos);
+    // another law writes its own parameters (Hookean compression has none of its own), not B
+    CavityConfig hooke = cfg;
+    hooke.lattice.compression = CompressionKind::hooke;
+    export_lammps(hooke, opt, dir);
+    const std::string hdeck = slurp(dir / "in.lammps");
+    CHECK(hdeck.find("bond_style brittle hooke 0.001 yes   # brittle's link law: compression eps_cr breaking") != std::string::npos);
+    CHECK(hdeck.find("pair_style brittle/contact hooke 1 50") != std::string::npos);
 }

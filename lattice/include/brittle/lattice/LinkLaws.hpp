@@ -11,8 +11,13 @@
 /// force loops, its diagnostics (energies, stiffness, stability bound) and the LAMMPS
 /// tables all call the one law object that lattice::link_law (Engine.hpp) makes from the
 /// scene's parameters, so the law that moves the particles is the law that is measured.
+/// A law also names its parameters (kParameters, parameters(), from_parameters()): the
+/// LAMMPS export writes them and brittle-lammps's styles read them back through the law
+/// (LinkLawValues.hpp), so a new law is added here and in link_law only.
+#include <array>
 #include <cmath>
 #include <concepts>
+#include <cstddef>
 #include <type_traits>
 #include <variant>
 
@@ -47,11 +52,33 @@ inline constexpr double kExpm1Clamp = 8.0;
     return e;
 }
 
+/// One parameter of a link law, as brittle-lammps's styles take it on their command lines
+/// (`bond_style brittle LAW P1 P2 …`, `pair_style brittle/contact LAW C1 C2 … LAMBDA K`) and
+/// keep it in their restart files.  A law lists its parameters in kParameters and gives
+/// their values in the same order (parameters()); from_parameters() makes the law from them.
+struct LawParameter {
+    const char* name = "";  ///< as the styles' usage lines name it
+    bool contact = false;   ///< the contact branch uses it (pair_style brittle/contact takes only these)
+    bool flag = false;      ///< a yes/no switch: written "yes" / "no", held as 1 / 0
+};
+
+/// a followed by b (the parameter lists of a law made of parts).
+template <class T, std::size_t A, std::size_t B>
+constexpr std::array<T, A + B> join(const std::array<T, A>& a, const std::array<T, B>& b) {
+    std::array<T, A + B> out{};
+    for (std::size_t i = 0; i < A; ++i) out[i] = a[i];
+    for (std::size_t i = 0; i < B; ++i) out[A + i] = b[i];
+    return out;
+}
+
 /// Hookean law in compression (the book's option "H", Fig. 3.38a):
 /// f = k (r0 − r), V = k (r0 − r)²/2, for r < r0.
 struct HookeCompression {
     static constexpr const char* kName = "hooke";      ///< the scene's lattice.compression value
     static constexpr const char* kLabel = "Hookean";   ///< for file headers
+    static constexpr std::array<LawParameter, 0> kParameters{};  ///< none
+    std::array<double, 0> parameters() const noexcept { return {}; }
+    static HookeCompression from_parameters(const std::array<double, 0>& /*v*/) noexcept { return {}; }
     double force(double r, double r0, double k) const noexcept { return k * (r0 - r); }
     /// force() with 1/r0 precomputed (the force loop)
     double force(double r, double r0, double /*inv_r0*/, double k) const noexcept { return k * (r0 - r); }
@@ -67,6 +94,9 @@ struct BornMayerCompression {
     static constexpr const char* kName = "born_mayer";          ///< the scene's lattice.compression value
     static constexpr const char* kLabel = "Born-Mayer (2.16)";  ///< for file headers
     double B = 5.0;  ///< wall steepness [-] (book: 5, 8, 10)
+    static constexpr std::array<LawParameter, 1> kParameters{{{"B", true, false}}};  ///< B, also of the contacts
+    std::array<double, 1> parameters() const noexcept { return {B}; }
+    static BornMayerCompression from_parameters(const std::array<double, 1>& v) noexcept { return {v[0]}; }
     double force(double r, double r0, double k) const noexcept {
         return k * r0 / B * fast_expm1(B * (1.0 - r / r0));
     }
@@ -84,10 +114,14 @@ struct BornMayerCompression {
 /// What a link law provides, for one link of rest length r0 and stiffness k at length r
 /// (inv_r0 = 1/r0, precomputed by the force loops):
 /// - kName, the scene's name of the law (lattice.compression), and kLabel, for file headers;
+/// - kParameters (std::array<LawParameter, N>), parameters() (their values, in that order)
+///   and from_parameters(values) (the law they make: from_parameters(law.parameters()) is law);
 /// - intact link: force (f = −dV/dr), energy V, tangent d²V/dr²; the hot-loop force with inv_r0;
 /// - rupture: ruptures(r, r0) (the link breaks for good at this length), rupture_length(r0)
 ///   (the shortest length at which it does), rupture_energy (the V an intact link holds
-///   when it breaks at r, booked by the energy balance);
+///   when it breaks at r, booked by the energy balance), nominal_rupture_energy(r0, k) (the V
+///   it holds at exactly rupture_length(r0): the energy a broken link has cost, as the
+///   cavity's region energies count it);
 /// - broken link or contact (compressive only, below r0): contact_force, contact_energy,
 ///   contact_tangent, and the hot-loop contact_force with inv_r0;
 /// - pair_force(r, r0, inv_r0, k, intact): force() if intact, else contact_force(), with
@@ -97,6 +131,9 @@ template <class T>
 concept LinkLaw = requires(const T& law, double r, double r0, double inv_r0, double k, bool intact) {
     { T::kName } -> std::convertible_to<const char*>;
     { T::kLabel } -> std::convertible_to<const char*>;
+    { T::kParameters } -> std::convertible_to<std::array<LawParameter, T::kParameters.size()>>;
+    { law.parameters() } -> std::same_as<std::array<double, T::kParameters.size()>>;
+    { T::from_parameters(law.parameters()) } -> std::same_as<T>;
     { law.force(r, r0, k) } -> std::same_as<double>;
     { law.force(r, r0, inv_r0, k) } -> std::same_as<double>;
     { law.energy(r, r0, k) } -> std::same_as<double>;
@@ -104,6 +141,7 @@ concept LinkLaw = requires(const T& law, double r, double r0, double inv_r0, dou
     { law.ruptures(r, r0) } -> std::same_as<bool>;
     { law.rupture_length(r0) } -> std::same_as<double>;
     { law.rupture_energy(r, r0, k) } -> std::same_as<double>;
+    { law.nominal_rupture_energy(r0, k) } -> std::same_as<double>;
     { law.contact_force(r, r0, k) } -> std::same_as<double>;
     { law.contact_force(r, r0, inv_r0, k) } -> std::same_as<double>;
     { law.contact_energy(r, r0, k) } -> std::same_as<double>;
@@ -119,9 +157,31 @@ template <class Compression>
 struct BrittleLink {
     static constexpr const char* kName = Compression::kName;
     static constexpr const char* kLabel = Compression::kLabel;
+    /// The compression branch's parameters, then ε_cr and whether links break.
+    static constexpr auto kParameters =
+        join(Compression::kParameters, std::array<LawParameter, 2>{{{"eps_cr", false, false}, {"breaking", false, true}}});
     Compression compression;
-    double stretch_cr = 1.001;  ///< 1 + ε_cr: the rupture stretch r/r0 [-]
-    bool breaking = true;       ///< false: links never rupture (lattice.breaking)
+
+    BrittleLink() = default;
+    /// eps_cr: the rupture strain ε_cr [-]; breaking = false: links never rupture (lattice.breaking).
+    BrittleLink(Compression c, double eps_cr, bool breaking) noexcept
+        : compression(c), eps_cr_(eps_cr), stretch_cr_(1.0 + eps_cr), breaking_(breaking) {}
+
+    double eps_cr() const noexcept { return eps_cr_; }
+    bool breaking() const noexcept { return breaking_; }
+    std::array<double, kParameters.size()> parameters() const noexcept {
+        std::array<double, kParameters.size()> v{};
+        const auto c = compression.parameters();
+        for (std::size_t i = 0; i < c.size(); ++i) v[i] = c[i];
+        v[c.size()] = eps_cr_;
+        v[c.size() + 1] = breaking_ ? 1.0 : 0.0;
+        return v;
+    }
+    static BrittleLink from_parameters(const std::array<double, kParameters.size()>& v) noexcept {
+        std::array<double, Compression::kParameters.size()> c{};
+        for (std::size_t i = 0; i < c.size(); ++i) c[i] = v[i];
+        return BrittleLink(Compression::from_parameters(c), v[c.size()], v[c.size() + 1] != 0.0);
+    }
 
     // ---- intact ----
     double force(double r, double r0, double k) const noexcept {
@@ -137,11 +197,13 @@ struct BrittleLink {
     double tangent(double r, double r0, double k) const noexcept { return r < r0 ? compression.tangent(r, r0, k) : k; }
 
     // ---- rupture ----
-    double rupture_length(double r0) const noexcept { return r0 * stretch_cr; }
-    bool ruptures(double r, double r0) const noexcept { return breaking && r >= rupture_length(r0); }
+    double rupture_length(double r0) const noexcept { return r0 * stretch_cr_; }
+    bool ruptures(double r, double r0) const noexcept { return breaking_ && r >= rupture_length(r0); }
     /// The energy an intact link holds when it breaks at r: V(r) (its tension branch, as
     /// links break in tension, r ≥ r0 (1 + ε_cr) > r0).
     double rupture_energy(double r, double r0, double k) const noexcept { return energy(r, r0, k); }
+    /// The tension energy at exactly r0 (1 + ε_cr): k r0² ε_cr²/2 (the book's D per broken link, §3.4).
+    double nominal_rupture_energy(double r0, double k) const noexcept { return 0.5 * k * r0 * r0 * (eps_cr_ * eps_cr_); }
 
     // ---- broken link or contact ----
     double contact_force(double r, double r0, double k) const noexcept { return r < r0 ? compression.force(r, r0, k) : 0.0; }
@@ -159,6 +221,10 @@ struct BrittleLink {
     }
 
 private:
+    double eps_cr_ = 0.001;      ///< ε_cr [-] (the book's 0.1 %)
+    double stretch_cr_ = 1.001;  ///< 1 + ε_cr: the rupture stretch r/r0 [-] (kept: the force loops' rupture test)
+    bool breaking_ = true;       ///< false: links never rupture
+
     static double tension_energy(double r, double r0, double k) noexcept {
         const double d = r - r0;
         return 0.5 * k * d * d;
