@@ -434,35 +434,38 @@ void sample_regions(const Engine& e, const CavityConfig& c, double cx, double cy
         acc[g].particles++;
         acc[g].K += 0.5 * kParticleMass * (e.vx()[i] * e.vx()[i] + e.vy()[i] * e.vy()[i]);
     }
-    const AnyLinkLaw& law = e.law();  // D: what each broken link has cost, by the engine's law
-    e.visit_pairs([&](const PairView& p) {
-        const double mx = 0.5 * (e.x()[p.i] + e.x()[p.j]) - cx, my = 0.5 * (e.y()[p.i] + e.y()[p.j]) - cy;
-        const double rm = std::sqrt(mx * mx + my * my);
-        const int g = region_of(rm);
-        if (g < 0) return;
-        Acc& a = acc[g];
-        if (p.link >= 0 && p.state != LinkState::contact_only) {
-            a.links++;
-            if (p.state == LinkState::broken) {
-                a.broken++;
-                a.D += std::visit([&](const auto& l) { return l.nominal_rupture_energy(p.r0, p.k); }, law);
-            } else {
-                a.P += -0.5 * p.force * (p.r - p.r0);  // P = Σ F Δλ / 2, F tension positive
+    // D: what each broken link has cost, by the engine's law; visited once around the pairs, so that
+    // the law is inlined into the sum (a visit per link rounds D differently in the last bit)
+    std::visit([&](const auto& law) {
+        e.visit_pairs([&](const PairView& p) {
+            const double mx = 0.5 * (e.x()[p.i] + e.x()[p.j]) - cx, my = 0.5 * (e.y()[p.i] + e.y()[p.j]) - cy;
+            const double rm = std::sqrt(mx * mx + my * my);
+            const int g = region_of(rm);
+            if (g < 0) return;
+            Acc& a = acc[g];
+            if (p.link >= 0 && p.state != LinkState::contact_only) {
+                a.links++;
+                if (p.state == LinkState::broken) {
+                    a.broken++;
+                    a.D += law.nominal_rupture_energy(p.r0, p.k);
+                } else {
+                    a.P += -0.5 * p.force * (p.r - p.r0);  // P = Σ F Δλ / 2, F tension positive
+                }
             }
-        }
-        if (p.force == 0.0 && p.state != LinkState::intact) return;  // an open contact carries nothing
-        const double dx = e.x()[p.j] - e.x()[p.i], dy = e.y()[p.j] - e.y()[p.i];
-        const double er_x = rm > 0 ? mx / rm : 1.0, er_y = rm > 0 ? my / rm : 0.0;
-        const double nr = (dx * er_x + dy * er_y) / p.r, nt = (-dx * er_y + dy * er_x) / p.r;
-        // (2.10): σ = (1/Ω) Σ f r n n (compressive positive for repulsive f)
-        a.srr += p.force * p.r * nr * nr;
-        a.stt += p.force * p.r * nt * nt;
-        // (2.11): C = (1/Ω) Σ (k_t + f/r) r² n n n n
-        const double b = (p.tangent + p.force / p.r) * p.r * p.r;
-        a.crrrr += b * nr * nr * nr * nr;
-        a.ctttt += b * nt * nt * nt * nt;
-        a.crrtt += b * nr * nr * nt * nt;
-    });
+            if (p.force == 0.0 && p.state != LinkState::intact) return;  // an open contact carries nothing
+            const double dx = e.x()[p.j] - e.x()[p.i], dy = e.y()[p.j] - e.y()[p.i];
+            const double er_x = rm > 0 ? mx / rm : 1.0, er_y = rm > 0 ? my / rm : 0.0;
+            const double nr = (dx * er_x + dy * er_y) / p.r, nt = (-dx * er_y + dy * er_x) / p.r;
+            // (2.10): σ = (1/Ω) Σ f r n n (compressive positive for repulsive f)
+            a.srr += p.force * p.r * nr * nr;
+            a.stt += p.force * p.r * nt * nt;
+            // (2.11): C = (1/Ω) Σ (k_t + f/r) r² n n n n
+            const double b = (p.tangent + p.force / p.r) * p.r * p.r;
+            a.crrrr += b * nr * nr * nr * nr;
+            a.ctttt += b * nt * nt * nt * nt;
+            a.crrtt += b * nr * nr * nt * nt;
+        });
+    }, e.law());
     for (int g = 0; g < nreg; ++g) {
         const Acc& a = acc[g];
         const double r1 = r_in + g * w, r2 = r1 + w;
