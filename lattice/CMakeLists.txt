@@ -22,6 +22,43 @@ brittle_add_module(lattice
           src/EnergyGuard.cpp src/LinkForce.cpp src/ContactList.cpp
   PUBLIC_LIBS brittle::common
   PRIVATE_LIBS OpenMP::OpenMP_CXX fmt::fmt)
+# The link force loops (src/kernels), compiled once per instruction-set path from one source;
+# the engine picks the best path the CPU runs at run time, so a portable build (what a
+# distribution ships) is as fast as a native one.  An object library of their own, so that a
+# test can check their object files export nothing another path could pick up.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(BRITTLE_KERNEL_PATHS baseline avx2 avx512)
+else()
+  set(BRITTLE_KERNEL_PATHS baseline)
+endif()
+set(brittle_kernel_flags_baseline "")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(brittle_kernel_flags_baseline -march=x86-64)
+endif()
+set(brittle_kernel_flags_avx2 -march=x86-64-v3)
+set(brittle_kernel_flags_avx512 -march=x86-64-v4 -mprefer-vector-width=512)
+add_library(brittle_lattice_kernels OBJECT src/kernels/LinkKernels.cpp)
+foreach(path ${BRITTLE_KERNEL_PATHS})
+  target_sources(brittle_lattice_kernels PRIVATE src/kernels/LinkKernels_${path}.cpp)
+  set_source_files_properties(src/kernels/LinkKernels_${path}.cpp PROPERTIES COMPILE_OPTIONS "${brittle_kernel_flags_${path}}")
+endforeach()
+# The kernels' paths set their own instruction sets (-march=native would add its ISA flags
+# to every path); a native build tunes their scheduling for the build machine.
+target_compile_options(brittle_lattice_kernels PRIVATE -fno-math-errno -fno-trapping-math)
+if(BRITTLE_LATTICE_NATIVE)
+  target_compile_options(brittle_lattice_kernels PRIVATE -mtune=native)
+endif()
+target_include_directories(brittle_lattice_kernels PRIVATE include src)
+target_link_libraries(brittle_lattice_kernels PRIVATE brittle::common brittle::warnings brittle_sanitize)
+target_compile_features(brittle_lattice_kernels PRIVATE cxx_std_20)
+# the kernels use OpenMP only for its simd directives (no threads inside a kernel)
+target_compile_options(brittle_lattice_kernels PRIVATE -fopenmp-simd)
+set_target_properties(brittle_lattice_kernels PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_compile_definitions(brittle_lattice_kernels PRIVATE BRITTLE_KERNELS_X86)
+  target_compile_definitions(brittle_lattice PRIVATE BRITTLE_KERNELS_X86)
+endif()
+target_sources(brittle_lattice PRIVATE $<TARGET_OBJECTS:brittle_lattice_kernels>)
 brittle_add_module(md
   SOURCES src/md/PairTerm.cpp src/md/Integrators.cpp src/md/System.cpp src/md/Thermostat.cpp src/md/Temperature.cpp
           src/md/VariableCell.cpp src/md/Config.cpp src/md/Stress.cpp src/md/Units.cpp src/md/Checkpoint.cpp
@@ -38,6 +75,12 @@ brittle_add_executable(brittle-lattice SOURCES app/main.cpp LIBS brittle::lattic
 foreach(area lammps)
   include(${CMAKE_CURRENT_SOURCE_DIR}/app/${area}.cmake)
 endforeach()
+# The kernels' paths set their own instruction sets (-march=native would add its ISA flags
+# to every path); a native build tunes their scheduling for the build machine.
+target_compile_options(brittle_lattice_kernels PRIVATE -fno-math-errno -fno-trapping-math)
+if(BRITTLE_LATTICE_NATIVE)
+  target_compile_options(brittle_lattice_kernels PRIVATE -mtune=native)
+endif()
 # The force loops (links, contacts, the md pair term) are the hot spot: let the compiler use
 # the build machine's vector units (AVX2/AVX-512 gathers, vector sqrt) and drop errno from
 # sqrt.  -fno-trapping-math: nothing here reads the floating-point exception flags, so the
@@ -52,3 +95,9 @@ foreach(lib brittle_lattice brittle_md brittle_lattice_experiments)
     target_compile_options(${lib} PRIVATE -march=native -mprefer-vector-width=512)
   endif()
 endforeach()
+# The kernels' paths set their own instruction sets (-march=native would add its ISA flags
+# to every path); a native build tunes their scheduling for the build machine.
+target_compile_options(brittle_lattice_kernels PRIVATE -fno-math-errno -fno-trapping-math)
+if(BRITTLE_LATTICE_NATIVE)
+  target_compile_options(brittle_lattice_kernels PRIVATE -mtune=native)
+endif()

@@ -1,6 +1,7 @@
 // lattice_throughput: particle-steps per second of the brittle cavity scene (book
 // link law, breaking and contacts on) at >= 100,000 particles, for 1 and 2 threads.
 //   lattice_throughput [--nx 320] [--ny 370] [--steps 2000] [--threads 1,2] [--repeat 3] [--ideal]
+//                      [--kernel automatic|avx512|avx2|baseline]
 // --ideal: the LAMMPS deck's scene instead (ideal lattice, all links intact, tiny
 // thermal noise, contacts and the breaking test on) — an engine-only comparison.
 // Prints one line per thread count and, last, `particle_steps_per_s=… threads2=… speedup2=…`.
@@ -31,7 +32,7 @@ double cpu_seconds() {
 struct Rate {
     double wall = 0, cpu = 0;
 };
-Rate ideal_rate(int nx, int ny, int steps, int threads) {
+Rate ideal_rate(int nx, int ny, int steps, int threads, KernelIsa kernel) {
     LatticeParams p;
     p.nx = nx;
     p.ny = ny;
@@ -39,6 +40,7 @@ Rate ideal_rate(int nx, int ny, int steps, int threads) {
     p.beta_l = 1.0;
     const Geometry g = make_ideal_lattice(nx, ny, p.k_mean);
     Engine e(g, p, 0.001, threads);
+    e.set_kernel(kernel);
     for (std::size_t i = 0; i < e.size(); ++i) {  // thermal noise as in in.bond2d (rms strain << ε_cr)
         RandomStream rs(4928459, 0, i);
         e.vx()[i] = rs.normal(0.0, 3e-4);
@@ -57,6 +59,7 @@ Rate ideal_rate(int nx, int ny, int steps, int threads) {
 int main(int argc, char** argv) {
     int nx = 320, ny = 370, steps = 2000, repeat = 3;
     bool ideal = false;
+    KernelIsa kernel = KernelIsa::automatic;
     std::vector<int> threads{1, 2};
     for (int a = 1; a < argc; ++a) {
         const std::string k = argv[a];
@@ -66,6 +69,19 @@ int main(int argc, char** argv) {
         else if (k == "--steps") steps = std::stoi(next());
         else if (k == "--repeat") repeat = std::stoi(next());
         else if (k == "--ideal") ideal = true;
+        else if (k == "--kernel") {
+            const std::string v = next();
+            bool found = false;
+            for (KernelIsa isa : {KernelIsa::automatic, KernelIsa::avx512, KernelIsa::avx2, KernelIsa::baseline})
+                if (v == kernel_isa_name(isa)) {
+                    kernel = isa;
+                    found = true;
+                }
+            if (!found) {
+                fmt::print(stderr, "--kernel {}: expected automatic, avx512, avx2 or baseline\n", v);
+                return 2;
+            }
+        }
         else if (k == "--threads") {
             threads.clear();
             std::string v = next();
@@ -79,12 +95,13 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
+    fmt::print("kernel path: {}\n", kernel_isa_name(resolve_kernel(kernel)));
     std::vector<double> best(threads.size(), 0.0), best_cpu(threads.size(), 0.0);
     for (int r = 0; r < repeat; ++r)  // interleaved repeats; best of each
         for (std::size_t t = 0; t < threads.size(); ++t) {
             Rate rate;
             if (ideal) {
-                rate = ideal_rate(nx, ny, steps, threads[t]);
+                rate = ideal_rate(nx, ny, steps, threads[t], kernel);
             } else {
                 CavityConfig c;  // the book's link law, disorder and ε_cr (cavity_book.toml)
                 c.lattice.nx = nx;
@@ -96,6 +113,7 @@ int main(int argc, char** argv) {
                 double cpu0 = 0, cpu1 = 0;
                 bool first = true;
                 RunControl h;
+                h.kernel = kernel;
                 h.stop_requested = [&] {
                     if (first) cpu0 = cpu_seconds();
                     first = false;

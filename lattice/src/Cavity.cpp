@@ -674,6 +674,7 @@ CavityResult run_cavity(const CavityConfig& cfg_in, std::uint64_t realization, c
     const double rate = cfg.rate_over_CL * k0.C_L;
     const Geometry g = make_disordered_lattice(cfg.lattice, cfg.seed, realization);
     Engine e(g, cfg.lattice, cfg.dt, cfg.threads);
+    e.set_kernel(control.kernel);
     e.set_guards(cfg.guards);
     const double cx = 0.5 * (g.xmin + g.xmax), cy = 0.5 * (g.ymin + g.ymax);
     const std::unique_ptr<RimDriver> rim_ptr = make_rim(cfg, e, g, cx, cy, rate);

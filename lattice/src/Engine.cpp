@@ -12,6 +12,7 @@
 #include "LatticeGeometry.hpp"
 #include "LinkForce.hpp"
 #include "LinkRupture.hpp"
+#include "kernels/LinkKernels.hpp"
 
 namespace brittle::lattice {
 namespace {
@@ -137,6 +138,26 @@ const AnyLinkLaw& Engine::law() const {
     return links_->law();
 }
 bool Engine::set_stencil(bool on) { return links_ && links_->set_stencil(on); }
+KernelIsa Engine::set_kernel(KernelIsa requested) {
+    if (!links_) {
+        (void)kernels::resolve(requested);  // refuses a path this CPU does not run
+        return KernelIsa::baseline;
+    }
+    return links_->set_kernel(requested);
+}
+KernelIsa Engine::kernel() const { return links_ ? links_->kernel() : KernelIsa::baseline; }
+
+KernelIsa resolve_kernel(KernelIsa requested) { return kernels::resolve(requested); }
+
+const char* kernel_isa_name(KernelIsa isa) {
+    switch (isa) {
+        case KernelIsa::automatic: return "automatic";
+        case KernelIsa::avx512: return "avx512";
+        case KernelIsa::avx2: return "avx2";
+        case KernelIsa::baseline: return "baseline";
+    }
+    return "?";
+}
 
 std::size_t Engine::active_contacts() const { return contacts_ ? contacts_->active(s_, *links_) : 0; }
 

@@ -19,8 +19,7 @@ constexpr std::uint8_t kSlotDead = static_cast<std::uint8_t>(LinkState::removed)
 /// Fewest cells of the periodic cell list across the period (PB4): with 3 the neighbour
 /// cells a − 1, a, a + 1 are distinct, so no candidate is listed twice [-].
 constexpr long kPeriodicCells = 3;
-/// Particles per chunk of the ELL force layout (a multiple of the vector width).
-constexpr std::size_t kEllChunk = 64;
+using kernels::kEllChunk;
 
 /// x separation of a non-periodic lattice: the branch vector as it is (no code in the loop).
 struct NoImage {
@@ -61,6 +60,7 @@ LinkForce::LinkForce(const Geometry& g, const LatticeParams& p)
     }
     build_ell();
     build_stencil();
+    set_kernel(KernelIsa::automatic);
 }
 
 // Per-particle link slots (CSR) from the link arrays, in link order; each link gets a
@@ -271,242 +271,102 @@ void LinkForce::restore(const std::vector<double>& r0, const std::vector<double>
 // ---- forces -----------------------------------------------------------------------------
 void LinkForce::compute(ParticleState& s, const ContactList& contacts, LinkRupture& rupture, int threads) {
     std::visit([&](const auto& law) {  // the one dispatch on the link law per force evaluation
-        if (period_x_ > 0.0) compute_ell(law, MinImage{period_x_, inv_period_x_}, s, contacts, threads);  // PB3
-        else stencil_ ? compute_stencil(law, s, contacts, threads) : compute_ell(law, NoImage{}, s, contacts, threads);
+        if (stencil_ && period_x_ == 0.0) compute_stencil(law, s, contacts, threads);
+        else compute_ell(law, s, contacts, threads);  // PB3: a periodic lattice uses the ELL loop
         rupture.apply(law, *this, s);
     }, law_);
 }
 
 namespace {
-/// Contact forces on particle i (Fig. 2.6), shared by both force loops so that they sum
-/// in the same order: first its side list of broken / never-linked-but-close pairs
-/// (contact distance and stiffness per pair), then the cell-list candidates, which
-/// repel below the contact distance rc with stiffness kc.
-template <class Law, class Image>
-[[gnu::always_inline]] inline void add_contact_forces(const Law& law, const Image& image, const double* __restrict xs,
-                                                      const double* __restrict ys, double xi, double yi,
-                                                      std::int64_t e0, std::int64_t e1, const std::int32_t* ej,
-                                                      const double* er0, const double* ek, std::int64_t q0,
-                                                      std::int64_t q1, const std::int32_t* cj, double rc, double rc2,
-                                                      double kc, double& fxi, double& fyi) {
-    for (std::int64_t sl = e0; sl < e1; ++sl) {
-        const std::int32_t j = ej[sl];
-        const double dx = image(xs[j] - xi), dy = ys[j] - yi;
-        const double r = std::sqrt(dx * dx + dy * dy);
-        const double fr = law.contact_force(r, er0[sl], ek[sl]) / r;
-        fxi -= fr * dx;
-        fyi -= fr * dy;
-    }
-    for (std::int64_t sl = q0; sl < q1; ++sl) {
-        const std::int32_t j = cj[sl];
-        const double dx = image(xs[j] - xi), dy = ys[j] - yi;
-        const double r2 = dx * dx + dy * dy;
-        if (r2 >= rc2) continue;
-        const double r = std::sqrt(r2);
-        const double fr = law.contact_force(r, rc, kc) / r;
-        fxi -= fr * dx;
-        fyi -= fr * dy;
-    }
+/// Rows [begin, end) of `count` for thread t of `threads` (static, contiguous blocks).
+template <class I>
+std::pair<I, I> block_of(I count, int t, int threads) {
+    const I T = static_cast<I>(threads);
+    return {count * static_cast<I>(t) / T, count * static_cast<I>(t + 1) / T};
 }
 }  // namespace
 
-template <class L, class Image>
-void LinkForce::compute_ell(const L& law_in, const Image& image, ParticleState& ps, const ContactList& contacts, int threads) {
+template <class L>
+void LinkForce::compute_ell(const L& law, ParticleState& ps, const ContactList& contacts, int threads) {
     const std::size_t n = particles_;
     if (static_cast<int>(new_breaks_.size()) < threads) new_breaks_.resize(threads);
-    const double* __restrict xs = ps.x.data();
-    const double* __restrict ys = ps.y.data();
-    double* __restrict fxs = ps.fx.data();
-    double* __restrict fys = ps.fy.data();
-    const std::int32_t* __restrict ej = ell_j_.data();
-    const double* __restrict er0 = ell_r0_.data();
-    const double* __restrict eir0 = ell_ir0_.data();
-    const double* __restrict ek = ell_k_.data();
-    const std::int64_t* __restrict cs = contacts.start().data();
-    const std::int32_t* __restrict cj = contacts.partners().data();
-    const double kc = contact_k_;
-    const double rc = kContactDistance, rc2 = rc * rc;
-    const std::size_t w = static_cast<std::size_t>(ell_w_);
     const std::size_t chunks = (n + kEllChunk - 1) / kEllChunk;
-    // Smallest distance used as a divisor: padding slots (self, r = 0) carry f = 0.
-    constexpr double kTinyDistance = 1e-300;
+    over_.resize(chunks);
+    const kernels::EllView v{ps.x.data(), ps.y.data(), ps.fx.data(), ps.fy.data(), n,
+                             static_cast<std::size_t>(ell_w_), ell_j_.data(), ell_r0_.data(), ell_ir0_.data(),
+                             ell_k_.data(), extra_start_.data(), extra_j_.data(), extra_r0_.data(), extra_k_.data(),
+                             contacts.start().data(), contacts.partners().data(), contact_k_, kContactDistance,
+                             period_x_, inv_period_x_};
+    const auto& kernel = std::get<kernels::Kernels<L>>(table_);
+    const auto record = [&](const auto& image, std::size_t c, std::vector<std::int32_t>& nb) {
+        // rare: record the links at ε ≥ ε_cr once (from their lower end)
+        const double* xs = ps.x.data();
+        const double* ys = ps.y.data();
+        for (std::size_t i = c * kEllChunk; i < std::min(n, (c + 1) * kEllChunk); ++i)
+            for (std::int64_t sl = slot_start_[i]; sl < slot_start_[i + 1]; ++sl) {
+                const std::int32_t j = slot_j_[sl];
+                if (slot_state_[sl] != 0 || static_cast<std::size_t>(j) < i) continue;
+                const double dx = image(xs[j] - xs[i]), dy = ys[j] - ys[i];
+                if (law.ruptures(std::sqrt(dx * dx + dy * dy), slot_r0_[sl])) nb.push_back(slot_link_[sl]);
+            }
+    };
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
-        // each thread's own copy of the law: its parameters are then registers, not loads
-        // through a shared pointer that the vectorizer must assume the force stores may alias
-        const L law = law_in;
-        auto& nb = new_breaks_[omp_get_thread_num()];
+        const int t = omp_get_thread_num();
+        auto& nb = new_breaks_[t];
         nb.clear();
-#pragma omp for schedule(static)
-        for (std::size_t c = 0; c < chunks; ++c) {
-            const std::size_t i0 = c * kEllChunk;
-            const std::size_t m = std::min(kEllChunk, n - i0);
-            alignas(64) double fx[kEllChunk] = {}, fy[kEllChunk] = {};
-            alignas(64) double over[kEllChunk] = {};
-            for (std::size_t s = 0; s < w; ++s) {
-                const std::size_t base = (c * w + s) * kEllChunk;
-#pragma omp simd
-                for (std::size_t q = 0; q < m; ++q) {
-                    const std::int32_t j = ej[base + q];
-                    const double dx = image(xs[j] - xs[i0 + q]), dy = ys[j] - ys[i0 + q];
-                    const double r = std::sqrt(dx * dx + dy * dy);
-                    const double r0 = er0[base + q], ks = ek[base + q];
-                    const double k = std::abs(ks);
-                    const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 padding
-                    const double f = law.pair_force(r, r0, eir0[base + q], k, intact);
-                    const double fr = f / (r > kTinyDistance ? r : kTinyDistance);
-                    fx[q] -= fr * dx;
-                    fy[q] -= fr * dy;
-                    over[q] += (intact && law.ruptures(r, r0)) ? 1.0 : 0.0;
-                }
-            }
-            for (std::size_t q = 0; q < m; ++q) {
-                const std::size_t i = i0 + q;
-                double fxi = fx[q], fyi = fy[q];
-                const double xi = xs[i], yi = ys[i];
-                if (over[q] > 0.0) {
-                    // rare: record the links at ε ≥ ε_cr once (from their lower end)
-                    for (std::int64_t sl = slot_start_[i]; sl < slot_start_[i + 1]; ++sl) {
-                        const std::int32_t j = slot_j_[sl];
-                        if (slot_state_[sl] != 0 || static_cast<std::size_t>(j) < i) continue;
-                        const double dx = image(xs[j] - xi), dy = ys[j] - yi;
-                        if (law.ruptures(std::sqrt(dx * dx + dy * dy), slot_r0_[sl])) nb.push_back(slot_link_[sl]);
-                    }
-                }
-                add_contact_forces(law, image, xs, ys, xi, yi, extra_start_[i], extra_start_[i + 1], extra_j_.data(),
-                                   extra_r0_.data(), extra_k_.data(), cs[i], cs[i + 1], cj, rc, rc2, kc, fxi, fyi);
-                fxs[i] = fxi;
-                fys[i] = fyi;
-            }
+        const auto [c0, c1] = block_of(chunks, t, omp_get_num_threads());
+        kernel.ell(v, law, c0, c1, over_.data());
+        for (std::size_t c = c0; c < c1; ++c) {
+            if (!over_[c]) continue;
+            if (period_x_ > 0.0) record(MinImage{period_x_, inv_period_x_}, c, nb);
+            else record(NoImage{}, c, nb);
         }
     }
 }
 
 template <class L>
-void LinkForce::compute_stencil(const L& law_in, ParticleState& ps, const ContactList& contacts, int threads) {
-    const std::size_t n = particles_;
+void LinkForce::compute_stencil(const L& law, ParticleState& ps, const ContactList& contacts, int threads) {
     if (static_cast<int>(new_breaks_.size()) < threads) new_breaks_.resize(threads);
-    const double* __restrict xs = ps.x.data();
-    const double* __restrict ys = ps.y.data();
-    double* __restrict fxs = ps.fx.data();
-    double* __restrict fys = ps.fy.data();
+    over_.resize(static_cast<std::size_t>(ny_));
     const std::int64_t nx = nx_;
-    const double kc = contact_k_;
-    const double rc = kContactDistance, rc2 = rc * rc;
-    const std::int64_t* __restrict cs = contacts.start().data();
-    const std::int32_t* __restrict cj = contacts.partners().data();
+    kernels::StencilView v{ps.x.data(), ps.y.data(), ps.fx.data(), ps.fy.data(), nx, ny_,
+                           {st_r0_[0].data(), st_r0_[1].data(), st_r0_[2].data()},
+                           {st_ir0_[0].data(), st_ir0_[1].data(), st_ir0_[2].data()},
+                           {st_k_[0].data(), st_k_[1].data(), st_k_[2].data()},
+                           {st_fx_[0].data(), st_fx_[1].data(), st_fx_[2].data()},
+                           {st_fy_[0].data(), st_fy_[1].data(), st_fy_[2].data()},
+                           extra_start_.data(), extra_j_.data(), extra_r0_.data(), extra_k_.data(),
+                           contacts.start().data(), contacts.partners().data(), contact_k_, kContactDistance};
+    const auto& kernel = std::get<kernels::Kernels<L>>(table_);
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
-        // each thread's own copy of the law: its parameters are then registers, not loads
-        // through a shared pointer that the vectorizer must assume the force stores may alias
-        const L law = law_in;
-        auto& nb = new_breaks_[omp_get_thread_num()];
+        const int t = omp_get_thread_num();
+        auto& nb = new_breaks_[t];
         nb.clear();
+        const auto [r0, r1] = block_of<std::int64_t>(ny_, t, omp_get_num_threads());
         // pass 1: each link once, from its lower end, row by row (constant offsets in a row)
-#pragma omp for schedule(static)
-        for (std::int64_t r = 0; r < ny_; ++r) {
+        kernel.stencil_links(v, law, r0, r1, over_.data());
+        for (std::int64_t r = r0; r < r1; ++r) {
+            if (!over_[static_cast<std::size_t>(r)]) continue;
+            // rare: record the row's links at ε ≥ ε_cr
             const bool even = r % 2 == 0;
             const std::int64_t off[3] = {1, even ? nx - 1 : nx, even ? nx : nx + 1};
-            const std::int64_t i0 = r * nx;
-            double over = 0.0;
             for (int d = 0; d < 3; ++d) {
-                if (d > 0 && r + 1 >= ny_) {  // top row: no up links
-                    std::fill(st_fx_[d].begin() + i0, st_fx_[d].begin() + i0 + nx, 0.0);
-                    std::fill(st_fy_[d].begin() + i0, st_fy_[d].begin() + i0 + nx, 0.0);
-                    continue;
-                }
-                const std::int64_t o = off[d];
-                // valid lower ends in this row: right c < nx−1; up-left (even) c ≥ 1; up-right (odd) c < nx−1
-                const std::int64_t c0 = (d == 1 && even) ? 1 : 0;
-                const std::int64_t c1 = (d == 0 || (d == 2 && !even)) ? nx - 1 : nx;
-                const double* __restrict kr0 = st_r0_[d].data();
-                const double* __restrict kir0 = st_ir0_[d].data();
-                const double* __restrict kk = st_k_[d].data();
-                double* __restrict ox = st_fx_[d].data();
-                double* __restrict oy = st_fy_[d].data();
-                for (std::int64_t c = 0; c < c0; ++c) ox[i0 + c] = oy[i0 + c] = 0.0;
-                for (std::int64_t c = c1; c < nx; ++c) ox[i0 + c] = oy[i0 + c] = 0.0;
-#pragma omp simd reduction(+ : over)
-                for (std::int64_t c = c0; c < c1; ++c) {
-                    const std::int64_t i = i0 + c;
-                    const double dx = xs[i + o] - xs[i], dy = ys[i + o] - ys[i];
-                    const double rr = std::sqrt(dx * dx + dy * dy);
-                    const double r0 = kr0[i], ks = kk[i];
-                    const double k = std::abs(ks);
-                    const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 none
-                    const double f = law.pair_force(rr, r0, kir0[i], k, intact);
-                    const double fr = f / (rr > 1e-300 ? rr : 1e-300);
-                    ox[i] = -fr * dx;  // force on the lower end i (the upper end gets the opposite)
-                    oy[i] = -fr * dy;
-                    over += (intact && law.ruptures(rr, r0)) ? 1.0 : 0.0;
-                }
-            }
-            if (over > 0.0) {
-                for (int d = 0; d < 3; ++d) {
-                    if (d > 0 && r + 1 >= ny_) continue;
-                    for (std::int64_t c = 0; c < nx; ++c) {
-                        const std::int64_t i = i0 + c;
-                        const double ks = st_k_[d][i];
-                        if (!(ks > 0.0)) continue;
-                        const std::int64_t j = i + off[d];
-                        const double dx = xs[j] - xs[i], dy = ys[j] - ys[i];
-                        if (law.ruptures(std::sqrt(dx * dx + dy * dy), st_r0_[d][i])) nb.push_back(st_link_[d][i]);
-                    }
+                if (d > 0 && r + 1 >= ny_) continue;
+                for (std::int64_t c = 0; c < nx; ++c) {
+                    const std::int64_t i = r * nx + c;
+                    if (!(st_k_[d][i] > 0.0)) continue;
+                    const std::int64_t j = i + off[d];
+                    const double dx = ps.x[j] - ps.x[i], dy = ps.y[j] - ps.y[i];
+                    if (law.ruptures(std::sqrt(dx * dx + dy * dy), st_r0_[d][i])) nb.push_back(st_link_[d][i]);
                 }
             }
         }
+#pragma omp barrier
         // pass 2: f_i = Σ_d F_d[i] − Σ_d F_d[source of i], plus side-list links and contacts
-#pragma omp for schedule(static)
-        for (std::int64_t r = 0; r < ny_; ++r) {
-            const std::int64_t i0 = r * nx;
-            const double* __restrict a0x = st_fx_[0].data();
-            const double* __restrict a0y = st_fy_[0].data();
-            const double* __restrict a1x = st_fx_[1].data();
-            const double* __restrict a1y = st_fy_[1].data();
-            const double* __restrict a2x = st_fx_[2].data();
-            const double* __restrict a2y = st_fy_[2].data();
-            // sources in the row below (parity of r − 1): up-left from i − offUL, up-right from i − offUR
-            const bool below_even = (r - 1) % 2 == 0;
-            const std::int64_t oul = below_even ? nx - 1 : nx, our = below_even ? nx : nx + 1;
-#pragma omp simd
-            for (std::int64_t c = 0; c < nx; ++c) {
-                const std::int64_t i = i0 + c;
-                double fx = a0x[i] + a1x[i] + a2x[i];
-                double fy = a0y[i] + a1y[i] + a2y[i];
-                if (c > 0) {
-                    fx -= a0x[i - 1];
-                    fy -= a0y[i - 1];
-                }
-                if (r > 0) {
-                    // up-left source (r−1, c + 1 if below even, c if odd) must exist in that row
-                    const std::int64_t cul = below_even ? c + 1 : c;
-                    if (cul < nx) {
-                        fx -= a1x[i - oul];
-                        fy -= a1y[i - oul];
-                    }
-                    const std::int64_t cur = below_even ? c : c - 1;
-                    if (cur >= 0) {
-                        fx -= a2x[i - our];
-                        fy -= a2y[i - our];
-                    }
-                }
-                fxs[i] = fx;
-                fys[i] = fy;
-            }
-            for (std::int64_t c = 0; c < nx; ++c) {
-                const std::size_t i = static_cast<std::size_t>(i0 + c);
-                const std::int64_t e0 = extra_start_[i], e1 = extra_start_[i + 1], q0 = cs[i], q1 = cs[i + 1];
-                if (e0 == e1 && q0 == q1) continue;
-                double fxi = fxs[i], fyi = fys[i];
-                const double xi = xs[i], yi = ys[i];
-                add_contact_forces(law, NoImage{}, xs, ys, xi, yi, e0, e1, extra_j_.data(), extra_r0_.data(),
-                                   extra_k_.data(), q0, q1, cj, rc, rc2, kc, fxi, fyi);
-                fxs[i] = fxi;
-                fys[i] = fyi;
-            }
-        }
+        kernel.stencil_sum(v, law, r0, r1);
     }
-    (void)n;
 }
 
 }  // namespace brittle::lattice

@@ -13,6 +13,7 @@
 #include "brittle/lattice/Engine.hpp"
 #include "brittle/lattice/LinkLaws.hpp"
 #include "LatticeGeometry.hpp"
+#include "kernels/LinkKernels.hpp"
 
 namespace brittle::lattice {
 
@@ -52,6 +53,12 @@ public:
     /// Chooses the stencil loop (when the topology allows) or the ELL gather loop.
     bool set_stencil(bool on) { stencil_ = on && stencil_ok_; return stencil_; }
     bool stencil() const { return stencil_; }
+    KernelIsa set_kernel(KernelIsa requested) {
+        kernel_ = kernels::resolve(requested);
+        table_ = kernels::table(kernel_);
+        return kernel_;
+    }
+    KernelIsa kernel() const { return kernel_; }
 
     /// Marks the links of particle i removed (the slots are dropped at the next compute).
     void remove_particle(std::size_t i);
@@ -75,8 +82,7 @@ public:
                    const std::vector<std::int32_t>& cont_j, F&& visit) const;
 
 private:
-    template <class Law, class Image> void compute_ell(const Law& law, const Image& image, ParticleState& s,
-                                                       const ContactList& contacts, int threads);
+    template <class Law> void compute_ell(const Law& law, ParticleState& s, const ContactList& contacts, int threads);
     template <class Law> void compute_stencil(const Law& law, ParticleState& s, const ContactList& contacts, int threads);
     void build_slots();
     void compact_slots();
@@ -84,6 +90,9 @@ private:
     void build_stencil();
 
     AnyLinkLaw law_;            ///< link_law(p), visited once per compute and per for_pairs
+    KernelIsa kernel_ = KernelIsa::baseline;  ///< the force loops' instruction-set path
+    kernels::KernelTable table_;              ///< the force loops of that path, one per law
+    std::vector<std::uint8_t> over_;          ///< per row / chunk: a link reached its rupture length
     double contact_k_;          ///< stiffness of a contact between never-linked particles (k̄)
     std::size_t particles_;
     int nx_ = 0, ny_ = 0;

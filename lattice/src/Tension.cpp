@@ -230,6 +230,7 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
     const Geometry g = make_disordered_lattice(c.lattice, c.seed, realization);
     const double dt = c.dt_used();
     Engine e(g, c.lattice, dt, c.threads);
+    e.set_kernel(control.kernel);
     e.set_guards(c.guards);
     const ReducedConstants k0 = c.constants();
     const Specimen s = describe(e, g, c);

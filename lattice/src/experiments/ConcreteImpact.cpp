@@ -223,6 +223,7 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const Ru
     const double omega = std::sqrt(2.0 * *std::max_element(ksum.begin(), ksum.end()) / kParticleMass);
     r.dt = c.courant / omega;
     Engine e(g, c.lattice, r.dt, c.threads);
+    e.set_kernel(control.kernel);
     const ReducedConstants k0 = ReducedConstants::make(c.lattice.k_mean);
     // centre of mass at rest: v_flyer − v_target = −v_P, M_f v_f + M_t v_t = 0
     double mf = 0.0, mt = 0.0;

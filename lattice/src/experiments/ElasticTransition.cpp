@@ -87,6 +87,7 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
     ElasticTransitionResult r;
     const Geometry g = make_disordered_lattice(c.lattice, c.seed, c.realization);
     Engine e(g, c.lattice, c.dt, c.threads);
+    e.set_kernel(control.kernel);
     const ReducedConstants k0 = ReducedConstants::make(c.lattice.k_mean);
     r.t0 = kTwoPi * kMeanLinkLength / k0.C_L;  // (D2)
     r.C11 = k0.C11;

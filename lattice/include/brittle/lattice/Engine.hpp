@@ -31,6 +31,21 @@ enum class DisorderModel {
     count,             ///< the number of models (scene choice table)
 };
 
+/// The instruction-set path of the link force loops (one source compiled per path; the
+/// engine takes the best the CPU runs).  AVX-512 and AVX2 give the same bits; the baseline
+/// path (x86-64, no FMA) differs in the last bits.
+enum class KernelIsa {
+    automatic,  ///< the best path this CPU runs
+    avx512,     ///< x86-64-v4: AVX-512 F/DQ/VL/BW, 8 doubles per vector
+    avx2,       ///< x86-64-v3: AVX2 + FMA, 4 doubles per vector
+    baseline,   ///< x86-64 (SSE2, 2 doubles per vector); the only path off x86-64
+};
+/// The path's name: "automatic", "avx512", "avx2", "baseline".
+const char* kernel_isa_name(KernelIsa isa);
+/// The path `requested` resolves to on this CPU (automatic: the best it runs); a path it
+/// does not run is a brittle::Error naming the ones it does.
+KernelIsa resolve_kernel(KernelIsa requested);
+
 /// Everything that defines one lattice (§2.2, §3.3): geometry, disorder and link law.
 struct LatticeParams {
     int nx = 101;                 ///< particles per row [-]
@@ -326,6 +341,12 @@ public:
     /// Chooses the force loop: the gather-free stencil (default when the topology allows)
     /// or the ELL gather loop (the oracle in the tests).  Returns whether the stencil is on.
     bool set_stencil(bool on);
+    /// Chooses the link force loops' instruction-set path (default: automatic, the best this
+    /// CPU runs); returns the path it resolved to.  A path the CPU does not run is a
+    /// brittle::Error naming the ones it does.
+    KernelIsa set_kernel(KernelIsa requested);
+    /// The path the link force loops run (baseline for an engine without links).
+    KernelIsa kernel() const;
     /// Lateral period [l_c] (0: not periodic; from the Geometry, docs/equations/lattice_periodic.md).
     double period_x() const { return period_x_; }
     /// The minimum image of an x separation (PB2): dx − L round(dx/L); dx itself if not periodic.

@@ -44,6 +44,9 @@ struct RunControl {
     bool quick_given = false;
     CheckpointOptions checkpoint_options;  ///< the command line's (run_scene turns them into checkpoint_for)
     bool show_progress = true;        ///< a progress line on stderr (--no-progress: false; sweep rows)
+    /// The link force loops' instruction-set path (Engine::set_kernel; benchmarks and tests
+    /// name one; a run takes the best this CPU runs).
+    KernelIsa kernel = KernelIsa::automatic;
 
     // ---- what each realization's loop polls and reports (set by the runner or by a test)
     std::function<bool()> stop_requested;  ///< SIGINT/SIGTERM (and the deadline): checkpoint, then stop

@@ -1,0 +1,269 @@
+// The link force loops, compiled once per instruction-set path: a LinkKernels_<path>.cpp
+// defines BRITTLE_KERNEL_PATH (its namespace and table function) and includes this file
+// with that path's compiler flags.  Everything here is in the path's own namespace, and the
+// kernels are flattened (every call inlined), so that no out-of-line copy of a shared
+// inline function compiled for a wider instruction set can be picked by the linker for
+// the rest of the library (ctest lattice_kernel_symbols checks the object files).
+//
+// Summation order is fixed and the same on every path: per particle, its link slots (ELL)
+// or the directions right, up-left, up-right (stencil), then its contact_only pairs, then its
+// contact candidates.  Paths with FMA (AVX2, AVX-512) contract the same expressions and give
+// the same bits; the baseline path (no FMA) differs in the last bits (tests).
+#ifndef BRITTLE_KERNEL_PATH
+#error "define BRITTLE_KERNEL_PATH before including LinkKernelBodies.hpp"
+#endif
+#include <cmath>
+#include <cstdint>
+
+#include "LinkKernels.hpp"
+
+#define BRITTLE_KERNEL_CAT2(a, b) a##b
+#define BRITTLE_KERNEL_CAT(a, b) BRITTLE_KERNEL_CAT2(a, b)
+
+namespace brittle::lattice::kernels::BRITTLE_KERNEL_PATH {
+namespace {
+
+/// Smallest distance used as a divisor: a padding slot (self, r = 0) carries f = 0.
+constexpr double kTinyDistance = 1e-300;
+/// 1.5 · 2^52: adding and subtracting it rounds a double |t| < 2^51 to the nearest integer
+/// (IEEE 754 round-to-nearest; no library call, so the loop still vectorizes).
+constexpr double kRoundShift = 6755399441055744.0;
+
+/// x separation of a non-periodic lattice: the branch vector as it is.
+struct NoImage {
+    double operator()(double dx) const { return dx; }
+};
+/// PB2 (docs/equations/lattice_periodic.md): the minimum image dx − L nint(dx/L) of an x
+/// separation on a lattice of period L; exact for |dx/L| < 2^51.
+struct MinImage {
+    double L, inv_L;
+    double operator()(double dx) const {
+        const double t = dx * inv_L;  // (t + s) − s is not folded to t without -ffast-math
+        return dx - L * ((t + kRoundShift) - kRoundShift);
+    }
+};
+
+/// Contact forces on particle i (Fig. 2.6): first its side list of broken /
+/// never-linked-but-close pairs (contact distance and stiffness per pair), then the
+/// cell-list candidates, which repel below the contact distance rc with stiffness kc.
+template <class Law, class Image>
+[[gnu::always_inline]] inline void add_contact_forces(const Law& law, const Image& image, const double* __restrict xs,
+                                                      const double* __restrict ys, double xi, double yi,
+                                                      std::int64_t e0, std::int64_t e1, const std::int32_t* ej,
+                                                      const double* er0, const double* ek, std::int64_t q0,
+                                                      std::int64_t q1, const std::int32_t* cj, double rc, double rc2,
+                                                      double kc, double& fxi, double& fyi) {
+    for (std::int64_t sl = e0; sl < e1; ++sl) {
+        const std::int32_t j = ej[sl];
+        const double dx = image(xs[j] - xi), dy = ys[j] - yi;
+        const double r = std::sqrt(dx * dx + dy * dy);
+        const double fr = law.contact_force(r, er0[sl], ek[sl]) / r;
+        fxi -= fr * dx;
+        fyi -= fr * dy;
+    }
+    for (std::int64_t sl = q0; sl < q1; ++sl) {
+        const std::int32_t j = cj[sl];
+        const double dx = image(xs[j] - xi), dy = ys[j] - yi;
+        const double r2 = dx * dx + dy * dy;
+        if (r2 >= rc2) continue;
+        const double r = std::sqrt(r2);
+        const double fr = law.contact_force(r, rc, kc) / r;
+        fxi -= fr * dx;
+        fyi -= fr * dy;
+    }
+}
+
+template <class L>
+[[gnu::flatten]] void stencil_links(const StencilView& v, const L& law_in, std::int64_t r_begin, std::int64_t r_end,
+                                    std::uint8_t* over_rows) {
+    // a local copy of the law: its parameters are then registers, not loads through a
+    // pointer that the vectorizer must assume the force stores may alias
+    const L law = law_in;
+    const double* __restrict xs = v.x;
+    const double* __restrict ys = v.y;
+    const std::int64_t nx = v.nx, ny = v.ny;
+    for (std::int64_t r = r_begin; r < r_end; ++r) {
+        const bool even = r % 2 == 0;
+        const std::int64_t off[3] = {1, even ? nx - 1 : nx, even ? nx : nx + 1};
+        const std::int64_t i0 = r * nx;
+        double over = 0.0;
+        for (int d = 0; d < 3; ++d) {
+            double* __restrict ox = v.ox[d];
+            double* __restrict oy = v.oy[d];
+            if (d > 0 && r + 1 >= ny) {  // top row: no up links
+                for (std::int64_t c = 0; c < nx; ++c) ox[i0 + c] = oy[i0 + c] = 0.0;
+                continue;
+            }
+            const std::int64_t o = off[d];
+            // valid lower ends in this row: right c < nx−1; up-left (even) c ≥ 1; up-right (odd) c < nx−1
+            const std::int64_t c0 = (d == 1 && even) ? 1 : 0;
+            const std::int64_t c1 = (d == 0 || (d == 2 && !even)) ? nx - 1 : nx;
+            const double* __restrict kr0 = v.r0[d];
+            const double* __restrict kir0 = v.inv_r0[d];
+            const double* __restrict kk = v.k[d];
+            for (std::int64_t c = 0; c < c0; ++c) ox[i0 + c] = oy[i0 + c] = 0.0;
+            for (std::int64_t c = c1; c < nx; ++c) ox[i0 + c] = oy[i0 + c] = 0.0;
+#pragma omp simd reduction(+ : over)
+            for (std::int64_t c = c0; c < c1; ++c) {
+                const std::int64_t i = i0 + c;
+                const double dx = xs[i + o] - xs[i], dy = ys[i + o] - ys[i];
+                const double rr = std::sqrt(dx * dx + dy * dy);
+                const double r0 = kr0[i], ks = kk[i];
+                const double k = std::abs(ks);
+                const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 none
+                const double f = law.pair_force(rr, r0, kir0[i], k, intact);
+                const double fr = f / (rr > kTinyDistance ? rr : kTinyDistance);
+                ox[i] = -fr * dx;  // force on the lower end i (the upper end gets the opposite)
+                oy[i] = -fr * dy;
+                over += (intact && law.ruptures(rr, r0)) ? 1.0 : 0.0;
+            }
+        }
+        over_rows[r] = over > 0.0 ? 1 : 0;
+    }
+}
+
+/// Σ of particle i's six link forces in the fixed order (own three, then the reactions of
+/// the left, up-left-source and up-right-source links where they exist).
+[[gnu::always_inline]] inline void reaction_sum(const double* __restrict a0x, const double* __restrict a0y,
+                                                const double* __restrict a1x, const double* __restrict a1y,
+                                                const double* __restrict a2x, const double* __restrict a2y,
+                                                std::int64_t i, bool left, bool ul, std::int64_t oul, bool ur,
+                                                std::int64_t our, double& fx, double& fy) {
+    fx = a0x[i] + a1x[i] + a2x[i];
+    fy = a0y[i] + a1y[i] + a2y[i];
+    if (left) {
+        fx -= a0x[i - 1];
+        fy -= a0y[i - 1];
+    }
+    if (ul) {
+        fx -= a1x[i - oul];
+        fy -= a1y[i - oul];
+    }
+    if (ur) {
+        fx -= a2x[i - our];
+        fy -= a2y[i - our];
+    }
+}
+
+template <class L>
+[[gnu::flatten]] void stencil_sum(const StencilView& v, const L& law_in, std::int64_t r_begin, std::int64_t r_end) {
+    const L law = law_in;
+    const double* __restrict xs = v.x;
+    const double* __restrict ys = v.y;
+    double* __restrict fxs = v.fx;
+    double* __restrict fys = v.fy;
+    const double* __restrict a0x = v.ox[0];
+    const double* __restrict a0y = v.oy[0];
+    const double* __restrict a1x = v.ox[1];
+    const double* __restrict a1y = v.oy[1];
+    const double* __restrict a2x = v.ox[2];
+    const double* __restrict a2y = v.oy[2];
+    const std::int64_t nx = v.nx;
+    const double rc = v.contact_distance, rc2 = rc * rc, kc = v.contact_k;
+    for (std::int64_t r = r_begin; r < r_end; ++r) {
+        const std::int64_t i0 = r * nx;
+        // sources in the row below (parity of r − 1): up-left from i − oul, up-right from i − our;
+        // up-left exists for c + 1 < nx (below even) or always (odd), up-right for c ≥ 0
+        // (below even) or c ≥ 1 (odd); the left neighbour for c ≥ 1
+        const bool below = r > 0, below_even = (r - 1) % 2 == 0;
+        const std::int64_t oul = below_even ? nx - 1 : nx, our = below_even ? nx : nx + 1;
+        auto edge = [&](std::int64_t c) {
+            const bool ul = below && (below_even ? c + 1 < nx : true);
+            const bool ur = below && (below_even ? true : c >= 1);
+            reaction_sum(a0x, a0y, a1x, a1y, a2x, a2y, i0 + c, c > 0, ul, oul, ur, our, fxs[i0 + c], fys[i0 + c]);
+        };
+        edge(0);
+        if (below) {
+#pragma omp simd
+            for (std::int64_t c = 1; c < nx - 1; ++c)
+                reaction_sum(a0x, a0y, a1x, a1y, a2x, a2y, i0 + c, true, true, oul, true, our, fxs[i0 + c], fys[i0 + c]);
+        } else {
+#pragma omp simd
+            for (std::int64_t c = 1; c < nx - 1; ++c)
+                reaction_sum(a0x, a0y, a1x, a1y, a2x, a2y, i0 + c, true, false, oul, false, our, fxs[i0 + c],
+                             fys[i0 + c]);
+        }
+        if (nx > 1) edge(nx - 1);
+        for (std::int64_t c = 0; c < nx; ++c) {
+            const std::int64_t i = i0 + c;
+            const std::int64_t e0 = v.extra_start[i], e1 = v.extra_start[i + 1];
+            const std::int64_t q0 = v.contact_start[i], q1 = v.contact_start[i + 1];
+            if (e0 == e1 && q0 == q1) continue;
+            double fxi = fxs[i], fyi = fys[i];
+            add_contact_forces(law, NoImage{}, xs, ys, xs[i], ys[i], e0, e1, v.extra_j, v.extra_r0, v.extra_k, q0, q1,
+                               v.contact_j, rc, rc2, kc, fxi, fyi);
+            fxs[i] = fxi;
+            fys[i] = fyi;
+        }
+    }
+}
+
+template <class L, class Image>
+[[gnu::always_inline]] inline void ell_chunks(const EllView& v, const L& law, const Image& image, std::size_t c_begin,
+                                              std::size_t c_end, std::uint8_t* over_chunks) {
+    const std::size_t n = v.n, w = v.width;
+    const double* __restrict xs = v.x;
+    const double* __restrict ys = v.y;
+    double* __restrict fxs = v.fx;
+    double* __restrict fys = v.fy;
+    const std::int32_t* __restrict ej = v.j;
+    const double* __restrict er0 = v.r0;
+    const double* __restrict eir0 = v.inv_r0;
+    const double* __restrict ek = v.k;
+    const double rc = v.contact_distance, rc2 = rc * rc, kc = v.contact_k;
+    for (std::size_t c = c_begin; c < c_end; ++c) {
+        const std::size_t i0 = c * kEllChunk;
+        const std::size_t m = n - i0 < kEllChunk ? n - i0 : kEllChunk;
+        alignas(64) double fx[kEllChunk] = {}, fy[kEllChunk] = {};
+        double over = 0.0;
+        for (std::size_t s = 0; s < w; ++s) {
+            const std::size_t base = (c * w + s) * kEllChunk;
+#pragma omp simd reduction(+ : over)
+            for (std::size_t q = 0; q < m; ++q) {
+                const std::int32_t j = ej[base + q];
+                const double dx = image(xs[j] - xs[i0 + q]), dy = ys[j] - ys[i0 + q];
+                const double r = std::sqrt(dx * dx + dy * dy);
+                const double r0 = er0[base + q], ks = ek[base + q];
+                const double k = std::abs(ks);
+                const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 padding
+                const double f = law.pair_force(r, r0, eir0[base + q], k, intact);
+                const double fr = f / (r > kTinyDistance ? r : kTinyDistance);
+                fx[q] -= fr * dx;
+                fy[q] -= fr * dy;
+                over += (intact && law.ruptures(r, r0)) ? 1.0 : 0.0;
+            }
+        }
+        over_chunks[c] = over > 0.0 ? 1 : 0;
+        for (std::size_t q = 0; q < m; ++q) {
+            const std::size_t i = i0 + q;
+            double fxi = fx[q], fyi = fy[q];
+            add_contact_forces(law, image, xs, ys, xs[i], ys[i], v.extra_start[i], v.extra_start[i + 1], v.extra_j,
+                               v.extra_r0, v.extra_k, v.contact_start[i], v.contact_start[i + 1], v.contact_j, rc, rc2,
+                               kc, fxi, fyi);
+            fxs[i] = fxi;
+            fys[i] = fyi;
+        }
+    }
+}
+
+template <class L>
+[[gnu::flatten]] void ell(const EllView& v, const L& law_in, std::size_t c_begin, std::size_t c_end,
+                          std::uint8_t* over_chunks) {
+    const L law = law_in;
+    if (v.period > 0.0) ell_chunks(v, law, MinImage{v.period, v.inv_period}, c_begin, c_end, over_chunks);  // PB3
+    else ell_chunks(v, law, NoImage{}, c_begin, c_end, over_chunks);
+}
+
+template <class... L>
+KernelTable make_table(std::variant<L...>*) {
+    return KernelTable{Kernels<L>{&stencil_links<L>, &stencil_sum<L>, &ell<L>}...};
+}
+
+}  // namespace
+}  // namespace brittle::lattice::kernels::BRITTLE_KERNEL_PATH
+
+namespace brittle::lattice::kernels {
+KernelTable BRITTLE_KERNEL_CAT(table_, BRITTLE_KERNEL_PATH)() {
+    return BRITTLE_KERNEL_PATH::make_table(static_cast<AnyLinkLaw*>(nullptr));
+}
+}  // namespace brittle::lattice::kernels

@@ -1,0 +1,107 @@
+#pragma once
+// The link force loops as a small table of plain functions per instruction set (private to
+// brittle::lattice).  The same source (LinkKernelBodies.hpp) is compiled once per path:
+// AVX-512 (x86-64-v4), AVX2 + FMA (x86-64-v3) and the x86-64 baseline (SSE2); LinkForce
+// picks one table when it is built (the best the CPU runs, or the one LatticeParams::kernel
+// names).  A kernel reads and writes only the arrays of its view: no allocation, no
+// OpenMP (the caller splits the rows or chunks over its threads), no call into code
+// compiled for another path.  Rows or chunks where a link reached its rupture length are
+// flagged; the caller records those links (rare) with ordinary code.
+#include <cstdint>
+#include <tuple>
+#include <variant>
+
+#include "brittle/lattice/Engine.hpp"
+#include "brittle/lattice/LinkLaws.hpp"
+
+namespace brittle::lattice::kernels {
+
+/// What the stencil loops read and write: the particles, the per-direction link arrays
+/// (d = right, up-left, up-right from the lower end i), the per-direction forces on the
+/// lower ends, the contact_only side list and the contact candidates.
+struct StencilView {
+    const double* x;
+    const double* y;
+    double* fx;
+    double* fy;
+    std::int64_t nx, ny;
+    const double* r0[3];
+    const double* inv_r0[3];
+    const double* k[3];  ///< +k intact, −k broken, 0 none/removed
+    double* ox[3];       ///< force on the lower end of link (d, i)
+    double* oy[3];
+    const std::int64_t* extra_start;
+    const std::int32_t* extra_j;
+    const double* extra_r0;
+    const double* extra_k;
+    const std::int64_t* contact_start;
+    const std::int32_t* contact_j;
+    double contact_k;         ///< stiffness of a contact between never-linked particles
+    double contact_distance;  ///< rc
+};
+
+/// What the ELL loop reads and writes (chunks of kEllChunk particles, slot-major).
+struct EllView {
+    const double* x;
+    const double* y;
+    double* fx;
+    double* fy;
+    std::size_t n;
+    std::size_t width;  ///< slots per particle in the block
+    const std::int32_t* j;
+    const double* r0;
+    const double* inv_r0;
+    const double* k;  ///< +k intact, −k broken, 0 padding
+    const std::int64_t* extra_start;
+    const std::int32_t* extra_j;
+    const double* extra_r0;
+    const double* extra_k;
+    const std::int64_t* contact_start;
+    const std::int32_t* contact_j;
+    double contact_k;
+    double contact_distance;
+    double period, inv_period;  ///< lateral period and its inverse (0: not periodic)
+};
+
+/// Particles per chunk of the ELL layout (a multiple of every path's vector width).
+inline constexpr std::size_t kEllChunk = 64;
+
+/// The force loops of one path for one link law.
+template <class L>
+struct Kernels {
+    /// Pass 1, rows [r0, r1): every link once, from its lower end; over[r] = 1 where an
+    /// intact link of row r reached its rupture length, else 0.
+    void (*stencil_links)(const StencilView&, const L&, std::int64_t r0, std::int64_t r1, std::uint8_t* over);
+    /// Pass 2, rows [r0, r1): f_i = Σ_d F_d[i] − Σ_d F_d[source of i], then the side-list
+    /// links and contacts.
+    void (*stencil_sum)(const StencilView&, const L&, std::int64_t r0, std::int64_t r1);
+    /// Chunks [c0, c1) of the ELL block (the minimum image when view.period > 0);
+    /// over[c] = 1 where an intact link of chunk c reached its rupture length.
+    void (*ell)(const EllView&, const L&, std::size_t c0, std::size_t c1, std::uint8_t* over);
+};
+
+/// One Kernels per alternative of AnyLinkLaw.
+template <class V>
+struct KernelTableOf;
+template <class... L>
+struct KernelTableOf<std::variant<L...>> {
+    using type = std::tuple<Kernels<L>...>;
+};
+using KernelTable = KernelTableOf<AnyLinkLaw>::type;
+
+/// The tables of the paths this build has (defined in LinkKernels_<path>.cpp).
+KernelTable table_baseline();
+#if defined(BRITTLE_KERNELS_X86)
+KernelTable table_avx2();
+KernelTable table_avx512();
+#endif
+
+/// Whether this CPU runs `isa` (KernelIsa::automatic: always).
+bool cpu_supports(KernelIsa isa);
+/// The path `requested` resolves to on this CPU: automatic → the best one it runs;
+/// a named path it does not run → brittle::Error naming the paths it does.
+KernelIsa resolve(KernelIsa requested);
+/// The table of a resolved path.
+KernelTable table(KernelIsa resolved);
+
+}  // namespace brittle::lattice::kernels
