@@ -642,8 +642,9 @@ std::string save_series(const CavityResult& r) {
 }
 
 void load_series(std::string_view bytes, const std::string& what, CavityResult& r) {
-    ByteReader rd(bytes, what + " [series]");
-    r.traction = run::load_rows<TractionPoint>(rd, kTractionColumns);
+    const std::string section = what + " [series]";
+    ByteReader rd(bytes, section);
+    r.traction = run::load_rows<TractionPoint>(rd, kTractionColumns, section);
     const std::uint64_t ng = rd.u64();
     r.regions.clear();
     for (std::uint64_t k = 0; k < ng; ++k) {
@@ -656,7 +657,7 @@ void load_series(std::string_view bytes, const std::string& what, CavityResult& 
             *v = rd.f64();
         r.regions.push_back(g);
     }
-    r.fronts = run::load_rows<FrontSample>(rd, kFrontColumns);
+    r.fronts = run::load_rows<FrontSample>(rd, kFrontColumns, section);
     rd.expect_done();
 }
 }  // namespace

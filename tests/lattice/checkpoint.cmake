@@ -12,3 +12,8 @@ brittle_add_test(lattice_checkpoint_experiment_tests
   LIBS brittle::lattice_experiments nlohmann_json::nlohmann_json
   LABELS lattice)
 add_dependencies(lattice_checkpoint_experiment_tests brittle-lattice)
+# Tables of observer rows (run/Series.hpp) and the shipped tables' headers and layouts.
+brittle_add_test(lattice_series_tests
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/checkpoint/test_series.cpp
+  LIBS brittle::lattice
+  LABELS lattice)

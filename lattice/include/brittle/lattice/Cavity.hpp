@@ -90,9 +90,11 @@ struct TractionPoint {
     double sigma_r_over_K0;    ///< σ_r^c / K0, compressive positive (mean over the output interval)
 };
 /// The columns of traction.csv and of the traction part of the checkpoint's `series`.
-inline constexpr run::Column<TractionPoint> kTractionColumns[] = {{"time", &TractionPoint::time},
-                                                                  {"delta_a_over_lc", &TractionPoint::delta_a_over_lc},
-                                                                  {"sigma_r_over_K0", &TractionPoint::sigma_r_over_K0}};
+inline constexpr run::Column<TractionPoint> kTractionColumns[] = {
+    {"time", run::units::reduced_time, &TractionPoint::time},
+    {"delta_a", run::units::l_c, &TractionPoint::delta_a_over_lc, "cavity growth Δa = ȧ t"},
+    {"sigma_r", run::units::K0, &TractionPoint::sigma_r_over_K0,
+     "rim traction σ_r^c, compressive positive (mean over the output interval)"}};
 
 /// One row of regions.csv (one region at one output time).
 struct RegionSample {
@@ -111,7 +113,6 @@ struct RegionSample {
     double C_rrrr_over_K0, C_tttt_over_K0, C_rrtt_over_K0;  ///< effective stiffness (2.11)
     double E_over_E0, nu;       ///< E and ν from the stiffness (A5–A8)
 };
-
 /// Positions of the damage fronts at one output time (fronts.csv), from the fraction
 /// of broken links in rings of width kFrontRingWidth around the cavity.
 struct FrontSample {
@@ -121,10 +122,12 @@ struct FrontSample {
     double damage_front;        ///< outermost ring with n/N ≥ 2 % (the process zone / crack tips) [l_c]
 };
 /// The columns of fronts.csv and of the fronts part of the checkpoint's `series`.
-inline constexpr run::Column<FrontSample> kFrontColumns[] = {{"time", &FrontSample::time},
-                                                             {"rim_radius_over_lc", &FrontSample::rim_radius},
-                                                             {"comminuted_front_over_lc", &FrontSample::comminuted_front},
-                                                             {"damage_front_over_lc", &FrontSample::damage_front}};
+inline constexpr run::Column<FrontSample> kFrontColumns[] = {
+    {"time", run::units::reduced_time, &FrontSample::time},
+    {"rim_radius", run::units::l_c, &FrontSample::rim_radius, "a(t)"},
+    {"comminuted_front", run::units::l_c, &FrontSample::comminuted_front,
+     "outer radius of the rings next to the rim with n/N ≥ comminuted_fraction"},
+    {"damage_front", run::units::l_c, &FrontSample::damage_front, "outermost ring with n/N ≥ 2 %"}};
 
 /// Run summary and results of one realization.
 struct CavityResult {

@@ -59,16 +59,16 @@ struct ConcreteImpactSample {
 };
 /// The columns of history.csv and of the checkpoint's `history` section.
 inline constexpr run::Column<ConcreteImpactSample> kConcreteHistoryColumns[] = {
-    {"time", &ConcreteImpactSample::time},
-    {"kinetic", &ConcreteImpactSample::kinetic},
-    {"potential", &ConcreteImpactSample::potential},
-    {"broken_energy", &ConcreteImpactSample::broken_energy},
-    {"broken_links", &ConcreteImpactSample::broken_links},
-    {"broken_target", &ConcreteImpactSample::broken_target},
-    {"broken_flyer", &ConcreteImpactSample::broken_flyer},
-    {"momentum_y", &ConcreteImpactSample::momentum_y},
-    {"v_flyer", &ConcreteImpactSample::v_flyer},
-    {"v_target", &ConcreteImpactSample::v_target}};
+    {"time", run::units::reduced_time, &ConcreteImpactSample::time},
+    {"kinetic", run::units::reduced_energy, &ConcreteImpactSample::kinetic, "kinetic energy of all particles"},
+    {"potential", run::units::reduced_energy, &ConcreteImpactSample::potential, "elastic energy of the intact links"},
+    {"broken_energy", run::units::reduced_energy, &ConcreteImpactSample::broken_energy, "energy the broken links took"},
+    {"broken_links", run::units::one, &ConcreteImpactSample::broken_links, "broken links"},
+    {"broken_target", run::units::one, &ConcreteImpactSample::broken_target, "broken links whose first end is in the target"},
+    {"broken_flyer", run::units::one, &ConcreteImpactSample::broken_flyer, "broken links whose first end is in the flyer"},
+    {"momentum_y", run::units::reduced_momentum, &ConcreteImpactSample::momentum_y, "Σ m v_y"},
+    {"v_flyer", run::units::reduced_velocity, &ConcreteImpactSample::v_flyer, "mean v_y of the flyer"},
+    {"v_target", run::units::reduced_velocity, &ConcreteImpactSample::v_target, "mean v_y of the target"}};
 
 struct ConcreteImpactResult {
     std::vector<ConcreteImpactSample> history;

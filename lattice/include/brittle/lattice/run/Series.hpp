@@ -1,11 +1,22 @@
 #pragma once
 /// \file Series.hpp
 /// An observer's record as a table: rows of a plain struct whose columns are declared once
-/// (name and member), from which the CSV file, the checkpoint section and the reading back
-/// derive.  A column is a number (double) or an integer (std::int64_t); the checkpoint holds
-/// the row count, then per row each column in declared order (f64 / i64, little-endian).
+/// (name, unit, member, what it is), from which the CSV file, the checkpoint section, the
+/// reading back of both and the summaries over a column derive.
+///
+/// A column holds a number (double), an integer (std::int64_t or int) or a group of numbers
+/// (std::vector<double>, one CSV column per entry: the gauges of a curve).  Its CSV header is
+/// its name followed by its unit's suffix (`delta_a` in l_c: `delta_a_over_lc`); a group's
+/// headers number the entries (`eps_A1`, `eps_A2`, …).  A table lists its columns in CSV order
+/// and may keep its checkpoint section in another order (`stored`, by header), so that a
+/// section keeps its layout when the CSV puts a column elsewhere.
+///
+/// The checkpoint holds the row count, then per row each column in stored order: a number
+/// f64, an integer i64, a group u64 count then f64 each (little-endian, Checkpoint.hpp).
+#include <charconv>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -13,79 +24,284 @@
 #include <variant>
 #include <vector>
 
+#include "brittle/common/CsvRead.hpp"
+#include "brittle/common/Error.hpp"
 #include "brittle/common/Writers.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 
 namespace brittle::lattice::run {
 
-/// One column of rows of type T: its CSV header name and the member it holds.
-template <class T>
-struct Column {
-    std::string_view name;
-    std::variant<double T::*, std::int64_t T::*> member;
+/// A column's unit: how a person reads it, and the text its CSV header puts after the
+/// column's name (the headers carry their normalisation: `delta_a_over_lc`, `sigma_y_over_E0`).
+struct Unit {
+    std::string_view symbol;  ///< e.g. "l_c", "K0", "reduced time", "1"
+    std::string_view suffix;  ///< appended to the name in the CSV header; empty when the header shows no unit
 };
 
-/// The CSV header of `columns`.
+/// The units of the lattice's tables: reduced lattice units (l_c = 1, m = 1, k̄ = 1 unless a
+/// scene sets k_mean; Constants.hpp), and stresses over the pristine moduli of the lattice.
+namespace units {
+inline constexpr Unit one{"1", ""};                           ///< dimensionless: a strain, a ratio, a count
+inline constexpr Unit reduced_time{"reduced time", ""};       ///< l_c sqrt(m / k̄)
+inline constexpr Unit reduced_energy{"reduced energy", ""};   ///< k̄ l_c²
+inline constexpr Unit reduced_velocity{"reduced velocity", ""};  ///< l_c / reduced time
+inline constexpr Unit reduced_momentum{"reduced momentum", ""};  ///< m l_c / reduced time
+inline constexpr Unit l_c{"l_c", "_over_lc"};                 ///< a length over the mean link length
+inline constexpr Unit K0{"K0", "_over_K0"};                   ///< a stress or modulus over the pristine bulk modulus
+inline constexpr Unit E0{"E0", "_over_E0"};                   ///< a stress or modulus over the pristine Young's modulus
+inline constexpr Unit n_over_N{"n/N", "_n_over_N"};           ///< broken links over all links
+}  // namespace units
+
+/// How a column's value appears in the CSV: as the number it is, or an integer 0, 1, …
+/// as the letter A, B, … (the regions of the cavity).
+enum class CsvForm { value, letter };
+
+/// Where a row keeps a column's value.
 template <class T>
-std::vector<std::string> header(std::span<const Column<T>> columns) {
+using Member = std::variant<double T::*, std::int64_t T::*, int T::*, std::vector<double> T::*>;
+
+/// One column of rows of type T.
+template <class T>
+struct Column {
+    std::string_view name;             ///< the quantity (`sigma_r`); the header adds the unit's suffix
+    Unit unit;
+    Member<T> member;
+    std::string_view description = {}; ///< one line: what the value is
+    CsvForm form = CsvForm::value;
+    /// Text after the unit in the header: which statistic of the quantity it is (`_mean`).
+    std::string_view qualifier = {};
+
+    bool is_group() const { return std::holds_alternative<std::vector<double> T::*>(member); }
+    /// The CSV header of a single column; of a group, the stem of its headers (no entry number).
+    std::string header() const { return std::string(name) + std::string(unit.suffix) + std::string(qualifier); }
+    /// The CSV header of entry k (from 0) of a group.
+    std::string header(std::size_t k) const {
+        return std::string(name) + std::to_string(k + 1) + std::string(unit.suffix) + std::string(qualifier);
+    }
+};
+
+/// The columns of rows of type T: in CSV order, and the checkpoint's order when it differs.
+template <class T>
+struct Table {
+    std::span<const Column<T>> columns;          ///< in CSV order
+    std::span<const std::string_view> stored{};  ///< the checkpoint section's order by header(); empty: CSV order
+
+    constexpr Table(std::span<const Column<T>> c, std::span<const std::string_view> s = {}) : columns(c), stored(s) {}
+    template <std::size_t N>
+    constexpr Table(const Column<T> (&c)[N]) : columns(c) {}
+
+    /// The column whose header() is `header`; Error naming the headers when there is none.
+    const Column<T>& column(std::string_view header) const {
+        for (const auto& c : columns)
+            if (c.header() == header) return c;
+        std::string known;
+        for (const auto& c : columns) known += (known.empty() ? "" : ", ") + c.header();
+        throw Error("table: no column '" + std::string(header) + "' (columns: " + known + ")");
+    }
+    /// The columns in the checkpoint's order; Error when `stored` is not an order of the columns.
+    std::vector<const Column<T>*> storage_order() const {
+        std::vector<const Column<T>*> order;
+        if (stored.empty()) {
+            for (const auto& c : columns) order.push_back(&c);
+            return order;
+        }
+        for (std::string_view h : stored) {
+            const Column<T>* c = &column(h);
+            for (const auto* o : order)
+                if (o == c) throw Error("table: column '" + std::string(h) + "' stored twice");
+            order.push_back(c);
+        }
+        if (order.size() != columns.size()) throw Error("table: the stored order leaves out columns");
+        return order;
+    }
+};
+
+/// The entries of each group of `columns` in these rows (0 when there are no rows); Error when
+/// the rows' groups differ in width.
+template <class T>
+std::vector<std::size_t> group_widths(const Table<T>& table, const std::vector<T>& rows) {
+    std::vector<std::size_t> w(table.columns.size(), 1);
+    for (std::size_t k = 0; k < table.columns.size(); ++k) {
+        const auto* g = std::get_if<std::vector<double> T::*>(&table.columns[k].member);
+        if (!g) continue;
+        w[k] = rows.empty() ? 0 : (rows.front().**g).size();
+        for (const T& r : rows)
+            if ((r.**g).size() != w[k])
+                throw Error("table: rows of different widths in column group " + table.columns[k].header() + " (" +
+                            std::to_string((r.**g).size()) + " and " + std::to_string(w[k]) + ")");
+    }
+    return w;
+}
+
+/// The CSV header of `table` for these rows (a group has as many columns as its entries).
+template <class T>
+std::vector<std::string> header(const Table<T>& table, const std::vector<T>& rows = {}) {
+    const std::vector<std::size_t> widths = group_widths(table, rows);
     std::vector<std::string> h;
-    for (const auto& c : columns) h.emplace_back(c.name);
+    for (std::size_t k = 0; k < table.columns.size(); ++k) {
+        const auto& c = table.columns[k];
+        if (!c.is_group()) h.push_back(c.header());
+        else
+            for (std::size_t j = 0; j < widths[k]; ++j) h.push_back(c.header(j));
+    }
     return h;
 }
 
 /// Appends the rows to `w` (a part of a checkpoint section).
 template <class T>
-void save_rows(ByteWriter& w, std::span<const Column<T>> columns, const std::vector<T>& rows) {
+void save_rows(ByteWriter& w, const Table<T>& table, const std::vector<T>& rows) {
+    const auto order = table.storage_order();
     w.u64(rows.size());
     for (const T& r : rows)
-        for (const auto& c : columns)
+        for (const Column<T>* c : order)
             std::visit([&](auto m) {
-                if constexpr (std::is_same_v<decltype(m), double T::*>) w.f64(r.*m);
-                else w.i64(r.*m);
-            }, c.member);
+                using M = decltype(m);
+                if constexpr (std::is_same_v<M, double T::*>) w.f64(r.*m);
+                else if constexpr (std::is_same_v<M, std::vector<double> T::*>) w.vec(r.*m);
+                else w.i64(static_cast<std::int64_t>(r.*m));
+            }, c->member);
 }
 
 /// The rows as a checkpoint section.
 template <class T>
-std::string save_rows(std::span<const Column<T>> columns, const std::vector<T>& rows) {
+std::string save_rows(const Table<T>& table, const std::vector<T>& rows) {
     ByteWriter w;
-    save_rows(w, columns, rows);
+    save_rows(w, table, rows);
     return std::move(w.bytes());
 }
 
-/// Reads rows that save_rows appended, from `rd`'s position.
+/// Reads rows that save_rows appended, from `rd`'s position; CheckpointError when they are
+/// truncated, an integer does not fit its column or a group's width differs between rows
+/// (`what` names the section in the message).
 template <class T>
-std::vector<T> load_rows(ByteReader& rd, std::span<const Column<T>> columns) {
-    std::vector<T> rows(rd.u64());
-    for (T& r : rows)
-        for (const auto& c : columns)
+std::vector<T> load_rows(ByteReader& rd, const Table<T>& table, const std::string& what) {
+    const auto order = table.storage_order();
+    const std::uint64_t n = rd.u64();
+    std::vector<T> rows;
+    for (std::uint64_t k = 0; k < n; ++k) {  // row by row: a corrupt count ends as "truncated"
+        T r{};
+        for (const Column<T>* c : order)
             std::visit([&](auto m) {
-                if constexpr (std::is_same_v<decltype(m), double T::*>) r.*m = rd.f64();
-                else r.*m = rd.i64();
-            }, c.member);
+                using M = decltype(m);
+                if constexpr (std::is_same_v<M, double T::*>) r.*m = rd.f64();
+                else if constexpr (std::is_same_v<M, std::vector<double> T::*>) r.*m = rd.vec<double>();
+                else if constexpr (std::is_same_v<M, std::int64_t T::*>) r.*m = rd.i64();
+                else {
+                    const std::int64_t v = rd.i64();
+                    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+                        throw CheckpointError(what + ": " + c->header() + " = " + std::to_string(v) + " out of range");
+                    r.*m = static_cast<int>(v);
+                }
+            }, c->member);
+        rows.push_back(std::move(r));
+    }
+    try {
+        group_widths(table, rows);
+    } catch (const Error& e) {
+        throw CheckpointError(what + ": " + e.what());
+    }
     return rows;
 }
 
 /// The rows of a section save_rows wrote; CheckpointError (`what`: truncated, …) when malformed.
 template <class T>
-std::vector<T> load_rows(std::span<const Column<T>> columns, std::string_view bytes, const std::string& what) {
+std::vector<T> load_rows(const Table<T>& table, std::string_view bytes, const std::string& what) {
     ByteReader rd(bytes, what);
-    std::vector<T> rows = load_rows(rd, columns);
+    std::vector<T> rows = load_rows(rd, table, what);
     rd.expect_done();
     return rows;
 }
 
-/// The rows as a CSV file (header: the column names), written atomically.
+/// The rows as a CSV file (header: header(table, rows)), written atomically.
 template <class T>
-void write_rows_csv(const std::filesystem::path& file, std::span<const Column<T>> columns, const std::vector<T>& rows) {
-    CsvWriter w(file, header(columns));
-    std::vector<CsvCell> cells(columns.size());
+void write_rows_csv(const std::filesystem::path& file, const Table<T>& table, const std::vector<T>& rows) {
+    CsvWriter w(file, header(table, rows));
+    std::vector<CsvCell> cells;
     for (const T& r : rows) {
-        for (std::size_t k = 0; k < columns.size(); ++k)
-            std::visit([&](auto m) { cells[k] = r.*m; }, columns[k].member);
+        cells.clear();
+        for (const auto& c : table.columns)
+            std::visit([&](auto m) {
+                using M = decltype(m);
+                if constexpr (std::is_same_v<M, double T::*>) cells.emplace_back(r.*m);
+                else if constexpr (std::is_same_v<M, std::vector<double> T::*>) cells.insert(cells.end(), (r.*m).begin(), (r.*m).end());
+                else if (c.form == CsvForm::letter) {
+                    if (r.*m < 0 || r.*m >= 26)
+                        throw Error("table: " + c.header() + " = " + std::to_string(r.*m) + " has no letter A-Z");
+                    cells.emplace_back(std::string(1, static_cast<char>('A' + r.*m)));
+                }
+                else cells.emplace_back(static_cast<std::int64_t>(r.*m));
+            }, c.member);
         w.row(cells);
     }
     w.commit();
+}
+
+/// The rows of a CSV file that write_rows_csv wrote (columns found by header, others ignored;
+/// a group takes header(0), header(1), … as far as they go).  ConfigError naming the file,
+/// line and column when a column is missing or a cell is not its column's value.
+template <class T>
+std::vector<T> read_rows_csv(const std::filesystem::path& file, const Table<T>& table) {
+    const CsvTable csv = read_csv(file);
+    std::vector<T> rows(csv.rows.size());
+    for (const auto& c : table.columns) {
+        std::visit([&](auto m) {
+            using M = decltype(m);
+            if constexpr (std::is_same_v<M, std::vector<double> T::*>) {
+                for (std::size_t j = 0;; ++j) {
+                    const auto col = csv.find_column(c.header(j));
+                    if (!col) break;
+                    for (std::size_t i = 0; i < rows.size(); ++i) (rows[i].*m).push_back(csv.number(i, *col));
+                }
+            } else {
+                const std::size_t col = csv.column(c.header());
+                for (std::size_t i = 0; i < rows.size(); ++i) {
+                    if constexpr (std::is_same_v<M, double T::*>) {
+                        rows[i].*m = csv.number(i, col);
+                    } else if (c.form == CsvForm::letter) {
+                        const std::string& s = csv.text(i, col);
+                        if (s.size() != 1 || s[0] < 'A' || s[0] > 'Z')
+                            throw ConfigError(csv.file, csv.lines[i], csv.header[col], s, "a letter A-Z");
+                        rows[i].*m = s[0] - 'A';
+                    } else {
+                        const std::string& s = csv.text(i, col);
+                        using V = std::remove_reference_t<decltype(rows[i].*m)>;
+                        V v{};
+                        const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+                        if (res.ec != std::errc{} || res.ptr != s.data() + s.size())
+                            throw ConfigError(csv.file, csv.lines[i], csv.header[col], s.empty() ? "(empty)" : s, "an integer");
+                        rows[i].*m = v;
+                    }
+                }
+            }
+        }, c.member);
+    }
+    return rows;
+}
+
+/// The values of a number or integer column over the rows (a summary's input).
+template <class T>
+std::vector<double> values(const Table<T>& table, const std::vector<T>& rows, std::string_view header) {
+    const Column<T>& c = table.column(header);
+    std::vector<double> v;
+    v.reserve(rows.size());
+    std::visit([&](auto m) {
+        using M = decltype(m);
+        if constexpr (std::is_same_v<M, std::vector<double> T::*>)
+            throw Error("table: " + std::string(header) + " is a column group, not one value per row");
+        else
+            for (const T& r : rows) v.push_back(static_cast<double>(r.*m));
+    }, c.member);
+    return v;
+}
+
+/// The row at which column `header` is largest (the first of equal ones); nullptr without rows.
+template <class T>
+const T* max_row(const Table<T>& table, const std::vector<T>& rows, std::string_view header) {
+    const std::vector<double> v = values(table, rows, header);
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < v.size(); ++k)
+        if (v[k] > v[best]) best = k;
+    return rows.empty() ? nullptr : &rows[best];
 }
 
 }  // namespace brittle::lattice::run

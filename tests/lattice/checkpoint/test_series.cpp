@@ -1,0 +1,158 @@
+// Tables of observer rows (run/Series.hpp): the CSV header derived from name and unit, a
+// column group, a checkpoint order other than the CSV's, save/load and CSV write/read round
+// trips, malformed sections refused, summaries over a column; and the shipped tables: their
+// CSV headers are the text users and scripts read.
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "TestFiles.hpp"
+#include "brittle/common/Error.hpp"
+#include "brittle/lattice/Cavity.hpp"
+#include "brittle/lattice/Checkpoint.hpp"
+#include "brittle/lattice/experiments/ConcreteImpact.hpp"
+#include "brittle/lattice/run/Series.hpp"
+
+namespace fs = std::filesystem;
+using namespace brittle;
+using namespace brittle::lattice;
+
+namespace {
+
+struct Row {
+    double t = 0;
+    std::int64_t n = 0;
+    int zone = 0;
+    std::vector<double> g;
+    double e = 0;
+    bool operator==(const Row&) const = default;
+};
+
+// CSV order: t, zone (as a letter), the group g, e, n; the checkpoint: n, zone, t, e, g.
+constexpr run::Column<Row> kRowColumns[] = {
+    {"time", run::units::reduced_time, &Row::t},
+    {"zone", run::units::one, &Row::zone, "a zone, A first", run::CsvForm::letter},
+    {"g", run::units::one, &Row::g, "one per gauge"},
+    {"e", run::units::l_c, &Row::e, "a length", run::CsvForm::value, "_mean"},
+    {"n", run::units::one, &Row::n}};
+constexpr std::string_view kRowStored[] = {"n", "zone", "time", "e_over_lc_mean", "g"};
+constexpr run::Table<Row> kRowTable{kRowColumns, kRowStored};
+
+std::vector<Row> sample_rows() {
+    return {{0.0, 3, 0, {0.1, -2.5e-7}, 1.0 / 3.0, },
+            {0.25, -7, 2, {1e-300, 1e300}, -0.0},
+            {0.5, std::numeric_limits<std::int64_t>::max(), 25, {3.0, 4.0}, 2.0}};
+}
+
+std::string join(const std::vector<std::string>& h) {
+    std::string s;
+    for (const auto& x : h) s += (s.empty() ? "" : ",") + x;
+    return s;
+}
+
+fs::path fresh_dir(const std::string& name) { return brittle::testing::fresh_dir("brittle_series_test_", name); }
+
+}  // namespace
+
+TEST_CASE("series: the CSV header is the name, the unit's suffix and the qualifier; a group numbers its entries", "[series]") {
+    CHECK(join(run::header(kRowTable, sample_rows())) == "time,zone,g1,g2,e_over_lc_mean,n");
+    CHECK(join(run::header(kRowTable)) == "time,zone,e_over_lc_mean,n");  // no rows: an empty group
+    const auto& e = kRowTable.column("e_over_lc_mean");
+    CHECK(e.unit.symbol == "l_c");
+    CHECK(e.description == "a length");
+    CHECK_THROWS_AS(kRowTable.column("e"), Error);  // columns are found by their header text
+}
+
+TEST_CASE("series: the shipped tables' CSV headers are the names users and scripts read", "[series]") {
+    CHECK(join(run::header<TractionPoint>(kTractionColumns)) == "time,delta_a_over_lc,sigma_r_over_K0");
+    CHECK(join(run::header<FrontSample>(kFrontColumns)) ==
+          "time,rim_radius_over_lc,comminuted_front_over_lc,damage_front_over_lc");
+    CHECK(join(run::header<ConcreteImpactSample>(kConcreteHistoryColumns)) ==
+          "time,kinetic,potential,broken_energy,broken_links,broken_target,broken_flyer,momentum_y,v_flyer,v_target");
+}
+
+TEST_CASE("series: save and load give the rows back, in the stored order", "[series]") {
+    const std::vector<Row> rows = sample_rows();
+    const std::string bytes = run::save_rows(kRowTable, rows);
+    CHECK(run::load_rows(kRowTable, bytes, "test") == rows);
+    // the layout: count, then per row n (i64), zone (i64), t, e (f64), g (u64 count, f64 each)
+    ByteWriter w;
+    w.u64(rows.size());
+    for (const Row& r : rows) {
+        w.i64(r.n);
+        w.i64(r.zone);
+        w.f64(r.t);
+        w.f64(r.e);
+        w.vec(r.g);
+    }
+    CHECK(bytes == w.bytes());
+    CHECK(run::load_rows(kRowTable, run::save_rows(kRowTable, std::vector<Row>{}), "test").empty());
+}
+
+TEST_CASE("series: malformed sections are refused", "[series]") {
+    const std::string bytes = run::save_rows(kRowTable, sample_rows());
+    CHECK_THROWS_AS(run::load_rows(kRowTable, bytes.substr(0, bytes.size() - 1), "test"), CheckpointError);  // truncated
+    CHECK_THROWS_AS(run::load_rows(kRowTable, bytes + "x", "test"), CheckpointError);                         // trailing
+    CHECK_THROWS_AS(run::load_rows(kRowTable, std::string_view{}, "test"), CheckpointError);                  // empty
+    {   // a row count far beyond the bytes: "truncated", not an allocation of that many rows
+        std::string huge = bytes;
+        huge[7] = '\x7f';
+        CHECK_THROWS_WITH(run::load_rows(kRowTable, huge, "test [rows]"), Catch::Contains("test [rows]") && Catch::Contains("truncated"));
+    }
+    {   // an int column out of its range
+        ByteWriter w;
+        w.u64(1);
+        w.i64(0);
+        w.i64(std::int64_t{1} << 40);
+        w.f64(0.0);
+        w.f64(0.0);
+        w.vec(std::vector<double>{});
+        CHECK_THROWS_WITH(run::load_rows(kRowTable, w.bytes(), "test"), Catch::Contains("zone") && Catch::Contains("out of range"));
+    }
+    {   // groups of different widths in two rows
+        std::vector<Row> rows = sample_rows();
+        rows[1].g.push_back(1.0);
+        const std::string uneven = run::save_rows(kRowTable, rows);
+        CHECK_THROWS_AS(run::load_rows(kRowTable, uneven, "test"), CheckpointError);
+        CHECK_THROWS_AS(run::write_rows_csv(fresh_dir("uneven") / "rows.csv", kRowTable, rows), Error);
+    }
+}
+
+TEST_CASE("series: a stored order must name every column once", "[series]") {
+    constexpr std::string_view missing[] = {"n", "zone", "time", "g"};
+    constexpr std::string_view twice[] = {"n", "zone", "time", "g", "n"};
+    constexpr std::string_view unknown[] = {"n", "zone", "time", "g", "e"};
+    CHECK_THROWS_AS(run::Table<Row>(kRowColumns, missing).storage_order(), Error);
+    CHECK_THROWS_AS(run::Table<Row>(kRowColumns, twice).storage_order(), Error);
+    CHECK_THROWS_AS(run::Table<Row>(kRowColumns, unknown).storage_order(), Error);
+}
+
+TEST_CASE("series: the CSV reads back to the rows; a missing column or a bad cell is refused", "[series]") {
+    const fs::path dir = fresh_dir("csv");
+    const std::vector<Row> rows = sample_rows();
+    run::write_rows_csv(dir / "rows.csv", kRowTable, rows);
+    const std::string text = brittle::testing::slurp(dir / "rows.csv");
+    CHECK(text.rfind("time,zone,g1,g2,e_over_lc_mean,n\n0,A,", 0) == 0);
+    CHECK(text.find("\n0.25,C,") != std::string::npos);
+    CHECK(run::read_rows_csv(dir / "rows.csv", kRowTable) == rows);
+
+    write_file_atomic(dir / "no_n.csv", "time,zone,e_over_lc_mean\n0,A,1\n");
+    CHECK_THROWS_AS(run::read_rows_csv(dir / "no_n.csv", kRowTable), ConfigError);
+    write_file_atomic(dir / "word.csv", "time,zone,e_over_lc_mean,n\n0,AB,1,2\n");
+    CHECK_THROWS_AS(run::read_rows_csv(dir / "word.csv", kRowTable), ConfigError);
+    write_file_atomic(dir / "fraction.csv", "time,zone,e_over_lc_mean,n\n0,A,1,2.5\n");
+    CHECK_THROWS_AS(run::read_rows_csv(dir / "fraction.csv", kRowTable), ConfigError);
+}
+
+TEST_CASE("series: summaries over a declared column", "[series]") {
+    std::vector<Row> rows = sample_rows();
+    CHECK(run::values(kRowTable, rows, "n") ==
+          std::vector<double>{3.0, -7.0, static_cast<double>(std::numeric_limits<std::int64_t>::max())});
+    CHECK_THROWS_AS(run::values(kRowTable, rows, "g"), Error);  // a group has no one value per row
+    rows[0].e = 2.0;  // equal to the last row's: the first is the peak
+    CHECK(run::max_row(kRowTable, rows, "e_over_lc_mean") == &rows[0]);
+    CHECK(run::max_row(kRowTable, std::vector<Row>{}, "e_over_lc_mean") == nullptr);
+}
