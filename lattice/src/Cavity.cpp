@@ -624,19 +624,11 @@ CavityConfig quick_variant(CavityConfig c) {
 std::uint64_t cavity_config_hash(const CavityConfig& c) { return experiment_config_hash("cavity", c); }
 
 namespace {
-/// The observers' series so far (traction, regions, fronts), field by field.
+/// The observers' series so far: traction, regions, fronts (their tables, Cavity.hpp).
 std::string save_series(const CavityResult& r) {
     ByteWriter w;
     run::save_rows<TractionPoint>(w, kTractionColumns, r.traction);
-    w.u64(r.regions.size());
-    for (const auto& g : r.regions) {
-        w.i64(g.region);
-        w.i64(g.links);
-        for (double v : {g.time, g.delta_a_over_lc, g.r_inner, g.r_outer, g.broken_fraction, g.kinetic, g.potential, g.rupture,
-                         g.sigma_r_over_K0, g.sigma_theta_over_K0, g.p_over_K0, g.tau_over_K0, g.vol_strain, g.C_rrrr_over_K0,
-                         g.C_tttt_over_K0, g.C_rrtt_over_K0, g.E_over_E0, g.nu})
-            w.f64(v);
-    }
+    run::save_rows(w, kRegionTable, r.regions);
     run::save_rows<FrontSample>(w, kFrontColumns, r.fronts);
     return std::move(w.bytes());
 }
@@ -645,18 +637,7 @@ void load_series(std::string_view bytes, const std::string& what, CavityResult& 
     const std::string section = what + " [series]";
     ByteReader rd(bytes, section);
     r.traction = run::load_rows<TractionPoint>(rd, kTractionColumns, section);
-    const std::uint64_t ng = rd.u64();
-    r.regions.clear();
-    for (std::uint64_t k = 0; k < ng; ++k) {
-        RegionSample g{};
-        g.region = static_cast<int>(rd.i64());
-        g.links = rd.i64();
-        for (double* v : {&g.time, &g.delta_a_over_lc, &g.r_inner, &g.r_outer, &g.broken_fraction, &g.kinetic, &g.potential,
-                          &g.rupture, &g.sigma_r_over_K0, &g.sigma_theta_over_K0, &g.p_over_K0, &g.tau_over_K0, &g.vol_strain,
-                          &g.C_rrrr_over_K0, &g.C_tttt_over_K0, &g.C_rrtt_over_K0, &g.E_over_E0, &g.nu})
-            *v = rd.f64();
-        r.regions.push_back(g);
-    }
+    r.regions = run::load_rows(rd, kRegionTable, section);
     r.fronts = run::load_rows<FrontSample>(rd, kFrontColumns, section);
     rd.expect_done();
 }

@@ -27,22 +27,8 @@ void write_fronts_csv(const std::filesystem::path& file, const std::vector<Front
     run::write_rows_csv<FrontSample>(file, kFrontColumns, f);
 }
 
-std::vector<std::string> region_columns() {
-    return {"time", "delta_a_over_lc", "region", "r_inner_over_lc", "r_outer_over_lc", "links", "broken_fraction",
-            "kinetic_energy", "potential_energy", "rupture_energy", "sigma_r_over_K0", "sigma_theta_over_K0",
-            "p_over_K0", "tau_over_K0", "volumetric_strain", "C_rrrr_over_K0", "C_tttt_over_K0", "C_rrtt_over_K0",
-            "E_over_E0", "nu"};
-}
-
 void write_regions_csv(const std::filesystem::path& file, const std::vector<RegionSample>& r) {
-    CsvWriter w(file, region_columns());
-    for (const auto& s : r) {
-        const std::string name(1, static_cast<char>('A' + s.region));
-        w.row({s.time, s.delta_a_over_lc, name, s.r_inner, s.r_outer, static_cast<std::int64_t>(s.links), s.broken_fraction,
-               s.kinetic, s.potential, s.rupture, s.sigma_r_over_K0, s.sigma_theta_over_K0, s.p_over_K0, s.tau_over_K0,
-               s.vol_strain, s.C_rrrr_over_K0, s.C_tttt_over_K0, s.C_rrtt_over_K0, s.E_over_E0, s.nu});
-    }
-    w.commit();
+    run::write_rows_csv(file, kRegionTable, r);
 }
 
 SnapshotWriter::SnapshotWriter(std::filesystem::path dir) : dir_(std::move(dir)) {

@@ -156,36 +156,22 @@ void finish_result(TensionResult& r, const Monitor& m) {
 }
 
 // ---- checkpoints (docs/scenes/lattice_checkpoint.md) --------------------------------------
-/// The curve so far and the peak bookkeeping, field by field.
+/// The peak bookkeeping, then the curve so far (kTensionCurveTable).
 std::string save_curve(const std::vector<TensionSample>& curve, const Monitor& m) {
     ByteWriter w;
     w.f64(m.peak);
     w.f64(m.eps_peak);
     w.f64(m.damage_peak);
-    w.u64(curve.size());
-    for (const auto& s : curve) {
-        for (double v : {s.time, s.eps_y, s.eps_x, s.sigma_y_over_E0, s.sigma_x_over_E0, s.sigma_xy_over_E0,
-                         s.sigma_y_grip_over_E0, s.damage, s.kinetic, s.potential, s.rupture, s.work_in})
-            w.f64(v);
-        w.vec(s.eps_gauge);
-    }
+    run::save_rows(w, kTensionCurveTable, curve);
     return std::move(w.bytes());
 }
 void load_curve(std::string_view bytes, const std::string& what, std::vector<TensionSample>& curve, Monitor& m) {
-    ByteReader r(bytes, what + " [curve]");
+    const std::string section = what + " [curve]";
+    ByteReader r(bytes, section);
     m.peak = r.f64();
     m.eps_peak = r.f64();
     m.damage_peak = r.f64();
-    const std::uint64_t n = r.u64();
-    curve.clear();
-    for (std::uint64_t k = 0; k < n; ++k) {
-        TensionSample s;
-        for (double* v : {&s.time, &s.eps_y, &s.eps_x, &s.sigma_y_over_E0, &s.sigma_x_over_E0, &s.sigma_xy_over_E0,
-                          &s.sigma_y_grip_over_E0, &s.damage, &s.kinetic, &s.potential, &s.rupture, &s.work_in})
-            *v = r.f64();
-        s.eps_gauge = r.vec<double>();
-        curve.push_back(std::move(s));
-    }
+    curve = run::load_rows(r, kTensionCurveTable, section);
     r.expect_done();
 }
 
@@ -536,15 +522,6 @@ StrengthStats strength_stats(const std::vector<TensionResult>& runs) {
         s.std = std::sqrt(v / (s.n - 1));
     }
     return s;
-}
-
-std::vector<std::string> tension_curve_columns(std::size_t gauges) {
-    std::vector<std::string> c = {"time",           "eps_y",           "eps_x",
-                                  "sigma_y_over_E0", "sigma_x_over_E0", "sigma_xy_over_E0",
-                                  "sigma_y_grip_over_E0", "damage_n_over_N"};
-    for (std::size_t k = 0; k < gauges; ++k) c.push_back("eps_A" + std::to_string(k + 1));
-    for (const char* n : {"kinetic", "potential", "rupture", "work_in"}) c.push_back(n);
-    return c;
 }
 
 }  // namespace brittle::lattice

@@ -18,16 +18,7 @@ namespace fs = std::filesystem;
 namespace brittle::lattice {
 
 void write_tension_curve(const fs::path& file, const std::vector<TensionSample>& curve) {
-    const std::size_t ng = curve.empty() ? 0 : curve.front().eps_gauge.size();
-    CsvWriter w(file, tension_curve_columns(ng));
-    for (const auto& s : curve) {
-        std::vector<double> v = {s.time, s.eps_y, s.eps_x, s.sigma_y_over_E0, s.sigma_x_over_E0, s.sigma_xy_over_E0,
-                                 s.sigma_y_grip_over_E0, s.damage};
-        v.insert(v.end(), s.eps_gauge.begin(), s.eps_gauge.end());
-        v.insert(v.end(), {s.kinetic, s.potential, s.rupture, s.work_in});
-        w.row(v);
-    }
-    w.commit();
+    run::write_rows_csv(file, kTensionCurveTable, curve);
 }
 
 void write_damage_segments(const fs::path& file, const Engine& e) {

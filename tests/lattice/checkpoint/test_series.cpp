@@ -1,7 +1,9 @@
 // Tables of observer rows (run/Series.hpp): the CSV header derived from name and unit, a
 // column group, a checkpoint order other than the CSV's, save/load and CSV write/read round
 // trips, malformed sections refused, summaries over a column; and the shipped tables: their
-// CSV headers are the text users and scripts read.
+// CSV headers are the text users and scripts read, and their checkpoint sections keep the
+// layout the field-by-field serializers wrote before the tables (written out here as the
+// reference), so that earlier checkpoints still resume.
 #include <catch2/catch.hpp>
 
 #include <cstdint>
@@ -13,6 +15,7 @@
 #include "brittle/common/Error.hpp"
 #include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
+#include "brittle/lattice/Tension.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
 #include "brittle/lattice/run/Series.hpp"
 
@@ -70,8 +73,20 @@ TEST_CASE("series: the shipped tables' CSV headers are the names users and scrip
     CHECK(join(run::header<TractionPoint>(kTractionColumns)) == "time,delta_a_over_lc,sigma_r_over_K0");
     CHECK(join(run::header<FrontSample>(kFrontColumns)) ==
           "time,rim_radius_over_lc,comminuted_front_over_lc,damage_front_over_lc");
+    CHECK(join(run::header(kRegionTable)) ==
+          "time,delta_a_over_lc,region,r_inner_over_lc,r_outer_over_lc,links,broken_fraction,kinetic_energy,"
+          "potential_energy,rupture_energy,sigma_r_over_K0,sigma_theta_over_K0,p_over_K0,tau_over_K0,"
+          "volumetric_strain,C_rrrr_over_K0,C_tttt_over_K0,C_rrtt_over_K0,E_over_E0,nu");
+    TensionSample s;
+    s.eps_gauge = {0.0, 0.0, 0.0};
+    CHECK(join(run::header(kTensionCurveTable, std::vector<TensionSample>{s})) ==
+          "time,eps_y,eps_x,sigma_y_over_E0,sigma_x_over_E0,sigma_xy_over_E0,sigma_y_grip_over_E0,damage_n_over_N,"
+          "eps_A1,eps_A2,eps_A3,kinetic,potential,rupture,work_in");
     CHECK(join(run::header<ConcreteImpactSample>(kConcreteHistoryColumns)) ==
           "time,kinetic,potential,broken_energy,broken_links,broken_target,broken_flyer,momentum_y,v_flyer,v_target");
+    // every shipped table's stored order names each of its columns once
+    CHECK(kRegionTable.storage_order().size() == kRegionTable.columns.size());
+    CHECK(kTensionCurveTable.storage_order().size() == kTensionCurveTable.columns.size());
 }
 
 TEST_CASE("series: save and load give the rows back, in the stored order", "[series]") {
@@ -155,4 +170,61 @@ TEST_CASE("series: summaries over a declared column", "[series]") {
     rows[0].e = 2.0;  // equal to the last row's: the first is the peak
     CHECK(run::max_row(kRowTable, rows, "e_over_lc_mean") == &rows[0]);
     CHECK(run::max_row(kRowTable, std::vector<Row>{}, "e_over_lc_mean") == nullptr);
+}
+
+// ---- the shipped checkpoint sections keep their layout ------------------------------------
+
+TEST_CASE("series: the cavity's region rows keep the checkpoint layout of the field-by-field serializer", "[series]") {
+    std::vector<RegionSample> rows(2);
+    double v = 0.5;
+    for (auto& g : rows) {
+        for (double* f : {&g.time, &g.delta_a_over_lc, &g.r_inner, &g.r_outer, &g.broken_fraction, &g.kinetic, &g.potential,
+                          &g.rupture, &g.sigma_r_over_K0, &g.sigma_theta_over_K0, &g.p_over_K0, &g.tau_over_K0, &g.vol_strain,
+                          &g.C_rrrr_over_K0, &g.C_tttt_over_K0, &g.C_rrtt_over_K0, &g.E_over_E0, &g.nu})
+            *f = (v += 1.25);
+        g.region = static_cast<int>(v) % 5;
+        g.links = static_cast<std::int64_t>(v) * 7;
+    }
+    ByteWriter w;  // the serializer the table replaced
+    w.u64(rows.size());
+    for (const auto& g : rows) {
+        w.i64(g.region);
+        w.i64(g.links);
+        for (double x : {g.time, g.delta_a_over_lc, g.r_inner, g.r_outer, g.broken_fraction, g.kinetic, g.potential, g.rupture,
+                         g.sigma_r_over_K0, g.sigma_theta_over_K0, g.p_over_K0, g.tau_over_K0, g.vol_strain, g.C_rrrr_over_K0,
+                         g.C_tttt_over_K0, g.C_rrtt_over_K0, g.E_over_E0, g.nu})
+            w.f64(x);
+    }
+    CHECK(run::save_rows(kRegionTable, rows) == w.bytes());
+    const auto back = run::load_rows(kRegionTable, w.bytes(), "regions");
+    REQUIRE(back.size() == rows.size());
+    CHECK(back[1].region == rows[1].region);
+    CHECK(back[1].links == rows[1].links);
+    CHECK(back[1].nu == rows[1].nu);
+    CHECK(back[1].time == rows[1].time);
+}
+
+TEST_CASE("series: the tension curve keeps the checkpoint layout of the field-by-field serializer", "[series]") {
+    std::vector<TensionSample> rows(3);
+    double v = 0.0;
+    for (auto& s : rows) {
+        for (double* f : {&s.time, &s.eps_y, &s.eps_x, &s.sigma_y_over_E0, &s.sigma_x_over_E0, &s.sigma_xy_over_E0,
+                          &s.sigma_y_grip_over_E0, &s.damage, &s.kinetic, &s.potential, &s.rupture, &s.work_in})
+            *f = (v += 0.125);
+        s.eps_gauge = {v + 1.0, v + 2.0, v + 3.0};
+    }
+    ByteWriter w;  // the serializer the table replaced (after the peak bookkeeping)
+    w.u64(rows.size());
+    for (const auto& s : rows) {
+        for (double x : {s.time, s.eps_y, s.eps_x, s.sigma_y_over_E0, s.sigma_x_over_E0, s.sigma_xy_over_E0,
+                         s.sigma_y_grip_over_E0, s.damage, s.kinetic, s.potential, s.rupture, s.work_in})
+            w.f64(x);
+        w.vec(s.eps_gauge);
+    }
+    CHECK(run::save_rows(kTensionCurveTable, rows) == w.bytes());
+    const auto back = run::load_rows(kTensionCurveTable, w.bytes(), "curve");
+    REQUIRE(back.size() == rows.size());
+    CHECK(back[2].eps_gauge == rows[2].eps_gauge);
+    CHECK(back[2].work_in == rows[2].work_in);
+    CHECK(back[2].damage == rows[2].damage);
 }

@@ -113,6 +113,35 @@ struct RegionSample {
     double C_rrrr_over_K0, C_tttt_over_K0, C_rrtt_over_K0;  ///< effective stiffness (2.11)
     double E_over_E0, nu;       ///< E and ν from the stiffness (A5–A8)
 };
+/// The columns of regions.csv (long format: one row per region and output time).
+inline constexpr run::Column<RegionSample> kRegionColumns[] = {
+    {"time", run::units::reduced_time, &RegionSample::time},
+    {"delta_a", run::units::l_c, &RegionSample::delta_a_over_lc, "cavity growth Δa = ȧ t"},
+    {"region", run::units::one, &RegionSample::region, "the annulus: A next to the cavity, then B, …", run::CsvForm::letter},
+    {"r_inner", run::units::l_c, &RegionSample::r_inner, "current inner radius of the annulus"},
+    {"r_outer", run::units::l_c, &RegionSample::r_outer, "current outer radius of the annulus"},
+    {"links", run::units::one, &RegionSample::links, "N: links (intact + broken) with their midpoint in the region"},
+    {"broken_fraction", run::units::one, &RegionSample::broken_fraction, "n/N"},
+    {"kinetic_energy", run::units::reduced_energy, &RegionSample::kinetic, "K = Σ m v²/2"},
+    {"potential_energy", run::units::reduced_energy, &RegionSample::potential, "P = Σ F Δλ / 2 over intact links"},
+    {"rupture_energy", run::units::reduced_energy, &RegionSample::rupture, "D = Σ k λ0² ε_cr² / 2 over broken links"},
+    {"sigma_r", run::units::K0, &RegionSample::sigma_r_over_K0, "radial virial stress (2.10), compressive positive"},
+    {"sigma_theta", run::units::K0, &RegionSample::sigma_theta_over_K0, "hoop virial stress (2.10), compressive positive"},
+    {"p", run::units::K0, &RegionSample::p_over_K0, "p′ = (σr + σθ)/2"},
+    {"tau", run::units::K0, &RegionSample::tau_over_K0, "τ′ = (σr − σθ)/2"},
+    {"volumetric_strain", run::units::one, &RegionSample::vol_strain, "ε_V = 1 − ρ0/ρ, compressive positive"},
+    {"C_rrrr", run::units::K0, &RegionSample::C_rrrr_over_K0, "effective stiffness (2.11)"},
+    {"C_tttt", run::units::K0, &RegionSample::C_tttt_over_K0, "effective stiffness (2.11)"},
+    {"C_rrtt", run::units::K0, &RegionSample::C_rrtt_over_K0, "effective stiffness (2.11)"},
+    {"E", run::units::E0, &RegionSample::E_over_E0, "Young's modulus from the stiffness (A5–A8)"},
+    {"nu", run::units::one, &RegionSample::nu, "Poisson's ratio from the stiffness (A5–A8)"}};
+/// The region part of the checkpoint's `series`: the integers first, then the numbers.
+inline constexpr std::string_view kRegionStored[] = {
+    "region", "links", "time", "delta_a_over_lc", "r_inner_over_lc", "r_outer_over_lc", "broken_fraction",
+    "kinetic_energy", "potential_energy", "rupture_energy", "sigma_r_over_K0", "sigma_theta_over_K0", "p_over_K0",
+    "tau_over_K0", "volumetric_strain", "C_rrrr_over_K0", "C_tttt_over_K0", "C_rrtt_over_K0", "E_over_E0", "nu"};
+inline constexpr run::Table<RegionSample> kRegionTable{kRegionColumns, kRegionStored};
+
 /// Positions of the damage fronts at one output time (fronts.csv), from the fraction
 /// of broken links in rings of width kFrontRingWidth around the cavity.
 struct FrontSample {

@@ -16,12 +16,10 @@ namespace brittle::lattice {
 void write_traction_csv(const std::filesystem::path& file, const std::vector<TractionPoint>& t);
 /// `time,delta_a_over_lc,sigma_r_over_K0_mean,sigma_r_over_K0_std,realizations`
 void write_traction_mean_csv(const std::filesystem::path& file, const TractionStats& s, int realizations);
-/// Long format: `time,delta_a_over_lc,region,...` (one row per region and output time).
+/// Long format: `time,delta_a_over_lc,region,...` (kRegionTable: one row per region and output time).
 void write_regions_csv(const std::filesystem::path& file, const std::vector<RegionSample>& r);
 /// `time,rim_radius_over_lc,comminuted_front_over_lc,damage_front_over_lc`
 void write_fronts_csv(const std::filesystem::path& file, const std::vector<FrontSample>& f);
-/// The column names of regions.csv, in order.
-std::vector<std::string> region_columns();
 
 /// Writes one snapshot per call into `dir`: dump/particles.<step>.lammpstrj (LAMMPS
 /// dump text: id type x y z vx vy damage), dump/links.<step>.local (dump local:

@@ -21,6 +21,7 @@
 #include "brittle/lattice/Engine.hpp"
 #include "brittle/lattice/RunProgress.hpp"
 #include "brittle/lattice/run/RunControl.hpp"
+#include "brittle/lattice/run/Series.hpp"
 #include "brittle/lattice/run/StopReason.hpp"
 #include "brittle/lattice/QuasiStatic.hpp"
 
@@ -119,6 +120,26 @@ struct TensionSample {
     std::vector<double> eps_gauge;    ///< local strains at A1–A3 [-]
     double kinetic = 0, potential = 0, rupture = 0, work_in = 0;  ///< [reduced energy]
 };
+/// The columns of curve.csv (the gauges A1…An as one group).
+inline constexpr run::Column<TensionSample> kTensionCurveColumns[] = {
+    {"time", run::units::reduced_time, &TensionSample::time},
+    {"eps_y", run::units::one, &TensionSample::eps_y, "global strain ΔL/L"},
+    {"eps_x", run::units::one, &TensionSample::eps_x, "global lateral strain (mid-height width change)"},
+    {"sigma_y", run::units::E0, &TensionSample::sigma_y_over_E0, "virial stress (T1), tension positive"},
+    {"sigma_x", run::units::E0, &TensionSample::sigma_x_over_E0, "virial stress (T1), tension positive"},
+    {"sigma_xy", run::units::E0, &TensionSample::sigma_xy_over_E0, "virial stress (T1)"},
+    {"sigma_y_grip", run::units::E0, &TensionSample::sigma_y_grip_over_E0, "reaction on the driven rows / current width"},
+    {"damage", run::units::n_over_N, &TensionSample::damage, "broken over material links"},
+    {"eps_A", run::units::one, &TensionSample::eps_gauge, "local strain at each gauge (tension.gauge_positions)"},
+    {"kinetic", run::units::reduced_energy, &TensionSample::kinetic},
+    {"potential", run::units::reduced_energy, &TensionSample::potential},
+    {"rupture", run::units::reduced_energy, &TensionSample::rupture, "energy the broken links took"},
+    {"work_in", run::units::reduced_energy, &TensionSample::work_in, "work done by the grips"}};
+/// The curve rows in the checkpoint's `curve` section: the numbers, then the gauges.
+inline constexpr std::string_view kTensionCurveStored[] = {
+    "time", "eps_y", "eps_x", "sigma_y_over_E0", "sigma_x_over_E0", "sigma_xy_over_E0", "sigma_y_grip_over_E0",
+    "damage_n_over_N", "kinetic", "potential", "rupture", "work_in", "eps_A"};
+inline constexpr run::Table<TensionSample> kTensionCurveTable{kTensionCurveColumns, kTensionCurveStored};
 
 struct TensionResult {
     std::uint64_t realization = 0;
@@ -156,9 +177,7 @@ struct StrengthStats {
 };
 StrengthStats strength_stats(const std::vector<TensionResult>& runs);
 
-/// Column names of curve.csv (gauges A1…An).
-std::vector<std::string> tension_curve_columns(std::size_t gauges);
-/// Writes curve.csv (columns tension_curve_columns).
+/// Writes curve.csv (kTensionCurveTable).
 void write_tension_curve(const std::filesystem::path& file, const std::vector<TensionSample>& curve);
 /// Broken links of the final state as segments (`x y dx dy`), then the particles
 /// (`x y driven`): damage.dat for the damage pattern (Fig. 3.24).
