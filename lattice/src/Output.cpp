@@ -16,11 +16,15 @@ void write_traction_csv(const std::filesystem::path& file, const std::vector<Tra
     run::write_rows_csv<TractionPoint>(file, kTractionColumns, t);
 }
 
-void write_traction_mean_csv(const std::filesystem::path& file, const TractionStats& s, int realizations) {
-    CsvWriter w(file, {"time", "delta_a_over_lc", "sigma_r_over_K0_mean", "sigma_r_over_K0_std", "realizations"});
+std::vector<TractionMeanPoint> traction_mean_rows(const TractionStats& s, int realizations) {
+    std::vector<TractionMeanPoint> rows;
     for (std::size_t k = 0; k < s.time.size(); ++k)
-        w.row({s.time[k], s.delta_a_over_lc[k], s.mean[k], s.std[k], static_cast<std::int64_t>(realizations)});
-    w.commit();
+        rows.push_back({s.time[k], s.delta_a_over_lc[k], s.mean[k], s.std[k], static_cast<std::int64_t>(realizations)});
+    return rows;
+}
+
+void write_traction_mean_csv(const std::filesystem::path& file, const TractionStats& s, int realizations) {
+    run::write_rows_csv<TractionMeanPoint>(file, kTractionMeanColumns, traction_mean_rows(s, realizations));
 }
 
 void write_fronts_csv(const std::filesystem::path& file, const std::vector<FrontSample>& f) {

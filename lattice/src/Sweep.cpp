@@ -4,13 +4,14 @@
 #include "brittle/lattice/Sweep.hpp"
 
 #include <algorithm>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "brittle/common/CsvRead.hpp"
 #include "brittle/common/Scene.hpp"
 #include "brittle/common/Writers.hpp"
+#include "brittle/lattice/Cavity.hpp"
+#include "brittle/lattice/run/Series.hpp"
 
 namespace brittle::lattice {
 namespace fs = std::filesystem;
@@ -37,32 +38,15 @@ const std::vector<std::string>& lattice_columns() {
     return c;
 }
 
-/// One summary line of a lattice row: the ensemble-mean traction (write_traction_mean_csv,
-/// Output.hpp) and the size of realization 0 (run.json).
+/// One summary line of a lattice row: the peak and the last row of the ensemble-mean traction
+/// (traction_mean.csv, kTractionMeanColumns; blank for a scene without one) and the size of
+/// realization 0 (run.json).
 std::vector<std::vector<CsvCell>> summarize_row(const fs::path& rd, const std::string& status) {
     if (status != "done") return {};
-    double peak = 0.0, peak_da = 0.0, fin = 0.0, fin_da = 0.0;
-    bool have = false;
     std::int64_t particles = 0, steps = 0;
-    std::ifstream in(rd / "traction_mean.csv");
-    std::string line;
-    if (std::getline(in, line)) {
-        const auto h = split_csv_line(line);
-        const auto find = [&](const char* n) { return static_cast<std::size_t>(std::find(h.begin(), h.end(), n) - h.begin()); };
-        const std::size_t ida = find("delta_a_over_lc"), isg = find("sigma_r_over_K0_mean");
-        while (std::getline(in, line)) {
-            const auto v = split_csv_line(line);
-            if (ida >= v.size() || isg >= v.size()) continue;
-            const double da = std::stod(v[ida]), sg = std::stod(v[isg]);
-            if (!have || sg > peak) {
-                peak = sg;
-                peak_da = da;
-            }
-            fin = sg;
-            fin_da = da;
-            have = true;
-        }
-    }
+    const fs::path traction = rd / "traction_mean.csv";
+    const std::vector<TractionMeanPoint> mean =
+        fs::exists(traction) ? run::read_rows_csv<TractionMeanPoint>(traction, kTractionMeanColumns) : std::vector<TractionMeanPoint>{};
     const nlohmann::json info = sweep::read_json_or_null(rd / "run.json");
     // the sidecar (sidecar_json, Writers.hpp) holds the run's `extra` at its top level
     if (info.is_object() && info.contains("runs") && info["runs"].is_array() && !info["runs"].empty()) {
@@ -70,8 +54,8 @@ std::vector<std::vector<CsvCell>> summarize_row(const fs::path& rd, const std::s
         steps = info["runs"][0].value("steps", std::int64_t{0});
     }
     std::vector<CsvCell> row;
-    if (have) {
-        row = {CsvCell{peak}, CsvCell{peak_da}, CsvCell{fin}, CsvCell{fin_da}};
+    if (const TractionMeanPoint* peak = run::max_row<TractionMeanPoint>(kTractionMeanColumns, mean, "sigma_r_over_K0_mean")) {
+        row = {CsvCell{peak->mean}, CsvCell{peak->delta_a_over_lc}, CsvCell{mean.back().mean}, CsvCell{mean.back().delta_a_over_lc}};
     } else {
         row.assign(4, CsvCell{std::string{}});
     }

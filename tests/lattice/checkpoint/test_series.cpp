@@ -15,6 +15,7 @@
 #include "brittle/common/Error.hpp"
 #include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
+#include "brittle/lattice/Output.hpp"
 #include "brittle/lattice/Tension.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
 #include "brittle/lattice/run/Series.hpp"
@@ -71,6 +72,8 @@ TEST_CASE("series: the CSV header is the name, the unit's suffix and the qualifi
 
 TEST_CASE("series: the shipped tables' CSV headers are the names users and scripts read", "[series]") {
     CHECK(join(run::header<TractionPoint>(kTractionColumns)) == "time,delta_a_over_lc,sigma_r_over_K0");
+    CHECK(join(run::header<TractionMeanPoint>(kTractionMeanColumns)) ==
+          "time,delta_a_over_lc,sigma_r_over_K0_mean,sigma_r_over_K0_std,realizations");
     CHECK(join(run::header<FrontSample>(kFrontColumns)) ==
           "time,rim_radius_over_lc,comminuted_front_over_lc,damage_front_over_lc");
     CHECK(join(run::header(kRegionTable)) ==
@@ -227,4 +230,21 @@ TEST_CASE("series: the tension curve keeps the checkpoint layout of the field-by
     CHECK(back[2].eps_gauge == rows[2].eps_gauge);
     CHECK(back[2].work_in == rows[2].work_in);
     CHECK(back[2].damage == rows[2].damage);
+}
+
+TEST_CASE("series: traction_mean.csv reads back to its rows, and the sweep's peak is their first maximum", "[series]") {
+    TractionStats st;
+    st.time = {0.0, 0.5, 1.0, 1.5};
+    st.delta_a_over_lc = {0.0, 0.0675, 0.135, 0.2025};
+    st.mean = {0.0, 0.25, 0.25, 0.125};
+    st.std = {0.0, 0.01, 0.02, 0.03};
+    const fs::path f = fresh_dir("traction_mean") / "traction_mean.csv";
+    write_traction_mean_csv(f, st, 3);
+    const auto rows = run::read_rows_csv<TractionMeanPoint>(f, kTractionMeanColumns);
+    REQUIRE(rows.size() == 4);
+    CHECK(rows[3].std == 0.03);
+    CHECK(rows[3].realizations == 3);
+    const TractionMeanPoint* peak = run::max_row<TractionMeanPoint>(kTractionMeanColumns, rows, "sigma_r_over_K0_mean");
+    REQUIRE(peak == &rows[1]);
+    CHECK(peak->delta_a_over_lc == 0.0675);
 }

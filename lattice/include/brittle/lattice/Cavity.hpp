@@ -193,6 +193,24 @@ CavityResult run_cavity(const CavityConfig& config, std::uint64_t realization, c
 struct TractionStats {
     std::vector<double> time, delta_a_over_lc, mean, std;
 };
+/// One row of traction_mean.csv: the rim traction over the realizations at one output time.
+struct TractionMeanPoint {
+    double time;
+    double delta_a_over_lc;
+    double mean, std;
+    std::int64_t realizations;
+};
+/// The columns of traction_mean.csv.
+inline constexpr run::Column<TractionMeanPoint> kTractionMeanColumns[] = {
+    {"time", run::units::reduced_time, &TractionMeanPoint::time},
+    {"delta_a", run::units::l_c, &TractionMeanPoint::delta_a_over_lc, "cavity growth Δa = ȧ t"},
+    {"sigma_r", run::units::K0, &TractionMeanPoint::mean, "rim traction σ_r^c: mean over the realizations",
+     run::CsvForm::value, "_mean"},
+    {"sigma_r", run::units::K0, &TractionMeanPoint::std,
+     "rim traction σ_r^c: standard deviation (n − 1) over the realizations, 0 for one", run::CsvForm::value, "_std"},
+    {"realizations", run::units::one, &TractionMeanPoint::realizations}};
+/// The rows of traction_mean.csv from the statistics of `realizations` runs.
+std::vector<TractionMeanPoint> traction_mean_rows(const TractionStats& s, int realizations);
 struct EnsembleResult {
     std::vector<CavityResult> runs;   ///< by realization index
     TractionStats traction;
