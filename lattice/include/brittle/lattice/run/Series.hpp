@@ -38,18 +38,18 @@ struct Unit {
     std::string_view suffix;  ///< appended to the name in the CSV header; empty when the header shows no unit
 };
 
-/// The units of the lattice's tables: reduced lattice units (l_c = 1, m = 1, k̄ = 1 unless a
-/// scene sets k_mean; Constants.hpp), and stresses over the pristine moduli of the lattice.
+/// The units of the lattice's tables: reduced units (Constants.hpp: l_c = 1, m = 1, the time
+/// of the integrator's dt; k̄ a scene parameter), and stresses over the pristine moduli.
 namespace units {
-inline constexpr Unit one{"1", ""};                           ///< dimensionless: a strain, a ratio, a count
-inline constexpr Unit reduced_time{"reduced time", ""};       ///< l_c sqrt(m / k̄)
-inline constexpr Unit reduced_energy{"reduced energy", ""};   ///< k̄ l_c²
+inline constexpr Unit one{"1", ""};                              ///< dimensionless: a strain, a ratio, a count
+inline constexpr Unit reduced_time{"reduced time", ""};          ///< the unit of integrator.dt
+inline constexpr Unit reduced_energy{"reduced energy", ""};      ///< m l_c² / reduced time²
 inline constexpr Unit reduced_velocity{"reduced velocity", ""};  ///< l_c / reduced time
 inline constexpr Unit reduced_momentum{"reduced momentum", ""};  ///< m l_c / reduced time
-inline constexpr Unit l_c{"l_c", "_over_lc"};                 ///< a length over the mean link length
-inline constexpr Unit K0{"K0", "_over_K0"};                   ///< a stress or modulus over the pristine bulk modulus
-inline constexpr Unit E0{"E0", "_over_E0"};                   ///< a stress or modulus over the pristine Young's modulus
-inline constexpr Unit n_over_N{"n/N", "_n_over_N"};           ///< broken links over all links
+inline constexpr Unit l_c{"l_c", "_over_lc"};                    ///< a length over the mean link length
+inline constexpr Unit K0{"K0", "_over_K0"};                      ///< a stress or modulus over the pristine bulk modulus
+inline constexpr Unit E0{"E0", "_over_E0"};                      ///< a stress or modulus over the pristine Young's modulus
+inline constexpr Unit n_over_N{"n/N", "_n_over_N"};              ///< broken links over all links
 }  // namespace units
 
 /// How a column's value appears in the CSV: as the number it is, or an integer 0, 1, …
@@ -116,8 +116,8 @@ struct Table {
     }
 };
 
-/// The entries of each group of `columns` in these rows (0 when there are no rows); Error when
-/// the rows' groups differ in width.
+/// The entries of each of the table's groups in these rows (0 when there are no rows; 1 for a
+/// single column); Error when the rows' groups differ in width.
 template <class T>
 std::vector<std::size_t> group_widths(const Table<T>& table, const std::vector<T>& rows) {
     std::vector<std::size_t> w(table.columns.size(), 1);
