@@ -90,9 +90,11 @@ struct TractionPoint {
     double sigma_r_over_K0;    ///< σ_r^c / K0, compressive positive (mean over the output interval)
 };
 /// The columns of traction.csv and of the traction part of the checkpoint's `series`.
-inline constexpr run::Column<TractionPoint> kTractionColumns[] = {{"time", &TractionPoint::time},
-                                                                  {"delta_a_over_lc", &TractionPoint::delta_a_over_lc},
-                                                                  {"sigma_r_over_K0", &TractionPoint::sigma_r_over_K0}};
+inline constexpr run::Column<TractionPoint> kTractionColumns[] = {
+    {"time", run::units::reduced_time, &TractionPoint::time},
+    {"delta_a", run::units::l_c, &TractionPoint::delta_a_over_lc, "cavity growth Δa = ȧ t"},
+    {"sigma_r", run::units::K0, &TractionPoint::sigma_r_over_K0,
+     "rim traction σ_r^c, compressive positive (mean over the output interval)"}};
 
 /// One row of regions.csv (one region at one output time).
 struct RegionSample {
@@ -111,6 +113,34 @@ struct RegionSample {
     double C_rrrr_over_K0, C_tttt_over_K0, C_rrtt_over_K0;  ///< effective stiffness (2.11)
     double E_over_E0, nu;       ///< E and ν from the stiffness (A5–A8)
 };
+/// The columns of regions.csv (long format: one row per region and output time).
+inline constexpr run::Column<RegionSample> kRegionColumns[] = {
+    {"time", run::units::reduced_time, &RegionSample::time},
+    {"delta_a", run::units::l_c, &RegionSample::delta_a_over_lc, "cavity growth Δa = ȧ t"},
+    {"region", run::units::one, &RegionSample::region, "the annulus: A next to the cavity, then B, …", run::CsvForm::letter},
+    {"r_inner", run::units::l_c, &RegionSample::r_inner, "current inner radius of the annulus"},
+    {"r_outer", run::units::l_c, &RegionSample::r_outer, "current outer radius of the annulus"},
+    {"links", run::units::one, &RegionSample::links, "N: links (intact + broken) with their midpoint in the region"},
+    {"broken_fraction", run::units::one, &RegionSample::broken_fraction, "n/N"},
+    {"kinetic_energy", run::units::reduced_energy, &RegionSample::kinetic, "K = Σ m v²/2"},
+    {"potential_energy", run::units::reduced_energy, &RegionSample::potential, "P = Σ F Δλ / 2 over intact links"},
+    {"rupture_energy", run::units::reduced_energy, &RegionSample::rupture, "D = Σ k λ0² ε_cr² / 2 over broken links"},
+    {"sigma_r", run::units::K0, &RegionSample::sigma_r_over_K0, "radial virial stress (2.10), compressive positive"},
+    {"sigma_theta", run::units::K0, &RegionSample::sigma_theta_over_K0, "hoop virial stress (2.10), compressive positive"},
+    {"p", run::units::K0, &RegionSample::p_over_K0, "p′ = (σr + σθ)/2"},
+    {"tau", run::units::K0, &RegionSample::tau_over_K0, "τ′ = (σr − σθ)/2"},
+    {"volumetric_strain", run::units::one, &RegionSample::vol_strain, "ε_V = 1 − ρ0/ρ, compressive positive"},
+    {"C_rrrr", run::units::K0, &RegionSample::C_rrrr_over_K0, "effective stiffness (2.11)"},
+    {"C_tttt", run::units::K0, &RegionSample::C_tttt_over_K0, "effective stiffness (2.11)"},
+    {"C_rrtt", run::units::K0, &RegionSample::C_rrtt_over_K0, "effective stiffness (2.11)"},
+    {"E", run::units::E0, &RegionSample::E_over_E0, "Young's modulus from the stiffness (A5–A8)"},
+    {"nu", run::units::one, &RegionSample::nu, "Poisson's ratio from the stiffness (A5–A8)"}};
+/// The region part of the checkpoint's `series`: the integers first, then the numbers.
+inline constexpr std::string_view kRegionStored[] = {
+    "region", "links", "time", "delta_a_over_lc", "r_inner_over_lc", "r_outer_over_lc", "broken_fraction",
+    "kinetic_energy", "potential_energy", "rupture_energy", "sigma_r_over_K0", "sigma_theta_over_K0", "p_over_K0",
+    "tau_over_K0", "volumetric_strain", "C_rrrr_over_K0", "C_tttt_over_K0", "C_rrtt_over_K0", "E_over_E0", "nu"};
+inline constexpr run::Table<RegionSample> kRegionTable{kRegionColumns, kRegionStored};
 
 /// Positions of the damage fronts at one output time (fronts.csv), from the fraction
 /// of broken links in rings of width kFrontRingWidth around the cavity.
@@ -121,10 +151,12 @@ struct FrontSample {
     double damage_front;        ///< outermost ring with n/N ≥ 2 % (the process zone / crack tips) [l_c]
 };
 /// The columns of fronts.csv and of the fronts part of the checkpoint's `series`.
-inline constexpr run::Column<FrontSample> kFrontColumns[] = {{"time", &FrontSample::time},
-                                                             {"rim_radius_over_lc", &FrontSample::rim_radius},
-                                                             {"comminuted_front_over_lc", &FrontSample::comminuted_front},
-                                                             {"damage_front_over_lc", &FrontSample::damage_front}};
+inline constexpr run::Column<FrontSample> kFrontColumns[] = {
+    {"time", run::units::reduced_time, &FrontSample::time},
+    {"rim_radius", run::units::l_c, &FrontSample::rim_radius, "a(t)"},
+    {"comminuted_front", run::units::l_c, &FrontSample::comminuted_front,
+     "outer radius of the rings next to the rim with n/N ≥ comminuted_fraction"},
+    {"damage_front", run::units::l_c, &FrontSample::damage_front, "outermost ring with n/N ≥ 2 %"}};
 
 /// Run summary and results of one realization.
 struct CavityResult {
@@ -161,6 +193,24 @@ CavityResult run_cavity(const CavityConfig& config, std::uint64_t realization, c
 struct TractionStats {
     std::vector<double> time, delta_a_over_lc, mean, std;
 };
+/// One row of traction_mean.csv: the rim traction over the realizations at one output time.
+struct TractionMeanPoint {
+    double time;
+    double delta_a_over_lc;
+    double mean, std;
+    std::int64_t realizations;
+};
+/// The columns of traction_mean.csv.
+inline constexpr run::Column<TractionMeanPoint> kTractionMeanColumns[] = {
+    {"time", run::units::reduced_time, &TractionMeanPoint::time},
+    {"delta_a", run::units::l_c, &TractionMeanPoint::delta_a_over_lc, "cavity growth Δa = ȧ t"},
+    {"sigma_r", run::units::K0, &TractionMeanPoint::mean, "rim traction σ_r^c: mean over the realizations",
+     run::CsvForm::value, "_mean"},
+    {"sigma_r", run::units::K0, &TractionMeanPoint::std,
+     "rim traction σ_r^c: standard deviation (n − 1) over the realizations, 0 for one", run::CsvForm::value, "_std"},
+    {"realizations", run::units::one, &TractionMeanPoint::realizations}};
+/// The rows of traction_mean.csv from the statistics of `realizations` runs.
+std::vector<TractionMeanPoint> traction_mean_rows(const TractionStats& s, int realizations);
 struct EnsembleResult {
     std::vector<CavityResult> runs;   ///< by realization index
     TractionStats traction;
