@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -95,7 +96,12 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    fmt::print("kernel path: {}\n", kernel_isa_name(resolve_kernel(kernel)));
+    try {
+        fmt::print("kernel path: {}\n", kernel_isa_name(resolve_kernel(kernel)));
+    } catch (const std::exception& ex) {
+        fmt::print(stderr, "lattice_throughput: {}\n", ex.what());
+        return 3;
+    }
     std::vector<double> best(threads.size(), 0.0), best_cpu(threads.size(), 0.0);
     for (int r = 0; r < repeat; ++r)  // interleaved repeats; best of each
         for (std::size_t t = 0; t < threads.size(); ++t) {

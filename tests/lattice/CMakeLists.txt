@@ -13,3 +13,13 @@ add_dependencies(lattice_sweep_tests brittle-lattice)
 foreach(area md experiments checkpoint lammps periodic)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
 endforeach()
+# The instruction-set paths of the link force loops: each against the others, and their
+# object files export nothing another path could pick up (check_kernel_symbols.py).
+brittle_add_test(lattice_kernel_tests
+  SOURCES test_kernels.cpp
+  LIBS brittle::lattice
+  LABELS lattice)
+add_test(NAME lattice.kernel_symbols
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_kernel_symbols.py "$<TARGET_OBJECTS:brittle_lattice_kernels>"
+  COMMAND_EXPAND_LISTS)
+set_tests_properties(lattice.kernel_symbols PROPERTIES LABELS "lattice;unit")
