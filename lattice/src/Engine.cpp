@@ -109,6 +109,7 @@ const Guards& Engine::guards() const { return guard_->guards(); }
 void Engine::set_integrator(std::unique_ptr<Integrator> integ) { integrator_ = std::move(integ); }
 
 void Engine::remove_particle(std::size_t i) {
+    ++s_.version;
     s_.removed[i] = 1;
     s_.inv_m[i] = 0.0;
     s_.vx[i] = s_.vy[i] = s_.fx[i] = s_.fy[i] = 0.0;
@@ -156,6 +157,7 @@ void Engine::compute_forces() {
 
 // ---- integration ------------------------------------------------------------------------
 void Engine::kick(double h) {
+    ++s_.version;
     const std::size_t n = size();
     double* __restrict vxs = s_.vx.data();
     double* __restrict vys = s_.vy.data();
@@ -181,26 +183,52 @@ void Engine::kick(double h) {
     }
 }
 
-double Engine::drift(double h) {
+double Engine::advance_positions(const double* __restrict ux, const double* __restrict uy, double h) {
     const std::size_t n = size();
     double* __restrict xs = s_.x.data();
     double* __restrict ys = s_.y.data();
+    double umax2 = 0.0;
+    int bad = 0;
+#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static) reduction(max : umax2) reduction(| : bad)
+    for (std::size_t i = 0; i < n; ++i) {
+        xs[i] += h * ux[i];
+        ys[i] += h * uy[i];
+        const double u2 = ux[i] * ux[i] + uy[i] * uy[i];
+        umax2 = u2 > umax2 ? u2 : umax2;
+        bad |= !(u2 < std::numeric_limits<double>::infinity());
+    }
+    const double umax = bad ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(umax2);
+    if (contacts_) contacts_->add_travel(h * (bad ? 0.0 : umax));
+    touch_positions();
+    return umax;
+}
+
+double Engine::drift(double h) {
+    last_vmax_ = advance_positions(s_.vx.data(), s_.vy.data(), h);
+    return last_vmax_;
+}
+
+void Engine::move_by(const std::vector<double>& dx, const std::vector<double>& dy, double h) {
+    if (dx.size() != size() || dy.size() != size())
+        throw Error("lattice: move_by needs one displacement per particle, got " + std::to_string(dx.size()) + " and " +
+                    std::to_string(dy.size()) + " for " + std::to_string(size()));
+    advance_positions(dx.data(), dy.data(), h);
+}
+
+double Engine::refresh_max_speed() {
+    const std::size_t n = size();
     const double* __restrict vxs = s_.vx.data();
     const double* __restrict vys = s_.vy.data();
     double vmax2 = 0.0;
     int bad = 0;
 #pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static) reduction(max : vmax2) reduction(| : bad)
     for (std::size_t i = 0; i < n; ++i) {
-        xs[i] += h * vxs[i];
-        ys[i] += h * vys[i];
         const double v2 = vxs[i] * vxs[i] + vys[i] * vys[i];
         vmax2 = v2 > vmax2 ? v2 : vmax2;
         bad |= !(v2 < std::numeric_limits<double>::infinity());
     }
-    const double vmax = bad ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(vmax2);
-    if (contacts_) contacts_->add_travel(h * (bad ? 0.0 : vmax));
-    last_vmax_ = vmax;
-    return vmax;
+    last_vmax_ = bad ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(vmax2);
+    return last_vmax_;
 }
 
 double Engine::kick_drift(double hk, double hd) {
@@ -231,6 +259,7 @@ double Engine::kick_drift(double hk, double hd) {
     }
     const double vmax = bad ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(vmax2);
     if (contacts_) contacts_->add_travel(hd * (bad ? 0.0 : vmax));
+    touch_positions();
     last_vmax_ = vmax;
     return vmax;
 }
@@ -393,6 +422,7 @@ void Engine::import_state(const State& s) {
     s_.fy = s.fy;
     s_.inv_m = s.inv_m;
     s_.removed = s.removed;
+    touch_positions();
     if (links_) {
         links_->restore(s.link_r0, s.link_k, s.link_state, s.stencil);
         contacts_->restore(s.cont_start, s.cont_j, s.list_travel, static_cast<int>(s.rebuilds));

@@ -450,3 +450,19 @@ TEST_CASE("lattice: an engine of particles only has no link network and runs on 
     Engine same(atoms, p, 0.01);
     CHECK_FALSE(same.has_links());
 }
+
+TEST_CASE("lattice: move_by counts in the contact list's travel, so a move past half the skin rebuilds the list", "[lattice][contacts]") {
+    const Geometry g = make_ideal_lattice(12, 12, 50.0);
+    LatticeParams p;
+    p.nx = p.ny = 12;
+    Engine e(g, p, 0.01);
+    const int rebuilds = e.contact_rebuilds();
+    std::vector<double> dx(e.size(), 0.0), dy(e.size(), 0.0);
+    dx[5] = 0.4 * p.contact_skin;  // 2 × travel < skin: no rebuild
+    e.move_by(dx, dy);
+    e.compute_forces();
+    CHECK(e.contact_rebuilds() == rebuilds);
+    e.move_by(dx, dy);  // 2 × 0.8 skin ≥ skin: the candidates may be stale
+    e.compute_forces();
+    CHECK(e.contact_rebuilds() == rebuilds + 1);
+}

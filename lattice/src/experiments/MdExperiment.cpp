@@ -70,7 +70,7 @@ void keep_md_run(run::StepLoop& loop, Engine& e, md::PairTerm& pair, const MdSer
         "pairs", [&pair] { return md::encode_pair_list(pair); },
         [&pair](std::string_view b, const std::string& what) { md::restore_pair_list(pair, b, what); });
     loop.keep(
-        "integrator", [&e] { return md::encode_integrator(e.integrator()); },
+        "integrator", [&e] { return md::encode_integrator(e); },
         [&e](std::string_view b, const std::string& what) { md::restore_integrator(e.integrator(), b, what); });
     for (const auto& [name, rows] : series)
         if (rows)

@@ -48,10 +48,11 @@ void restore_pair_list(PairTerm& pair, std::string_view bytes, const std::string
     pair.restore_list(ref);
 }
 
-std::string encode_integrator(const Integrator& integ) {
+std::string encode_integrator(const Engine& e) {
+    const Integrator& integ = e.integrator();
     ByteWriter w;
     w.str(integ.name());
-    integ.save(w);
+    integ.save(e.state(), w);
     return std::move(w.bytes());
 }
 

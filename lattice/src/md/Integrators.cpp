@@ -17,58 +17,65 @@ namespace {
 
 using State = std::vector<double>;
 
-/// Moves every particle by (dx, dy) through Engine::drift (so the engine's list travel and
-/// step-size bookkeeping see it); dx, dy come back unchanged.
-void displace(Engine& e, State& dx, State& dy) {
-    std::swap(e.vx(), dx);
-    std::swap(e.vy(), dy);
-    e.drift(1.0);
-    std::swap(e.vx(), dx);
-    std::swap(e.vy(), dy);
-}
-/// After velocities were set directly: refresh the engine's max |v| (a zero-length drift).
-void refresh_vmax(Engine& e) { e.drift(0.0); }
-
 void finish(Engine& e, Driver* driver, double h) {
     e.advance_clock(h);
     if (driver) driver->after_forces(e, e.time());
 }
 }  // namespace
 
-// ---- StepRecord -------------------------------------------------------------------------------
-bool StepRecord::matches(const Engine& e) const {
-    const std::size_t n = e.size();
-    if (x.size() != n) return false;
-    const std::size_t b = n * sizeof(double);
-    return std::memcmp(x.data(), e.x().data(), b) == 0 && std::memcmp(y.data(), e.y().data(), b) == 0 &&
-           std::memcmp(vx.data(), e.vx().data(), b) == 0 && std::memcmp(vy.data(), e.vy().data(), b) == 0;
+// ---- HistoryMark ------------------------------------------------------------------------------
+bool HistoryMark::current(const Engine& e) {
+    const ParticleState& s = e.state();
+    if (loaded_) {  // the x, v of the saved step against the state the engine holds (once)
+        loaded_ = false;
+        const std::size_t n = s.size(), b = n * sizeof(double);
+        auto same = [&](const std::vector<double>& a, const std::vector<double>& c) {
+            return a.size() == n && std::memcmp(a.data(), c.data(), b) == 0;
+        };
+        positions_ = same(x_, s.x) && same(y_, s.y);
+        all_ = positions_ && same(vx_, s.vx) && same(vy_, s.vy);
+        version_ = s.version;
+        positions_version_ = s.positions_version;
+        x_ = y_ = vx_ = vy_ = {};
+    }
+    return depends_ == Depends::positions ? positions_ && positions_version_ == s.positions_version
+                                          : all_ && version_ == s.version;
 }
-bool StepRecord::matches_positions(const Engine& e) const {
-    const std::size_t n = e.size();
-    if (x.size() != n) return false;
-    const std::size_t b = n * sizeof(double);
-    return std::memcmp(x.data(), e.x().data(), b) == 0 && std::memcmp(y.data(), e.y().data(), b) == 0;
+
+void HistoryMark::take(const Engine& e) {
+    loaded_ = false;
+    positions_ = all_ = true;
+    version_ = e.state().version;
+    positions_version_ = e.state().positions_version;
 }
-void StepRecord::take(const Engine& e) {
-    x = e.x();
-    y = e.y();
-    vx = e.vx();
-    vy = e.vy();
+
+void HistoryMark::save(const ParticleState& s, ByteWriter& w) const {
+    static const std::vector<double> kNone;
+    if (loaded_) {  // saved again before a step: the mark as it was read
+        for (const auto* v : {&x_, &y_, &vx_, &vy_}) w.vec(*v);
+        return;
+    }
+    const bool positions = positions_ && positions_version_ == s.positions_version;
+    const bool all = all_ && version_ == s.version;  // nothing written since the step
+    w.vec(positions ? s.x : kNone);
+    w.vec(positions ? s.y : kNone);
+    w.vec(all ? s.vx : kNone);
+    w.vec(all ? s.vy : kNone);
 }
-void StepRecord::save(ByteWriter& w) const {
-    for (const auto* v : {&x, &y, &vx, &vy}) w.vec(*v);
-}
-void StepRecord::load(ByteReader& r) {
-    for (auto* v : {&x, &y, &vx, &vy}) *v = r.vec<double>();
+
+void HistoryMark::load(ByteReader& r) {
+    for (auto* v : {&x_, &y_, &vx_, &vy_}) *v = r.vec<double>();
+    loaded_ = true;
+    positions_ = all_ = false;
 }
 
 namespace {
-/// Each vector of `vs`, then the record.
-void save_history(ByteWriter& w, std::initializer_list<const State*> vs, const StepRecord& left) {
+/// Each vector of `vs`, then the mark.
+void save_history(ByteWriter& w, std::initializer_list<const State*> vs, const HistoryMark& left, const ParticleState& s) {
     for (const State* v : vs) w.vec(*v);
-    left.save(w);
+    left.save(s, w);
 }
-void load_history(ByteReader& r, std::initializer_list<State*> vs, StepRecord& left) {
+void load_history(ByteReader& r, std::initializer_list<State*> vs, HistoryMark& left) {
     for (State* v : vs) *v = r.vec<double>();
     left.load(r);
 }
@@ -79,7 +86,7 @@ void PositionVerlet::step(Engine& e, Driver* driver) {
     const std::size_t n = e.size();
     const double h = e.dt(), h2 = h * h;
     const auto& im = e.inv_mass();
-    if (!left_.matches(e)) {  // (re)start: x_{n−1} from x_n, v_n, a_n (Taylor, O(h³))
+    if (!left_.current(e)) {  // (re)start: x_{n−1} from x_n, v_n, a_n (Taylor, O(h³))
         xp_.resize(n);
         yp_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -95,19 +102,19 @@ void PositionVerlet::step(Engine& e, Driver* driver) {
     }
     xp_ = e.x();
     yp_ = e.y();
-    displace(e, dx_, dy_);
+    e.move_by(dx_, dy_);
     if (driver) driver->apply(e, e.time() + h);
     e.compute_forces();
     for (std::size_t i = 0; i < n; ++i) {
         e.vx()[i] = dx_[i] / h + 0.5 * h * e.fx()[i] * im[i];
         e.vy()[i] = dy_[i] / h + 0.5 * h * e.fy()[i] * im[i];
     }
-    refresh_vmax(e);
+    e.refresh_max_speed();
     finish(e, driver, h);
     left_.take(e);
 }
 
-void PositionVerlet::save(ByteWriter& w) const { save_history(w, {&xp_, &yp_}, left_); }
+void PositionVerlet::save(const ParticleState& s, ByteWriter& w) const { save_history(w, {&xp_, &yp_}, left_, s); }
 void PositionVerlet::load(ByteReader& r) { load_history(r, {&xp_, &yp_}, left_); }
 
 // ---- leap-frog ------------------------------------------------------------------------------
@@ -115,7 +122,7 @@ void LeapFrog::step(Engine& e, Driver* driver) {
     const std::size_t n = e.size();
     const double h = e.dt();
     const auto& im = e.inv_mass();
-    if (!left_.matches(e)) {  // (re)start: v_{n+1/2} = v_n + h a_n/2
+    if (!left_.current(e)) {  // (re)start: v_{n+1/2} = v_n + h a_n/2
         uh_.resize(n);
         wh_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -128,23 +135,19 @@ void LeapFrog::step(Engine& e, Driver* driver) {
             wh_[i] += h * e.fy()[i] * im[i];
         }
     }
-    std::swap(e.vx(), uh_);  // drift with the half-step velocities
-    std::swap(e.vy(), wh_);
-    e.drift(h);
-    std::swap(e.vx(), uh_);
-    std::swap(e.vy(), wh_);
+    e.move_by(uh_, wh_, h);  // drift with the half-step velocities
     if (driver) driver->apply(e, e.time() + h);
     e.compute_forces();
     for (std::size_t i = 0; i < n; ++i) {
         e.vx()[i] = uh_[i] + 0.5 * h * e.fx()[i] * im[i];
         e.vy()[i] = wh_[i] + 0.5 * h * e.fy()[i] * im[i];
     }
-    refresh_vmax(e);
+    e.refresh_max_speed();
     finish(e, driver, h);
     left_.take(e);
 }
 
-void LeapFrog::save(ByteWriter& w) const { save_history(w, {&uh_, &wh_}, left_); }
+void LeapFrog::save(const ParticleState& s, ByteWriter& w) const { save_history(w, {&uh_, &wh_}, left_, s); }
 void LeapFrog::load(ByteReader& r) { load_history(r, {&uh_, &wh_}, left_); }
 
 // ---- Beeman ---------------------------------------------------------------------------------
@@ -152,7 +155,7 @@ void Beeman::step(Engine& e, Driver* driver) {
     const std::size_t n = e.size();
     const double h = e.dt(), h2 = h * h;
     const auto& im = e.inv_mass();
-    if (!left_.matches(e)) {  // (re)start: a_{n−1} = a_n
+    if (!left_.current(e)) {  // (re)start: a_{n−1} = a_n
         axp_.resize(n);
         ayp_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -169,7 +172,7 @@ void Beeman::step(Engine& e, Driver* driver) {
         dx_[i] = h * e.vx()[i] + h2 * (4.0 * ax[i] - axp_[i]) / 6.0;
         dy_[i] = h * e.vy()[i] + h2 * (4.0 * ay[i] - ayp_[i]) / 6.0;
     }
-    displace(e, dx_, dy_);
+    e.move_by(dx_, dy_);
     if (driver) driver->apply(e, e.time() + h);
     e.compute_forces();
     for (std::size_t i = 0; i < n; ++i) {
@@ -178,12 +181,12 @@ void Beeman::step(Engine& e, Driver* driver) {
     }
     axp_.swap(ax);
     ayp_.swap(ay);
-    refresh_vmax(e);
+    e.refresh_max_speed();
     finish(e, driver, h);
     left_.take(e);
 }
 
-void Beeman::save(ByteWriter& w) const { save_history(w, {&axp_, &ayp_}, left_); }
+void Beeman::save(const ParticleState& s, ByteWriter& w) const { save_history(w, {&axp_, &ayp_}, left_, s); }
 void Beeman::load(ByteReader& r) { load_history(r, {&axp_, &ayp_}, left_); }
 
 // ---- Gear 5-value predictor–corrector -----------------------------------------------------------
@@ -218,7 +221,7 @@ void Gear5::restart(Engine& e) {
             dx_[i] = x0[i] + s * px[i] - e.x()[i];
             dy_[i] = y0[i] + s * py[i] - e.y()[i];
         }
-        displace(e, dx_, dy_);
+        e.move_by(dx_, dy_);
         e.compute_forces();
         ax.resize(n);
         ay.resize(n);
@@ -280,9 +283,9 @@ void Gear5::step(Engine& e, Driver* driver) {
     const std::size_t n = e.size();
     const double h = e.dt(), h2 = h * h;
     const auto& im = e.inv_mass();
-    const State* pos[2] = {&e.x(), &e.y()};
+    const State* pos[2] = {&std::as_const(e).x(), &std::as_const(e).y()};  // reads: the state's version stays
     const State* frc[2] = {&e.fx(), &e.fy()};
-    if (!left_.matches(e)) restart(e);
+    if (!left_.current(e)) restart(e);
     // predictor (Taylor / Pascal triangle), then move the engine to the predicted positions
     dx_.resize(n);
     dy_.resize(n);
@@ -300,7 +303,7 @@ void Gear5::step(Engine& e, Driver* driver) {
             r3 += 4.0 * r4;
             (*d[c])[i] = r0 - (*pos[c])[i];
         }
-    displace(e, dx_, dy_);
+    e.move_by(dx_, dy_);
     if (driver) driver->apply(e, e.time() + h);
     e.compute_forces();
     // corrector: Δ = δt² a(x_pred)/2 − r2_pred
@@ -310,20 +313,20 @@ void Gear5::step(Engine& e, Driver* driver) {
             for (int k = 0; k < 5; ++k) r_[k][c][i] += kGear5[k] * delta;
             (*d[c])[i] = r_[0][c][i] - (*pos[c])[i];
         }
-    displace(e, dx_, dy_);
+    e.move_by(dx_, dy_);
     for (std::size_t i = 0; i < n; ++i) {
         e.vx()[i] = r_[1][0][i] / h;
         e.vy()[i] = r_[1][1][i] / h;
     }
-    refresh_vmax(e);
+    e.refresh_max_speed();
     finish(e, driver, h);
     left_.take(e);
 }
 
-void Gear5::save(ByteWriter& w) const {
+void Gear5::save(const ParticleState& s, ByteWriter& w) const {
     for (const auto& k : r_)
         for (const auto& c : k) w.vec(c);
-    left_.save(w);
+    left_.save(s, w);
 }
 void Gear5::load(ByteReader& r) {
     for (auto& k : r_)
@@ -342,7 +345,7 @@ void forces_at(Engine& e, const State& q, State& dx, State& dy) {
         dx[i] = q[i] - e.x()[i];
         dy[i] = q[n + i] - e.y()[i];
     }
-    displace(e, dx, dy);
+    e.move_by(dx, dy);
     e.compute_forces();
 }
 void pack(const State& a, const State& b, State& out) {
@@ -361,7 +364,7 @@ struct OdeintVelocityVerlet::Impl {
     boost::numeric::odeint::velocity_verlet<State> stepper;
     State q, v, dx, dy;
     State a;  ///< the stepper's acceleration at the end of the last step (its history; empty before the first)
-    StepRecord left;
+    HistoryMark left{HistoryMark::Depends::positions};  ///< its history is a function of the positions only
 };
 OdeintVelocityVerlet::OdeintVelocityVerlet() : impl_(std::make_unique<Impl>()) {}
 OdeintVelocityVerlet::~OdeintVelocityVerlet() = default;
@@ -370,7 +373,7 @@ void OdeintVelocityVerlet::step(Engine& e, Driver* driver) {
     Impl& m = *impl_;
     const std::size_t n = e.size();
     const double h = e.dt();
-    if (!m.left.matches_positions(e)) m.stepper.reset();  // its stored acceleration is stale
+    if (!m.left.current(e)) m.stepper.reset();  // its stored acceleration is stale
     if (driver) driver->apply(e, e.time() + h);  // driven particles (inv_mass 0) sit at their end-of-step place
     pack(e.x(), e.y(), m.q);
     pack(e.vx(), e.vy(), m.v);
@@ -392,12 +395,12 @@ void OdeintVelocityVerlet::step(Engine& e, Driver* driver) {
         m.a[i] = e.fx()[i] * im[i];
         m.a[n + i] = e.fy()[i] * im[i];
     }
-    refresh_vmax(e);
+    e.refresh_max_speed();
     finish(e, driver, h);
     m.left.take(e);
 }
 
-void OdeintVelocityVerlet::save(ByteWriter& w) const { save_history(w, {&impl_->a}, impl_->left); }
+void OdeintVelocityVerlet::save(const ParticleState& s, ByteWriter& w) const { save_history(w, {&impl_->a}, impl_->left, s); }
 void OdeintVelocityVerlet::load(ByteReader& r) {
     Impl& m = *impl_;
     load_history(r, {&m.a}, m.left);
@@ -444,7 +447,7 @@ void OdeintMcLachlan::step(Engine& e, Driver* driver) {
         e.vx()[i] = m.p[i] * im[i];
         e.vy()[i] = m.p[n + i] * im[i];
     }
-    refresh_vmax(e);
+    e.refresh_max_speed();
     finish(e, driver, h);
 }
 

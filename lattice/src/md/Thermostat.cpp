@@ -34,6 +34,7 @@ void NoseHoover::set_set_point(double T0) {
 
 void NoseHoover::half(Engine& e, double h) {
     const double q = std::exp(-0.5 * xi_ * h);
+    if (q == 1.0) return;  // nothing to scale: the velocities are not written (the inner history stays current)
     const auto& im = e.inv_mass();
     for (std::size_t i = 0; i < e.size(); ++i) {
         if (im[i] == 0.0) continue;
@@ -49,14 +50,14 @@ void NoseHoover::step(Engine& e, Driver* driver) {
     half(e, h);
     inner_->step(e, driver);
     half(e, h);
-    e.drift(0.0);  // refresh the engine's max |v| after the scaling
+    e.refresh_max_speed();  // the guards' max |v| after the scaling
     xi_ += 0.5 * h * w2 * (kinetic_temperature(e) / T0_ - 1.0);  // ξ_{n+1/2} → ξ_{n+1}
 }
 
-void NoseHoover::save(ByteWriter& w) const {
+void NoseHoover::save(const ParticleState& s, ByteWriter& w) const {
     for (double v : {xi_, xi_int_, T0_}) w.f64(v);
     w.str(inner_->name());
-    inner_->save(w);
+    inner_->save(s, w);
 }
 
 void NoseHoover::load(ByteReader& r) {

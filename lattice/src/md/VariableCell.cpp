@@ -149,11 +149,7 @@ void VariableCell::step(Engine& e, Driver* driver) {
         dx_[i] = h.a * sx_[i] + h.b * sy_[i] - e.x()[i];
         dy_[i] = h.c * sx_[i] + h.d * sy_[i] - e.y()[i];
     }
-    std::swap(e.vx(), dx_);
-    std::swap(e.vy(), dy_);
-    e.drift(1.0);
-    std::swap(e.vx(), dx_);
-    std::swap(e.vy(), dy_);
+    e.move_by(dx_, dy_);
     if (driver) driver->apply(e, e.time() + dt);
     e.compute_forces();
     kick_particles(e, 0.5 * dt);
@@ -162,7 +158,7 @@ void VariableCell::step(Engine& e, Driver* driver) {
         e.vy()[i] = h.c * ux_[i] + h.d * uy_[i];
     }
     kick_cell(e, 0.5 * dt);
-    e.drift(0.0);
+    e.refresh_max_speed();
     e.advance_clock(dt);
     if (driver) driver->after_forces(e, e.time());
 }

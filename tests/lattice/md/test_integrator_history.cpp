@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "brittle/common/Error.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/md/Checkpoint.hpp"
 #include "brittle/lattice/md/Integrators.hpp"
@@ -90,7 +91,7 @@ TEST_CASE("md integrators: a run restored from a saved state, pair list and inte
             LjRun a(integrator(name, thermostat));
             for (int s = 0; s < kHalf; ++s) a.e->step();
             const Engine::State mid = a.e->export_state();
-            const std::string list = encode_pair_list(*a.pair), history = encode_integrator(a.e->integrator());
+            const std::string list = encode_pair_list(*a.pair), history = encode_integrator(*a.e);
             const int rebuilds_mid = a.pair->list().rebuilds();
             for (int s = 0; s < kHalf; ++s) a.e->step();
             REQUIRE(a.pair->list().rebuilds() > rebuilds_mid);  // the restored list is rebuilt on the way
@@ -117,10 +118,66 @@ TEST_CASE("md integrators: a run restored from a saved state, pair list and inte
 TEST_CASE("md integrators: a history section of another integrator, or a truncated one, is refused", "[md]") {
     LjRun a(make_integrator("beeman"));
     for (int s = 0; s < 5; ++s) a.e->step();
-    const std::string history = encode_integrator(a.e->integrator());
+    const std::string history = encode_integrator(*a.e);
     auto gear = make_integrator("gear5");
     CHECK_THROWS_WITH(restore_integrator(*gear, history, "test"), Catch::Contains("'beeman'") && Catch::Contains("'gear5'"));
     auto beeman = make_integrator("beeman");
     CHECK_THROWS_AS(restore_integrator(*beeman, history.substr(0, history.size() / 2), "test"), CheckpointError);
     CHECK_THROWS_WITH(make_integrator("rk4"), Catch::Contains("velocity_verlet") && Catch::Contains("odeint_mclachlan_sb3a"));
+}
+
+TEST_CASE("md integrators: the state's version moves on with every write of x or v, and a write restarts a history", "[md]") {
+    LjRun c(make_integrator("gear5"));
+    Engine& e = *c.e;
+    const Engine& ce = e;
+    auto counter = std::make_shared<Counter>();
+    e.add_force_term(counter);
+    const auto v0 = ce.state().version, p0 = ce.state().positions_version;
+    e.compute_forces();
+    (void)ce.x();
+    (void)ce.vx();
+    (void)e.energies();
+    CHECK(ce.state().version == v0);  // reads and force evaluations are no writes
+    e.vx();
+    CHECK(ce.state().version == v0 + 1);
+    CHECK(ce.state().positions_version == p0);  // a velocity write leaves the positions' version
+    e.y();
+    CHECK(ce.state().positions_version == p0 + 1);
+    e.step();  // the first step (re)starts Gear's history: 1 + kRestartEvaluations evaluations
+    long before = counter->calls;
+    e.step();
+    CHECK(counter->calls - before == 1);  // nothing written between the steps: the history goes on
+    e.vx()[3] += 0.0;  // a write that leaves the same bits still counts
+    before = counter->calls;
+    e.step();
+    CHECK(counter->calls - before == 1 + Gear5::kRestartEvaluations);
+    const std::vector<double> none(e.size(), 0.0);
+    e.move_by(none, none);
+    before = counter->calls;
+    e.step();
+    CHECK(counter->calls - before == 1 + Gear5::kRestartEvaluations);
+    const Engine::State s = e.export_state();
+    e.import_state(s);
+    before = counter->calls;
+    e.step();
+    CHECK(counter->calls - before == 1 + Gear5::kRestartEvaluations);
+}
+
+TEST_CASE("md integrators: move_by moves the particles by the displacement, without touching the velocities", "[md]") {
+    LjRun c(make_integrator("velocity_verlet"));
+    Engine& e = *c.e;
+    const Engine& ce = e;
+    const std::vector<double> x0 = ce.x(), y0 = ce.y(), vx0 = ce.vx();
+    std::vector<double> dx(e.size()), dy(e.size());
+    for (std::size_t i = 0; i < e.size(); ++i) {
+        dx[i] = 1e-3 * static_cast<double>(i % 7);
+        dy[i] = -2e-3 * static_cast<double>(i % 5);
+    }
+    e.move_by(dx, dy, 0.5);
+    for (std::size_t i = 0; i < e.size(); i += 13) {
+        CHECK(ce.x()[i] == x0[i] + 0.5 * dx[i]);  // x + h dx, rounded once per operation
+        CHECK(ce.y()[i] == y0[i] + 0.5 * dy[i]);
+    }
+    CHECK(same_bits(ce.vx(), vx0));
+    CHECK_THROWS_AS(e.move_by(std::vector<double>(3, 0.0), dy), brittle::Error);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "brittle/common/Error.hpp"
 #include "brittle/lattice/md/Integrators.hpp"
@@ -92,7 +93,7 @@ TEST_CASE("md integrators: declared stability bound separates bounded from growi
             double amp = 0;
             for (int s = 0; s < 400; ++s) {
                 o.e->step();
-                amp = std::max(amp, std::abs(o.e->x()[0]));
+                amp = std::max(amp, std::abs(std::as_const(*o.e).x()[0]));  // a read: no write between the steps
                 if (!(amp < 1e6)) break;
             }
             INFO(name << " at " << f << " x bound: max |x| = " << amp);

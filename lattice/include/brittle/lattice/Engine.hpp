@@ -131,6 +131,12 @@ struct ParticleState {
     std::vector<std::uint8_t> removed;  ///< 1: taken out of the dynamics (cavity nucleation)
     double t = 0.0;                     ///< time [reduced time]
     std::int64_t steps = 0;             ///< steps taken
+    /// Moves on with every write to x, y, vx or vy (Engine's mutable accessors, kick, drift,
+    /// move_by, import_state, remove_particle): a multistep integrator keeps the version it
+    /// left after its step and restarts its history when the state's version moved on.
+    std::uint64_t version = 0;
+    /// Moves on with every write to x or y: for a history that depends on the positions only.
+    std::uint64_t positions_version = 0;
     std::size_t size() const { return x.size(); }
 };
 
@@ -185,8 +191,9 @@ public:
     virtual int force_evaluations_per_step() const { return 1; }
     /// The history a multistep integrator carries from one step to the next, as a checkpoint
     /// section: load() reads what save() wrote, after which the next step is the one the
-    /// saved integrator would have taken, bit for bit.  Empty for a one-step method.
-    virtual void save(ByteWriter& /*out*/) const {}
+    /// saved integrator would have taken, bit for bit.  `s` is the state of the engine it
+    /// steps (the history's mark, md/Integrators.hpp).  Empty for a one-step method.
+    virtual void save(const ParticleState& /*s*/, ByteWriter& /*out*/) const {}
     virtual void load(ByteReader& /*in*/) {}
 };
 
@@ -234,10 +241,13 @@ public:
     std::size_t size() const { return s_.size(); }
     /// The particles and the clock.
     const ParticleState& state() const { return s_; }
-    std::vector<double>& x() { return s_.x; }
-    std::vector<double>& y() { return s_.y; }
-    std::vector<double>& vx() { return s_.vx; }
-    std::vector<double>& vy() { return s_.vy; }
+    /// Writable positions and velocities.  Taking one counts as a write (the state's version
+    /// moves on, ParticleState::version), so take it afresh for each write rather than keep
+    /// the reference across steps; a read goes through the const overloads.
+    std::vector<double>& x() { touch_positions(); return s_.x; }
+    std::vector<double>& y() { touch_positions(); return s_.y; }
+    std::vector<double>& vx() { ++s_.version; return s_.vx; }
+    std::vector<double>& vy() { ++s_.version; return s_.vy; }
     const std::vector<double>& x() const { return s_.x; }
     const std::vector<double>& y() const { return s_.y; }
     const std::vector<double>& vx() const { return s_.vx; }
@@ -286,6 +296,13 @@ public:
     // primitives the integrators are made of
     void kick(double h);           ///< v += h f/m (and the absorbing-layer damping)
     double drift(double h);        ///< x += h v; returns max |v| (for the list skin and the guards)
+    /// x += h dx, y += h dy (h = 1: a displacement; else a drift along velocities that are not
+    /// the engine's, e.g. leap-frog's half-step ones).  The contact list's travel counts
+    /// h max |d| as a drift's h max |v|; the max |v| the guards test is left as it is.
+    void move_by(const std::vector<double>& dx, const std::vector<double>& dy, double h = 1.0);
+    /// Takes max |v| of the current velocities as the step's speed the guards test (after an
+    /// integrator wrote the velocities itself instead of kicking them); returns it.
+    double refresh_max_speed();
     /// kick(hk) then drift(hd) in one pass over the particles (same result, less memory traffic)
     double kick_drift(double hk, double hd);
     void compute_forces();         ///< f from links and contacts at the current positions
@@ -382,6 +399,9 @@ public:
 
 private:
     template <class F> void for_pairs(F&& visit) const;   ///< visit_pairs without std::function
+    void touch_positions() { ++s_.version; ++s_.positions_version; }
+    /// x += h ux, y += h uy; the contact list's travel += h max |u|; returns max |u| (NaN if not finite).
+    double advance_positions(const double* ux, const double* uy, double h);
 
     LatticeParams p_;
     double dt_;

@@ -17,9 +17,9 @@ class PairTerm;
 std::string encode_pair_list(const PairTerm& pair);
 void restore_pair_list(PairTerm& pair, std::string_view bytes, const std::string& what);
 
-/// The integrator's name and history (Integrator::save) as a section, and back; a section
-/// of another integrator, or a malformed one, is a CheckpointError.
-std::string encode_integrator(const Integrator& integ);
+/// The name and history (Integrator::save) of the integrator of `e` as a section, and back;
+/// a section of another integrator, or a malformed one, is a CheckpointError.
+std::string encode_integrator(const Engine& e);
 void restore_integrator(Integrator& integ, std::string_view bytes, const std::string& what);
 
 }  // namespace brittle::lattice::md

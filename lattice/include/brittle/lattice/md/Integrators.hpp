@@ -12,12 +12,14 @@
 ///
 /// Multistep methods (position Verlet's x_{n−1}, leap-frog's half-step velocities, Beeman's
 /// a_{n−1}, Gear's higher derivatives) keep history; when the engine's positions or velocities
-/// were changed between steps by anyone else (a thermostat, a driver, the user) they restart it
+/// were written between steps by anyone else (a thermostat, a driver, the user) they restart it
 /// from the current x, v, a — so they compose with decorators, at the cost of their history.
-/// They notice such a change by comparing the engine's x, v with a copy of what they left
-/// (StepRecord).  save()/load() carry the history and that copy through a checkpoint, so a
-/// resumed run takes the steps the uninterrupted one took (tests/lattice/md/test_integrators.cpp).
+/// They notice such a write by the particle state's version (ParticleState::version), which
+/// they keep after each step (HistoryMark).  save()/load() carry the history through a
+/// checkpoint, so a resumed run takes the steps the uninterrupted one took
+/// (tests/lattice/md/test_integrator_history.cpp).
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -28,15 +30,29 @@
 
 namespace brittle::lattice::md {
 
-/// The x, v an integrator left in the engine after its last step: the next step restarts
-/// the history unless the engine still holds exactly these.
-struct StepRecord {
-    std::vector<double> x, y, vx, vy;
-    bool matches(const Engine& e) const;            ///< the engine's x, v equal these, bit for bit
-    bool matches_positions(const Engine& e) const;  ///< the engine's x equal these, bit for bit
-    void take(const Engine& e);           ///< copies the engine's x, v
-    void save(ByteWriter& w) const;
+/// Whether an integrator's history still belongs to the engine's state: the state's version
+/// (ParticleState::version, or positions_version for a history of the positions only) after
+/// the integrator's last step.  In a checkpoint the mark is the x, y, vx, vy of that step (the
+/// history section's layout): save() writes the state's arrays while the history is current,
+/// empty ones otherwise (a stale history: the resumed run restarts it, as the uninterrupted
+/// one does), and a loaded mark is compared with the engine's x, v once, at the next step.
+class HistoryMark {
+public:
+    enum class Depends { positions_and_velocities, positions };
+    explicit HistoryMark(Depends d = Depends::positions_and_velocities) : depends_(d) {}
+    /// Whether the history is current for `e` (false before the first step).
+    bool current(const Engine& e);
+    /// After the step: the history belongs to the state `e` holds now.
+    void take(const Engine& e);
+    void save(const ParticleState& s, ByteWriter& w) const;
     void load(ByteReader& r);
+
+private:
+    Depends depends_;
+    bool positions_ = false, all_ = false;  ///< the mark holds for the positions, for x and v (a step was taken, or a loaded mark matched)
+    std::uint64_t version_ = 0, positions_version_ = 0;  ///< the state's versions then
+    bool loaded_ = false;                    ///< a mark read by load(), compared at the next step
+    std::vector<double> x_, y_, vx_, vy_;    ///< that mark's x, v
 };
 
 /// Position (Störmer) Verlet (2.3): x_{n+1} = 2 x_n − x_{n−1} + δt² a_n; the velocity the
@@ -47,12 +63,12 @@ public:
     int order() const override { return 2; }
     double stability_bound() const override { return 2.0; }
     void step(Engine& e, Driver* driver) override;
-    void save(ByteWriter& w) const override;
+    void save(const ParticleState& s, ByteWriter& w) const override;
     void load(ByteReader& r) override;
 
 private:
     std::vector<double> xp_, yp_;  ///< x_{n−1}
-    StepRecord left_;
+    HistoryMark left_;
     std::vector<double> dx_, dy_;  ///< scratch
 };
 
@@ -64,12 +80,12 @@ public:
     int order() const override { return 2; }
     double stability_bound() const override { return 2.0; }
     void step(Engine& e, Driver* driver) override;
-    void save(ByteWriter& w) const override;
+    void save(const ParticleState& s, ByteWriter& w) const override;
     void load(ByteReader& r) override;
 
 private:
     std::vector<double> uh_, wh_;  ///< v_{n+1/2}
-    StepRecord left_;
+    HistoryMark left_;
 };
 
 /// Beeman (1976): x_{n+1} = x_n + δt v_n + δt² (4 a_n − a_{n−1})/6,
@@ -81,12 +97,12 @@ public:
     int order() const override { return 2; }
     double stability_bound() const override { return 2.0; }
     void step(Engine& e, Driver* driver) override;
-    void save(ByteWriter& w) const override;
+    void save(const ParticleState& s, ByteWriter& w) const override;
     void load(ByteReader& r) override;
 
 private:
     std::vector<double> axp_, ayp_;  ///< a_{n−1}
-    StepRecord left_;
+    HistoryMark left_;
     std::vector<double> dx_, dy_;    ///< scratch
 };
 
@@ -101,14 +117,14 @@ public:
     int order() const override { return 5; }  ///< local error O(δt⁶); measured 4.8 at δt = 0.05–0.025 ω⁻¹
     double stability_bound() const override { return 1.114; }
     void step(Engine& e, Driver* driver) override;
-    void save(ByteWriter& w) const override;
+    void save(const ParticleState& s, ByteWriter& w) const override;
     void load(ByteReader& r) override;
     static constexpr int kRestartEvaluations = 6;  ///< force evaluations of restart()
 
 private:
     void restart(Engine& e);  ///< starting derivatives from kRestartEvaluations extra force evaluations
     std::vector<double> r_[5][2];  ///< scaled derivatives, x and y
-    StepRecord left_;
+    HistoryMark left_;
     std::vector<double> dx_, dy_;  ///< scratch
 };
 
@@ -123,7 +139,7 @@ public:
     int order() const override { return 2; }
     double stability_bound() const override { return 2.0; }
     void step(Engine& e, Driver* driver) override;
-    void save(ByteWriter& w) const override;
+    void save(const ParticleState& s, ByteWriter& w) const override;
     void load(ByteReader& r) override;
 
 private:

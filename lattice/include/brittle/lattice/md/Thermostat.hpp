@@ -29,7 +29,7 @@ public:
     double stability_bound() const override { return inner_->stability_bound(); }
     int force_evaluations_per_step() const override { return inner_->force_evaluations_per_step(); }
     void step(Engine& e, Driver* driver) override;
-    void save(ByteWriter& w) const override;
+    void save(const ParticleState& s, ByteWriter& w) const override;
     void load(ByteReader& r) override;
 
     double xi() const { return xi_; }            ///< ξ_H [1/t0]
