@@ -227,7 +227,7 @@ public:
     WallForce(double cx, double cy, double R, double rate, double k_w, double c_w)
         : cx_(cx), cy_(cy), R_(R), rate_(rate), k_w_(k_w), c_w_(c_w) {}
     const char* name() const override { return "cavity_wall"; }
-    void add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) override {
+    void add_forces(const Engine& e, std::span<double> fx, std::span<double> fy) override {
         grow();
         // the first half kick of this step (v_n → v_n+1/2) was made with the previous forces
         double pending = 0.0;

@@ -58,8 +58,10 @@ Engine::Engine(const Geometry& g, const LatticeParams& p, double dt, int threads
     s_.y = g.y;
     s_.vx.assign(n, 0.0);
     s_.vy.assign(n, 0.0);
-    s_.fx.assign(n, 0.0);
-    s_.fy.assign(n, 0.0);
+    // the force arrays half a page from the positions (PageOffsetAllocator.hpp)
+    constexpr std::size_t kHalfPage = PageOffsetAllocator<double>::kPage / 2;
+    s_.fx = ForceArray(n, 0.0, PageOffsetAllocator<double>(page_offset(s_.x.data()) + kHalfPage));
+    s_.fy = ForceArray(n, 0.0, PageOffsetAllocator<double>(page_offset(s_.y.data()) + kHalfPage));
     if (g.mass.empty()) {
         s_.mass.assign(n, kParticleMass);
     } else {
@@ -362,8 +364,8 @@ Engine::State Engine::export_state() const {
     s.y = s_.y;
     s.vx = s_.vx;
     s.vy = s_.vy;
-    s.fx = s_.fx;
-    s.fy = s_.fy;
+    s.fx.assign(s_.fx.begin(), s_.fx.end());
+    s.fy.assign(s_.fy.begin(), s_.fy.end());
     s.inv_m = s_.inv_m;
     s.removed = s_.removed;
     if (links_) {
@@ -418,8 +420,8 @@ void Engine::import_state(const State& s) {
     s_.y = s.y;
     s_.vx = s.vx;
     s_.vy = s.vy;
-    s_.fx = s.fx;
-    s_.fy = s.fy;
+    s_.fx.assign(s.fx.begin(), s.fx.end());  // into the arrays as they are placed
+    s_.fy.assign(s.fy.begin(), s.fy.end());
     s_.inv_m = s.inv_m;
     s_.removed = s.removed;
     touch_positions();

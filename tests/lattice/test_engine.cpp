@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -385,7 +386,7 @@ class Tether final : public ForceTerm {
 public:
     Tether(std::vector<double> x0, std::vector<double> y0, double k) : x0_(std::move(x0)), y0_(std::move(y0)), k_(k) {}
     const char* name() const override { return "tether"; }
-    void add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) override {
+    void add_forces(const Engine& e, std::span<double> fx, std::span<double> fy) override {
         for (std::size_t i = 0; i < e.size(); ++i) {
             fx[i] -= k_ * (e.x()[i] - x0_[i]);
             fy[i] -= k_ * (e.y()[i] - y0_[i]);
@@ -465,4 +466,36 @@ TEST_CASE("lattice: move_by counts in the contact list's travel, so a move past 
     e.move_by(dx, dy);  // 2 × 0.8 skin ≥ skin: the candidates may be stale
     e.compute_forces();
     CHECK(e.contact_rebuilds() == rebuilds + 1);
+}
+
+TEST_CASE("lattice: the force arrays begin half a page from the positions, and keep their place", "[lattice][engine]") {
+    // 4 KiB aliasing (PageOffsetAllocator.hpp): a force loop's stores to f[j] must not share
+    // the low 12 address bits of the loads of x[j]
+    constexpr std::size_t kPage = PageOffsetAllocator<double>::kPage;
+    for (int nx : {4, 200}) {  // small blocks (the heap) and large ones (pages of their own)
+        const Geometry g = make_ideal_lattice(nx, nx, 50.0);
+        LatticeParams p = small_params();
+        p.nx = p.ny = nx;
+        Engine e(g, p, 0.01);
+        const ParticleState& s = e.state();
+        // half a page on, rounded down to a cache line
+        const std::size_t dx = (page_offset(s.fx.data()) + kPage - page_offset(s.x.data())) % kPage;
+        const std::size_t dy = (page_offset(s.fy.data()) + kPage - page_offset(s.y.data())) % kPage;
+        CHECK(dx > kPage / 2 - 64);
+        CHECK(dx <= kPage / 2);
+        CHECK(dy > kPage / 2 - 64);
+        CHECK(dy <= kPage / 2);
+        CHECK(reinterpret_cast<std::uintptr_t>(s.fx.data()) % 64 == 0);  // cache-line aligned
+        const std::size_t at = page_offset(s.fx.data());
+        e.import_state(e.export_state());
+        CHECK(page_offset(e.state().fx.data()) == at);
+    }
+    ForceArray a(10, 1.0, PageOffsetAllocator<double>(1000));
+    CHECK(page_offset(a.data()) == 960);  // rounded down to a cache line
+    a.resize(100000, 2.0);  // growth keeps the offset
+    CHECK(page_offset(a.data()) == 960);
+    ForceArray b;
+    b = a;  // the copy is placed as the original
+    CHECK(page_offset(b.data()) == 960);
+    CHECK(b == a);
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,7 @@ bool crosses_seam(const Geometry& g, std::size_t l) {
     return std::abs(g.x[g.link_j[l]] - g.x[g.link_i[l]]) > 0.5 * g.period_x;
 }
 
-double max_abs(const std::vector<double>& v) {
+double max_abs(std::span<const double> v) {
     double m = 0.0;
     for (double a : v) m = std::max(m, std::abs(a));
     return m;

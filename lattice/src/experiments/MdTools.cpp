@@ -27,7 +27,7 @@ double WallTerm::wall_tangent(double h) const {
     return eps_ * (156.0 * s6 * s6 - 84.0 * s6) / (h * h);
 }
 
-void WallTerm::add_forces(const Engine& e, std::vector<double>& /*fx*/, std::vector<double>& fy) {
+void WallTerm::add_forces(const Engine& e, std::span<double> /*fx*/, std::span<double> fy) {
     double total = 0.0;
     const auto& y = e.y();
     for (std::size_t i = 0; i < e.size(); ++i) {

@@ -284,7 +284,7 @@ void Gear5::step(Engine& e, Driver* driver) {
     const double h = e.dt(), h2 = h * h;
     const auto& im = e.inv_mass();
     const State* pos[2] = {&std::as_const(e).x(), &std::as_const(e).y()};  // reads: the state's version stays
-    const State* frc[2] = {&e.fx(), &e.fy()};
+    const ForceArray* frc[2] = {&e.fx(), &e.fy()};
     if (!left_.current(e)) restart(e);
     // predictor (Taylor / Pascal triangle), then move the engine to the predicted positions
     dx_.resize(n);

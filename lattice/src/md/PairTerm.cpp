@@ -353,7 +353,7 @@ void PairTerm::refresh(const Engine& e) const {
     if (list_.needs_rebuild(e.x(), e.y(), box_)) list_.build(e.x(), e.y(), box_);
 }
 
-void PairTerm::add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) {
+void PairTerm::add_forces(const Engine& e, std::span<double> fx, std::span<double> fy) {
     list_.update(e.x(), e.y(), box_, gx_, gy_);
     const double rc2 = rc_ * rc_;
     std::visit([&](const auto& p) {

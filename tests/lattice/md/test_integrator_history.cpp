@@ -24,7 +24,7 @@ namespace {
 class Counter final : public ForceTerm {
 public:
     const char* name() const override { return "test.counter"; }
-    void add_forces(const Engine&, std::vector<double>&, std::vector<double>&) override { ++calls; }
+    void add_forces(const Engine&, std::span<double>, std::span<double>) override { ++calls; }
     double energy(const Engine&) const override { return 0.0; }
     void visit_pairs(const Engine&, const std::function<void(const PairView&)>&) const override {}
     void add_frequency_rows(const Engine&, std::vector<double>&) const override {}

@@ -21,7 +21,7 @@ class Springs final : public ForceTerm {
 public:
     Springs(const Engine& e, double k) : k_(k), x0_(e.x()), y0_(e.y()) {}
     const char* name() const override { return "test.springs"; }
-    void add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) override {
+    void add_forces(const Engine& e, std::span<double> fx, std::span<double> fy) override {
         for (std::size_t i = 0; i < e.size(); ++i) {
             fx[i] -= k_ * (e.x()[i] - x0_[i]);
             fy[i] -= k_ * (e.y()[i] - y0_[i]);

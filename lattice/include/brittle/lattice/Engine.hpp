@@ -11,11 +11,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "brittle/lattice/LinkLaws.hpp"
+#include "brittle/lattice/PageOffsetAllocator.hpp"
 
 namespace brittle::lattice {
 
@@ -123,7 +125,9 @@ struct Energies {
 struct ParticleState {
     std::vector<double> x, y;    ///< positions [l_c]
     std::vector<double> vx, vy;  ///< velocities [l_c/time]
-    std::vector<double> fx, fy;  ///< forces at the current positions [force]
+    /// Forces at the current positions [force]; their blocks begin half a page from the
+    /// positions' (ForceArray, PageOffsetAllocator.hpp: no 4 KiB aliasing in the force loops).
+    ForceArray fx, fy;
     std::vector<double> mass;    ///< m_i [reduced mass], configuration (from the Geometry)
     /// 1/m_i, or 0 for a particle whose motion is prescribed (driven or removed), which the
     /// integrators then leave to its driver.
@@ -154,7 +158,7 @@ public:
     virtual ~ForceTerm() = default;
     virtual const char* name() const = 0;
     /// Adds its forces at the engine's current positions to fx, fy (the engine's arrays).
-    virtual void add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) = 0;
+    virtual void add_forces(const Engine& e, std::span<double> fx, std::span<double> fy) = 0;
     /// Its potential energy at the current positions [reduced energy].
     virtual double energy(const Engine& e) const = 0;
     /// Calls `visit` for each interacting pair (link = −1, state contact_only, dx/dy set).
@@ -252,8 +256,8 @@ public:
     const std::vector<double>& y() const { return s_.y; }
     const std::vector<double>& vx() const { return s_.vx; }
     const std::vector<double>& vy() const { return s_.vy; }
-    const std::vector<double>& fx() const { return s_.fx; }
-    const std::vector<double>& fy() const { return s_.fy; }
+    const ForceArray& fx() const { return s_.fx; }
+    const ForceArray& fy() const { return s_.fy; }
     /// m_i (Geometry::mass, or kParticleMass): the kinetic energy, the damping layer's energy
     /// and the stability bound use it, also for a driven particle, whose inverse mass is 0.
     const std::vector<double>& mass() const { return s_.mass; }

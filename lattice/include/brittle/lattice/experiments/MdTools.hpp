@@ -23,7 +23,7 @@ class WallTerm final : public ForceTerm {
 public:
     WallTerm(double y_wall, double epsilon = 1.0, double r0 = 1.0) : y_(y_wall), eps_(epsilon), r0_(r0) {}
     const char* name() const override { return "experiments.wall"; }
-    void add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) override;
+    void add_forces(const Engine& e, std::span<double> fx, std::span<double> fy) override;
     double energy(const Engine& e) const override;
     void visit_pairs(const Engine&, const std::function<void(const PairView&)>&) const override {}
     void add_frequency_rows(const Engine& e, std::vector<double>& row) const override;

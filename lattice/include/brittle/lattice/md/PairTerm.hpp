@@ -121,7 +121,7 @@ class PairTerm final : public ForceTerm {
 public:
     PairTerm(PairPotential pot, double cutoff, const Box& box, double skin = 0.3);
     const char* name() const override { return "md.pair"; }
-    void add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) override;
+    void add_forces(const Engine& e, std::span<double> fx, std::span<double> fy) override;
     double energy(const Engine& e) const override;
     void visit_pairs(const Engine& e, const std::function<void(const PairView&)>& visit) const override;
     void add_frequency_rows(const Engine& e, std::vector<double>& row) const override;
