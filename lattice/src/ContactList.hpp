@@ -45,6 +45,9 @@ public:
         travel_ = travel;
         rebuilds_ = rebuilds;
     }
+    /// Its part of a checkpoint (Engine::State::Contacts), and back.
+    Engine::State::Contacts save() const { return {start_, j_, travel_, rebuilds_}; }
+    void load(const Engine::State::Contacts& s) { restore(s.start, s.j, s.travel, static_cast<int>(s.rebuilds)); }
 
 private:
     bool on_;

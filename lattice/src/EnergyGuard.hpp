@@ -25,6 +25,9 @@ public:
         energy0_ = energy0;
         energy0_set_ = set;
     }
+    /// Its part of a checkpoint (Engine::State::Guard), and back.
+    Engine::State::Guard save() const { return {energy0_, energy0_set_}; }
+    void load(const Engine::State::Guard& s) { restore(s.energy0, s.set); }
 
     /// Whether the step that brought the clock to `steps` is checked: the first, every
     /// check_every-th, and any in which a particle moved more than max_step_displacement.

@@ -358,38 +358,27 @@ void Engine::add_force_term(std::shared_ptr<ForceTerm> term) {
 Engine::State Engine::export_state() const {
     State s;
     s.dt = dt_;
-    s.t = s_.t;
-    s.steps = s_.steps;
-    s.x = s_.x;
-    s.y = s_.y;
-    s.vx = s_.vx;
-    s.vy = s_.vy;
-    s.fx.assign(s_.fx.begin(), s_.fx.end());
-    s.fy.assign(s_.fy.begin(), s_.fy.end());
-    s.inv_m = s_.inv_m;
-    s.removed = s_.removed;
+    State::Particles& p = s.particles;
+    p.t = s_.t;
+    p.steps = s_.steps;
+    p.x = s_.x;
+    p.y = s_.y;
+    p.vx = s_.vx;
+    p.vy = s_.vy;
+    p.fx.assign(s_.fx.begin(), s_.fx.end());
+    p.fy.assign(s_.fy.begin(), s_.fy.end());
+    p.inv_m = s_.inv_m;
+    p.removed = s_.removed;
     if (links_) {
-        s.link_i = links_->link_i();
-        s.link_j = links_->link_j();
-        s.link_r0 = links_->link_r0();
-        s.link_k = links_->link_k();
-        s.link_state = links_->link_state();
-        s.broken_log = rupture_->log();
-        s.cont_start = contacts_->start();
-        s.cont_j = contacts_->partners();
-        s.list_travel = contacts_->travel();
-        s.rebuilds = contacts_->rebuilds();
-        s.broken_energy = rupture_->energy();
-        s.stencil = links_->stencil();
+        s.links = {links_->link_i(), links_->link_j(), links_->link_r0(), links_->link_k(), links_->link_state(), links_->stencil()};
+        s.rupture = rupture_->save();
+        s.contacts = contacts_->save();
     } else {
-        s.cont_start.assign(size() + 1, 0);  // an empty contact list, as a lattice without contacts has
+        s.contacts.start.assign(size() + 1, 0);  // an empty contact list, as a lattice without contacts has
     }
-    s.damp_i = damp_i_;
-    s.damp_gamma = damp_gamma_;
-    s.damped_energy = damped_energy_;
+    s.damping = {damp_i_, damp_gamma_, damped_energy_};
+    s.guard = guard_->save();
     s.work_in = work_in_;
-    s.energy0 = guard_->reference();
-    s.energy0_set = guard_->has_reference();
     s.last_vmax = last_vmax_;
     return s;
 }
@@ -397,44 +386,46 @@ Engine::State Engine::export_state() const {
 void Engine::import_state(const State& s) {
     const std::size_t n = size(), nl = links();
     auto refuse = [](const std::string& what) { throw Error("lattice: engine state does not fit this lattice: " + what); };
-    for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.inv_m})
+    const State::Particles& p = s.particles;
+    for (const auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.fx, &p.fy, &p.inv_m})
         if (v->size() != n) refuse("particle arrays of size " + std::to_string(v->size()) + ", lattice has " + std::to_string(n));
-    if (s.removed.size() != n) refuse("removed flags of size " + std::to_string(s.removed.size()));
+    if (p.removed.size() != n) refuse("removed flags of size " + std::to_string(p.removed.size()));
     const std::vector<std::int32_t> none;
-    if (s.link_i != (links_ ? links_->link_i() : none) || s.link_j != (links_ ? links_->link_j() : none)) refuse("link end points differ (another lattice or realization)");
-    if (s.link_r0.size() != nl || s.link_k.size() != nl || s.link_state.size() != nl) refuse("link arrays of another size");
-    if (s.cont_start.size() != n + 1 || (n > 0 && static_cast<std::size_t>(s.cont_start.back()) != s.cont_j.size()))
+    if (s.links.i != (links_ ? links_->link_i() : none) || s.links.j != (links_ ? links_->link_j() : none)) refuse("link end points differ (another lattice or realization)");
+    if (s.links.r0.size() != nl || s.links.k.size() != nl || s.links.state.size() != nl) refuse("link arrays of another size");
+    const State::Contacts& c = s.contacts;
+    if (c.start.size() != n + 1 || (n > 0 && static_cast<std::size_t>(c.start.back()) != c.j.size()))
         refuse("contact list of another size");
-    if (!contacts_ && !s.cont_j.empty()) refuse("contacts for an engine of particles only");
-    if (s.damp_i.size() != s.damp_gamma.size()) refuse("damping layer arrays of different sizes");
+    if (!contacts_ && !c.j.empty()) refuse("contacts for an engine of particles only");
+    if (s.damping.i.size() != s.damping.gamma.size()) refuse("damping layer arrays of different sizes");
     if (s.dt != dt_) refuse("time step " + std::to_string(s.dt) + ", engine has " + std::to_string(dt_));
-    for (std::int32_t l : s.broken_log)
+    for (std::int32_t l : s.rupture.log)
         if (l < 0 || static_cast<std::size_t>(l) >= nl) refuse("broken-link log names link " + std::to_string(l));
-    for (std::int32_t i : s.damp_i)
+    for (std::int32_t i : s.damping.i)
         if (i < 0 || static_cast<std::size_t>(i) >= n) refuse("damping layer names particle " + std::to_string(i));
-    for (std::int32_t j : s.cont_j)
+    for (std::int32_t j : c.j)
         if (j < 0 || static_cast<std::size_t>(j) >= n) refuse("contact list names particle " + std::to_string(j));
-    s_.t = s.t;
-    s_.steps = s.steps;
-    s_.x = s.x;
-    s_.y = s.y;
-    s_.vx = s.vx;
-    s_.vy = s.vy;
-    s_.fx.assign(s.fx.begin(), s.fx.end());  // into the arrays as they are placed
-    s_.fy.assign(s.fy.begin(), s.fy.end());
-    s_.inv_m = s.inv_m;
-    s_.removed = s.removed;
+    s_.t = p.t;
+    s_.steps = p.steps;
+    s_.x = p.x;
+    s_.y = p.y;
+    s_.vx = p.vx;
+    s_.vy = p.vy;
+    s_.fx.assign(p.fx.begin(), p.fx.end());  // into the arrays as they are placed
+    s_.fy.assign(p.fy.begin(), p.fy.end());
+    s_.inv_m = p.inv_m;
+    s_.removed = p.removed;
     touch_positions();
     if (links_) {
-        links_->restore(s.link_r0, s.link_k, s.link_state, s.stencil);
-        contacts_->restore(s.cont_start, s.cont_j, s.list_travel, static_cast<int>(s.rebuilds));
-        rupture_->restore(s.broken_log, s.broken_energy);
+        links_->restore(s.links.r0, s.links.k, s.links.state, s.links.stencil);
+        contacts_->load(c);
+        rupture_->load(s.rupture);
     }
-    damp_i_ = s.damp_i;
-    damp_gamma_ = s.damp_gamma;
-    damped_energy_ = s.damped_energy;
+    damp_i_ = s.damping.i;
+    damp_gamma_ = s.damping.gamma;
+    damped_energy_ = s.damping.energy;
     work_in_ = s.work_in;
-    guard_->restore(s.energy0, s.energy0_set);
+    guard_->load(s.guard);
     last_vmax_ = s.last_vmax;
 }
 // ---- end of state export / import ----------------------------------------------------------

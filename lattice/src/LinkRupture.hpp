@@ -47,6 +47,9 @@ public:
         log_ = std::move(log);
         energy_ = energy;
     }
+    /// Its part of a checkpoint (Engine::State::Rupture), and back.
+    Engine::State::Rupture save() const { return {log_, energy_}; }
+    void load(const Engine::State::Rupture& s) { restore(s.log, s.energy); }
 
 private:
     std::vector<std::int32_t> log_;

@@ -239,65 +239,69 @@ std::optional<CheckpointData> load_checkpoint(const CheckpointPolicy& policy) {
 }
 
 // ---- the engine section -------------------------------------------------------------------
+// The byte layout of docs/scenes/lattice_checkpoint.md ("engine"): the parts of Engine::State
+// field by field in the format's order, which interleaves the parts.
 std::string encode_engine_state(const Engine::State& s) {
     ByteWriter w;
+    const Engine::State::Particles& p = s.particles;
     w.f64(s.dt);
-    w.f64(s.t);
-    w.i64(s.steps);
-    for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.inv_m}) w.vec(*v);
-    w.vec(s.removed);
-    w.vec(s.link_i);
-    w.vec(s.link_j);
-    w.vec(s.link_r0);
-    w.vec(s.link_k);
-    w.vec(s.link_state);
-    w.vec(s.broken_log);
-    w.vec(s.cont_start);
-    w.vec(s.cont_j);
-    w.f64(s.list_travel);
-    w.i64(s.rebuilds);
-    w.vec(s.damp_i);
-    w.vec(s.damp_gamma);
-    w.f64(s.broken_energy);
-    w.f64(s.damped_energy);
+    w.f64(p.t);
+    w.i64(p.steps);
+    for (const auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.fx, &p.fy, &p.inv_m}) w.vec(*v);
+    w.vec(p.removed);
+    w.vec(s.links.i);
+    w.vec(s.links.j);
+    w.vec(s.links.r0);
+    w.vec(s.links.k);
+    w.vec(s.links.state);
+    w.vec(s.rupture.log);
+    w.vec(s.contacts.start);
+    w.vec(s.contacts.j);
+    w.f64(s.contacts.travel);
+    w.i64(s.contacts.rebuilds);
+    w.vec(s.damping.i);
+    w.vec(s.damping.gamma);
+    w.f64(s.rupture.energy);
+    w.f64(s.damping.energy);
     w.f64(s.work_in);
-    w.f64(s.energy0);
-    w.u8(s.energy0_set);
+    w.f64(s.guard.energy0);
+    w.u8(s.guard.set);
     w.f64(s.last_vmax);
-    w.u8(s.stencil);
+    w.u8(s.links.stencil);
     return std::move(w.bytes());
 }
 
 Engine::State decode_engine_state(std::string_view bytes, const std::string& what) {
     ByteReader r(bytes, what + " [engine]");
     Engine::State s;
+    Engine::State::Particles& p = s.particles;
     s.dt = r.f64();
-    s.t = r.f64();
-    s.steps = r.i64();
-    for (auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.inv_m}) *v = r.vec<double>();
-    s.removed = r.vec<std::uint8_t>();
-    s.link_i = r.vec<std::int32_t>();
-    s.link_j = r.vec<std::int32_t>();
-    s.link_r0 = r.vec<double>();
-    s.link_k = r.vec<double>();
-    s.link_state = r.vec<LinkState>();
-    for (LinkState st : s.link_state)
+    p.t = r.f64();
+    p.steps = r.i64();
+    for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.fx, &p.fy, &p.inv_m}) *v = r.vec<double>();
+    p.removed = r.vec<std::uint8_t>();
+    s.links.i = r.vec<std::int32_t>();
+    s.links.j = r.vec<std::int32_t>();
+    s.links.r0 = r.vec<double>();
+    s.links.k = r.vec<double>();
+    s.links.state = r.vec<LinkState>();
+    for (LinkState st : s.links.state)
         if (static_cast<std::uint8_t>(st) > static_cast<std::uint8_t>(LinkState::removed))
             throw CheckpointError(what + " [engine]: link state " + std::to_string(static_cast<int>(st)) + " is not a LinkState");
-    s.broken_log = r.vec<std::int32_t>();
-    s.cont_start = r.vec<std::int64_t>();
-    s.cont_j = r.vec<std::int32_t>();
-    s.list_travel = r.f64();
-    s.rebuilds = r.i64();
-    s.damp_i = r.vec<std::int32_t>();
-    s.damp_gamma = r.vec<double>();
-    s.broken_energy = r.f64();
-    s.damped_energy = r.f64();
+    s.rupture.log = r.vec<std::int32_t>();
+    s.contacts.start = r.vec<std::int64_t>();
+    s.contacts.j = r.vec<std::int32_t>();
+    s.contacts.travel = r.f64();
+    s.contacts.rebuilds = r.i64();
+    s.damping.i = r.vec<std::int32_t>();
+    s.damping.gamma = r.vec<double>();
+    s.rupture.energy = r.f64();
+    s.damping.energy = r.f64();
     s.work_in = r.f64();
-    s.energy0 = r.f64();
-    s.energy0_set = r.u8() != 0;
+    s.guard.energy0 = r.f64();
+    s.guard.set = r.u8() != 0;
     s.last_vmax = r.f64();
-    s.stencil = r.u8() != 0;
+    s.links.stencil = r.u8() != 0;
     r.expect_done();
     return s;
 }

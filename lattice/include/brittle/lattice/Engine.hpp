@@ -373,26 +373,51 @@ public:
     /// saves and restores their own state.  The lateral period (periodic_x) is no state:
     /// it comes with the Geometry, and the minimum image needs nothing stored (the seam
     /// links make link_i/link_j differ, so a non-periodic state is refused on import).
+    /// One part per piece of the engine: the particles, then what each term saves and loads
+    /// itself (LinkForce, LinkRupture, ContactList, EnergyGuard), the damping layer.
     struct State {
-        double dt = 0.0, t = 0.0;
-        std::int64_t steps = 0;
-        std::vector<double> x, y, vx, vy, fx, fy, inv_m;
-        std::vector<std::uint8_t> removed;
-        std::vector<std::int32_t> link_i, link_j;   ///< checked against the lattice on import
-        std::vector<double> link_r0, link_k;
-        std::vector<LinkState> link_state;
-        std::vector<std::int32_t> broken_log;
-        std::vector<std::int64_t> cont_start;       ///< contact candidates (CSR) as last rebuilt
-        std::vector<std::int32_t> cont_j;
-        double list_travel = 0.0;                   ///< Σ max|v| δt since that rebuild
-        std::int64_t rebuilds = 0;
-        std::vector<std::int32_t> damp_i;
-        std::vector<double> damp_gamma;
-        double broken_energy = 0.0, damped_energy = 0.0, work_in = 0.0;
-        double energy0 = 0.0;                       ///< the energy guard's reference
-        bool energy0_set = false;
-        double last_vmax = 0.0;
-        bool stencil = false;                       ///< which force loop was in use
+        double dt = 0.0;  ///< checked against the engine's on import
+        /// The ParticleState without its configuration (the masses come with the Geometry;
+        /// the versions count writes within a run).
+        struct Particles {
+            double t = 0.0;
+            std::int64_t steps = 0;
+            std::vector<double> x, y, vx, vy, fx, fy, inv_m;
+            std::vector<std::uint8_t> removed;
+        } particles;
+        /// The link network (LinkForce::save): end points, checked against the lattice on
+        /// import; rest lengths, stiffnesses and states; which force loop was in use.
+        struct Links {
+            std::vector<std::int32_t> i, j;
+            std::vector<double> r0, k;
+            std::vector<LinkState> state;
+            bool stencil = false;
+        } links;
+        /// The rupture updater (LinkRupture::save): the broken-link log and the energy of the breaks.
+        struct Rupture {
+            std::vector<std::int32_t> log;
+            double energy = 0.0;
+        } rupture;
+        /// The contact candidates (ContactList::save): CSR as last rebuilt, Σ max|v| δt since, rebuilds.
+        struct Contacts {
+            std::vector<std::int64_t> start;
+            std::vector<std::int32_t> j;
+            double travel = 0.0;
+            std::int64_t rebuilds = 0;
+        } contacts;
+        /// The absorbing layer: its particles, their γ and the energy it removed.
+        struct Damping {
+            std::vector<std::int32_t> i;
+            std::vector<double> gamma;
+            double energy = 0.0;
+        } damping;
+        /// The energy guard (EnergyGuard::save): its reference and whether it is set.
+        struct Guard {
+            double energy0 = 0.0;
+            bool set = false;
+        } guard;
+        double work_in = 0.0;    ///< work done by the drivers
+        double last_vmax = 0.0;  ///< max |v| of the last drift
     };
     /// A copy of the state (O(N + links)).
     State export_state() const;
