@@ -370,7 +370,7 @@ Engine::State Engine::export_state() const {
     p.inv_m = s_.inv_m;
     p.removed = s_.removed;
     if (links_) {
-        s.links = {links_->link_i(), links_->link_j(), links_->link_r0(), links_->link_k(), links_->link_state(), links_->stencil()};
+        s.links = links_->save();
         s.rupture = rupture_->save();
         s.contacts = contacts_->save();
     } else {
@@ -417,7 +417,7 @@ void Engine::import_state(const State& s) {
     s_.removed = p.removed;
     touch_positions();
     if (links_) {
-        links_->restore(s.links.r0, s.links.k, s.links.state, s.links.stencil);
+        links_->load(s.links);
         contacts_->load(c);
         rupture_->load(s.rupture);
     }

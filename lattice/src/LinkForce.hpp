@@ -66,6 +66,9 @@ public:
     /// the layouts as the run made them: the constructor's slot order minus the removed links.
     void restore(const std::vector<double>& r0, const std::vector<double>& k, const std::vector<LinkState>& state,
                  bool stencil);
+    /// The network's part of a checkpoint (Engine::State::Links), and back (end points checked by the Engine).
+    Engine::State::Links save() const { return {link_i(), link_j(), link_r0(), link_k(), link_state(), stencil()}; }
+    void load(const Engine::State::Links& s) { restore(s.r0, s.k, s.state, s.stencil); }
 
     /// Calls visit(PairView) for every link that is not removed and every candidate of
     /// `contacts` closer than the contact distance (i < j), with the law's force, tangent
