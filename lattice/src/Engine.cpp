@@ -58,8 +58,10 @@ Engine::Engine(const Geometry& g, const LatticeParams& p, double dt, int threads
     s_.y = g.y;
     s_.vx.assign(n, 0.0);
     s_.vy.assign(n, 0.0);
-    s_.fx.assign(n, 0.0);
-    s_.fy.assign(n, 0.0);
+    // the force arrays half a page from the positions (PageOffsetAllocator.hpp)
+    constexpr std::size_t kHalfPage = PageOffsetAllocator<double>::kPage / 2;
+    s_.fx = ForceArray(n, 0.0, PageOffsetAllocator<double>(page_offset(s_.x.data()) + kHalfPage));
+    s_.fy = ForceArray(n, 0.0, PageOffsetAllocator<double>(page_offset(s_.y.data()) + kHalfPage));
     if (g.mass.empty()) {
         s_.mass.assign(n, kParticleMass);
     } else {
@@ -109,6 +111,7 @@ const Guards& Engine::guards() const { return guard_->guards(); }
 void Engine::set_integrator(std::unique_ptr<Integrator> integ) { integrator_ = std::move(integ); }
 
 void Engine::remove_particle(std::size_t i) {
+    ++s_.version;
     s_.removed[i] = 1;
     s_.inv_m[i] = 0.0;
     s_.vx[i] = s_.vy[i] = s_.fx[i] = s_.fy[i] = 0.0;
@@ -176,6 +179,7 @@ void Engine::compute_forces() {
 
 // ---- integration ------------------------------------------------------------------------
 void Engine::kick(double h) {
+    ++s_.version;
     const std::size_t n = size();
     double* __restrict vxs = s_.vx.data();
     double* __restrict vys = s_.vy.data();
@@ -202,28 +206,33 @@ void Engine::kick(double h) {
 }
 
 namespace {
-/// The largest squared speed of the particles a motion pass visited, and a probe that is 0
-/// while every speed is finite and NaN after an inf or a NaN.  Both combine in any order
-/// (max, and a sum of zeros or NaN), so the result does not depend on the thread count.
+/// The largest squared speed (or displacement rate) of the particles a motion pass visited,
+/// and a probe that is 0 while every one is finite and NaN after an inf or a NaN.  Both
+/// combine in any order (max, and a sum of zeros or NaN), so the result does not depend on
+/// the thread count.
 struct MotionSummary {
     double vmax2 = 0.0, probe = 0.0;
 };
 
-/// Drift x += h v of particles [i0, i1) (kick first, v += hk f / m, when `Kick`).  One
-/// vector loop with the speed maximum as a vector reduction (no loop-carried scalar chain).
+/// Particles [i0, i1): with `Kick`, v += hk f / m, then x += hd v; without, x += hd u.  One
+/// vector loop with the maximum as a vector reduction (no loop-carried scalar chain).
 template <bool Kick>
 MotionSummary move_range(std::size_t i0, std::size_t i1, double hk, double hd, double* __restrict xs,
-                         double* __restrict ys, double* __restrict vxs, double* __restrict vys,
-                         const double* __restrict fxs, const double* __restrict fys, const double* __restrict im) {
+                         double* __restrict ys, const double* __restrict ux, const double* __restrict uy,
+                         double* __restrict vxs, double* __restrict vys, const double* __restrict fxs,
+                         const double* __restrict fys, const double* __restrict im) {
     double vmax2 = 0.0, probe = 0.0;
 #pragma omp simd reduction(max : vmax2) reduction(+ : probe)
     for (std::size_t i = i0; i < i1; ++i) {
-        double vx = vxs[i], vy = vys[i];
+        double vx, vy;
         if constexpr (Kick) {
-            vx += hk * fxs[i] * im[i];
-            vy += hk * fys[i] * im[i];
+            vx = vxs[i] + hk * fxs[i] * im[i];
+            vy = vys[i] + hk * fys[i] * im[i];
             vxs[i] = vx;
             vys[i] = vy;
+        } else {
+            vx = ux[i];
+            vy = uy[i];
         }
         xs[i] += hd * vx;
         ys[i] += hd * vy;
@@ -234,23 +243,25 @@ MotionSummary move_range(std::size_t i0, std::size_t i1, double hk, double hd, d
     return {vmax2, probe};
 }
 
-/// move_range over all n particles, split in one static chunk per thread.
+/// move_range over all n particles, split in one static chunk per thread (Kick: the
+/// velocities and forces of `s`; else the rates ux, uy).
 template <bool Kick>
-MotionSummary move_all(std::size_t n, int threads, double hk, double hd, ParticleState& s) {
+MotionSummary move_all(std::size_t n, int threads, double hk, double hd, ParticleState& s, const double* ux,
+                       const double* uy) {
     double* xs = s.x.data();
     double* ys = s.y.data();
-    double* vxs = s.vx.data();
-    double* vys = s.vy.data();
+    double* vxs = Kick ? s.vx.data() : nullptr;
+    double* vys = Kick ? s.vy.data() : nullptr;
     const double* fxs = s.fx.data();
     const double* fys = s.fy.data();
     const double* im = s.inv_m.data();
-    if (threads <= 1) return move_range<Kick>(0, n, hk, hd, xs, ys, vxs, vys, fxs, fys, im);
+    if (threads <= 1) return move_range<Kick>(0, n, hk, hd, xs, ys, ux, uy, vxs, vys, fxs, fys, im);
     double vmax2 = 0.0, probe = 0.0;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(max : vmax2) reduction(+ : probe)
     for (int t = 0; t < threads; ++t) {
         const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
         const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
-        const MotionSummary m = move_range<Kick>(i0, i1, hk, hd, xs, ys, vxs, vys, fxs, fys, im);
+        const MotionSummary m = move_range<Kick>(i0, i1, hk, hd, xs, ys, ux, uy, vxs, vys, fxs, fys, im);
         vmax2 = m.vmax2 > vmax2 ? m.vmax2 : vmax2;
         probe += m.probe;
     }
@@ -262,13 +273,41 @@ double Engine::finish_motion(double vmax2, double probe, double hd) {
     const bool bad = !(probe == 0.0);
     const double vmax = bad ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(vmax2);
     if (contacts_) contacts_->add_travel(hd * (bad ? 0.0 : vmax));
-    last_vmax_ = vmax;
+    touch_positions();
     return vmax;
 }
 
-double Engine::drift(double h) {
-    const MotionSummary m = move_all<false>(size(), threads_, 0.0, h, s_);
+double Engine::advance_positions(const double* ux, const double* uy, double h) {
+    const MotionSummary m = move_all<false>(size(), threads_, 0.0, h, s_, ux, uy);
     return finish_motion(m.vmax2, m.probe, h);
+}
+
+double Engine::drift(double h) {
+    last_vmax_ = advance_positions(s_.vx.data(), s_.vy.data(), h);
+    return last_vmax_;
+}
+
+void Engine::move_by(const std::vector<double>& dx, const std::vector<double>& dy, double h) {
+    if (dx.size() != size() || dy.size() != size())
+        throw Error("lattice: move_by needs one displacement per particle, got " + std::to_string(dx.size()) + " and " +
+                    std::to_string(dy.size()) + " for " + std::to_string(size()));
+    advance_positions(dx.data(), dy.data(), h);
+}
+
+double Engine::refresh_max_speed() {
+    const std::size_t n = size();
+    const double* __restrict vxs = s_.vx.data();
+    const double* __restrict vys = s_.vy.data();
+    double vmax2 = 0.0;
+    int bad = 0;
+#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static) reduction(max : vmax2) reduction(| : bad)
+    for (std::size_t i = 0; i < n; ++i) {
+        const double v2 = vxs[i] * vxs[i] + vys[i] * vys[i];
+        vmax2 = v2 > vmax2 ? v2 : vmax2;
+        bad |= !(v2 < std::numeric_limits<double>::infinity());
+    }
+    last_vmax_ = bad ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(vmax2);
+    return last_vmax_;
 }
 
 double Engine::kick_drift(double hk, double hd) {
@@ -276,8 +315,9 @@ double Engine::kick_drift(double hk, double hd) {
         kick(hk);
         return drift(hd);
     }
-    const MotionSummary m = move_all<true>(size(), threads_, hk, hd, s_);
-    return finish_motion(m.vmax2, m.probe, hd);
+    const MotionSummary m = move_all<true>(size(), threads_, hk, hd, s_, nullptr, nullptr);
+    last_vmax_ = finish_motion(m.vmax2, m.probe, hd);
+    return last_vmax_;
 }
 
 void VelocityVerlet::step(Engine& e, Driver* driver) {
@@ -372,38 +412,27 @@ void Engine::add_force_term(std::shared_ptr<ForceTerm> term) {
 Engine::State Engine::export_state() const {
     State s;
     s.dt = dt_;
-    s.t = s_.t;
-    s.steps = s_.steps;
-    s.x = s_.x;
-    s.y = s_.y;
-    s.vx = s_.vx;
-    s.vy = s_.vy;
-    s.fx = s_.fx;
-    s.fy = s_.fy;
-    s.inv_m = s_.inv_m;
-    s.removed = s_.removed;
+    State::Particles& p = s.particles;
+    p.t = s_.t;
+    p.steps = s_.steps;
+    p.x = s_.x;
+    p.y = s_.y;
+    p.vx = s_.vx;
+    p.vy = s_.vy;
+    p.fx.assign(s_.fx.begin(), s_.fx.end());
+    p.fy.assign(s_.fy.begin(), s_.fy.end());
+    p.inv_m = s_.inv_m;
+    p.removed = s_.removed;
     if (links_) {
-        s.link_i = links_->link_i();
-        s.link_j = links_->link_j();
-        s.link_r0 = links_->link_r0();
-        s.link_k = links_->link_k();
-        s.link_state = links_->link_state();
-        s.broken_log = rupture_->log();
-        s.cont_start = contacts_->start();
-        s.cont_j = contacts_->partners();
-        s.list_travel = contacts_->travel();
-        s.rebuilds = contacts_->rebuilds();
-        s.broken_energy = rupture_->energy();
-        s.stencil = links_->stencil();
+        s.links = links_->save();
+        s.rupture = rupture_->save();
+        s.contacts = contacts_->save();
     } else {
-        s.cont_start.assign(size() + 1, 0);  // an empty contact list, as a lattice without contacts has
+        s.contacts.start.assign(size() + 1, 0);  // an empty contact list, as a lattice without contacts has
     }
-    s.damp_i = damp_i_;
-    s.damp_gamma = damp_gamma_;
-    s.damped_energy = damped_energy_;
+    s.damping = {damp_i_, damp_gamma_, damped_energy_};
+    s.guard = guard_->save();
     s.work_in = work_in_;
-    s.energy0 = guard_->reference();
-    s.energy0_set = guard_->has_reference();
     s.last_vmax = last_vmax_;
     return s;
 }
@@ -411,43 +440,46 @@ Engine::State Engine::export_state() const {
 void Engine::import_state(const State& s) {
     const std::size_t n = size(), nl = links();
     auto refuse = [](const std::string& what) { throw Error("lattice: engine state does not fit this lattice: " + what); };
-    for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.fx, &s.fy, &s.inv_m})
+    const State::Particles& p = s.particles;
+    for (const auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.fx, &p.fy, &p.inv_m})
         if (v->size() != n) refuse("particle arrays of size " + std::to_string(v->size()) + ", lattice has " + std::to_string(n));
-    if (s.removed.size() != n) refuse("removed flags of size " + std::to_string(s.removed.size()));
+    if (p.removed.size() != n) refuse("removed flags of size " + std::to_string(p.removed.size()));
     const std::vector<std::int32_t> none;
-    if (s.link_i != (links_ ? links_->link_i() : none) || s.link_j != (links_ ? links_->link_j() : none)) refuse("link end points differ (another lattice or realization)");
-    if (s.link_r0.size() != nl || s.link_k.size() != nl || s.link_state.size() != nl) refuse("link arrays of another size");
-    if (s.cont_start.size() != n + 1 || (n > 0 && static_cast<std::size_t>(s.cont_start.back()) != s.cont_j.size()))
+    if (s.links.i != (links_ ? links_->link_i() : none) || s.links.j != (links_ ? links_->link_j() : none)) refuse("link end points differ (another lattice or realization)");
+    if (s.links.r0.size() != nl || s.links.k.size() != nl || s.links.state.size() != nl) refuse("link arrays of another size");
+    const State::Contacts& c = s.contacts;
+    if (c.start.size() != n + 1 || (n > 0 && static_cast<std::size_t>(c.start.back()) != c.j.size()))
         refuse("contact list of another size");
-    if (!contacts_ && !s.cont_j.empty()) refuse("contacts for an engine of particles only");
-    if (s.damp_i.size() != s.damp_gamma.size()) refuse("damping layer arrays of different sizes");
+    if (!contacts_ && !c.j.empty()) refuse("contacts for an engine of particles only");
+    if (s.damping.i.size() != s.damping.gamma.size()) refuse("damping layer arrays of different sizes");
     if (s.dt != dt_) refuse("time step " + std::to_string(s.dt) + ", engine has " + std::to_string(dt_));
-    for (std::int32_t l : s.broken_log)
+    for (std::int32_t l : s.rupture.log)
         if (l < 0 || static_cast<std::size_t>(l) >= nl) refuse("broken-link log names link " + std::to_string(l));
-    for (std::int32_t i : s.damp_i)
+    for (std::int32_t i : s.damping.i)
         if (i < 0 || static_cast<std::size_t>(i) >= n) refuse("damping layer names particle " + std::to_string(i));
-    for (std::int32_t j : s.cont_j)
+    for (std::int32_t j : c.j)
         if (j < 0 || static_cast<std::size_t>(j) >= n) refuse("contact list names particle " + std::to_string(j));
-    s_.t = s.t;
-    s_.steps = s.steps;
-    s_.x = s.x;
-    s_.y = s.y;
-    s_.vx = s.vx;
-    s_.vy = s.vy;
-    s_.fx = s.fx;
-    s_.fy = s.fy;
-    s_.inv_m = s.inv_m;
-    s_.removed = s.removed;
+    s_.t = p.t;
+    s_.steps = p.steps;
+    s_.x = p.x;
+    s_.y = p.y;
+    s_.vx = p.vx;
+    s_.vy = p.vy;
+    s_.fx.assign(p.fx.begin(), p.fx.end());  // into the arrays as they are placed
+    s_.fy.assign(p.fy.begin(), p.fy.end());
+    s_.inv_m = p.inv_m;
+    s_.removed = p.removed;
+    touch_positions();
     if (links_) {
-        links_->restore(s.link_r0, s.link_k, s.link_state, s.stencil);
-        contacts_->restore(s.cont_start, s.cont_j, s.list_travel, static_cast<int>(s.rebuilds));
-        rupture_->restore(s.broken_log, s.broken_energy);
+        links_->load(s.links);
+        contacts_->load(c);
+        rupture_->load(s.rupture);
     }
-    damp_i_ = s.damp_i;
-    damp_gamma_ = s.damp_gamma;
-    damped_energy_ = s.damped_energy;
+    damp_i_ = s.damping.i;
+    damp_gamma_ = s.damping.gamma;
+    damped_energy_ = s.damping.energy;
     work_in_ = s.work_in;
-    guard_->restore(s.energy0, s.energy0_set);
+    guard_->load(s.guard);
     last_vmax_ = s.last_vmax;
 }
 // ---- end of state export / import ----------------------------------------------------------

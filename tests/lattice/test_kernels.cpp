@@ -54,7 +54,8 @@ Engine run(KernelIsa isa, Layout layout, int steps) {
     return e;
 }
 
-double max_abs_difference(const std::vector<double>& a, const std::vector<double>& b) {
+template <class A, class B>
+double max_abs_difference(const A& a, const B& b) {
     double d = 0.0;
     for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
     return d;

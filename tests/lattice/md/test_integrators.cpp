@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "brittle/common/Error.hpp"
 #include "brittle/lattice/md/Integrators.hpp"
@@ -20,7 +21,7 @@ class Springs final : public ForceTerm {
 public:
     Springs(const Engine& e, double k) : k_(k), x0_(e.x()), y0_(e.y()) {}
     const char* name() const override { return "test.springs"; }
-    void add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) override {
+    void add_forces(const Engine& e, std::span<double> fx, std::span<double> fy) override {
         for (std::size_t i = 0; i < e.size(); ++i) {
             fx[i] -= k_ * (e.x()[i] - x0_[i]);
             fy[i] -= k_ * (e.y()[i] - y0_[i]);
@@ -92,7 +93,7 @@ TEST_CASE("md integrators: declared stability bound separates bounded from growi
             double amp = 0;
             for (int s = 0; s < 400; ++s) {
                 o.e->step();
-                amp = std::max(amp, std::abs(o.e->x()[0]));
+                amp = std::max(amp, std::abs(std::as_const(*o.e).x()[0]));  // a read: no write between the steps
                 if (!(amp < 1e6)) break;
             }
             INFO(name << " at " << f << " x bound: max |x| = " << amp);

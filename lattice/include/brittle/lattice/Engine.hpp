@@ -11,11 +11,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "brittle/lattice/LinkLaws.hpp"
+#include "brittle/lattice/PageOffsetAllocator.hpp"
 
 namespace brittle::lattice {
 
@@ -138,7 +140,9 @@ struct Energies {
 struct ParticleState {
     std::vector<double> x, y;    ///< positions [l_c]
     std::vector<double> vx, vy;  ///< velocities [l_c/time]
-    std::vector<double> fx, fy;  ///< forces at the current positions [force]
+    /// Forces at the current positions [force]; their blocks begin half a page from the
+    /// positions' (ForceArray, PageOffsetAllocator.hpp: no 4 KiB aliasing in the force loops).
+    ForceArray fx, fy;
     std::vector<double> mass;    ///< m_i [reduced mass], configuration (from the Geometry)
     /// 1/m_i, or 0 for a particle whose motion is prescribed (driven or removed), which the
     /// integrators then leave to its driver.
@@ -146,6 +150,12 @@ struct ParticleState {
     std::vector<std::uint8_t> removed;  ///< 1: taken out of the dynamics (cavity nucleation)
     double t = 0.0;                     ///< time [reduced time]
     std::int64_t steps = 0;             ///< steps taken
+    /// Moves on with every write to x, y, vx or vy (Engine's mutable accessors, kick, drift,
+    /// move_by, import_state, remove_particle): a multistep integrator keeps the version it
+    /// left after its step and restarts its history when the state's version moved on.
+    std::uint64_t version = 0;
+    /// Moves on with every write to x or y: for a history that depends on the positions only.
+    std::uint64_t positions_version = 0;
     std::size_t size() const { return x.size(); }
 };
 
@@ -163,7 +173,7 @@ public:
     virtual ~ForceTerm() = default;
     virtual const char* name() const = 0;
     /// Adds its forces at the engine's current positions to fx, fy (the engine's arrays).
-    virtual void add_forces(const Engine& e, std::vector<double>& fx, std::vector<double>& fy) = 0;
+    virtual void add_forces(const Engine& e, std::span<double> fx, std::span<double> fy) = 0;
     /// Its potential energy at the current positions [reduced energy].
     virtual double energy(const Engine& e) const = 0;
     /// Calls `visit` for each interacting pair (link = −1, state contact_only, dx/dy set).
@@ -200,8 +210,9 @@ public:
     virtual int force_evaluations_per_step() const { return 1; }
     /// The history a multistep integrator carries from one step to the next, as a checkpoint
     /// section: load() reads what save() wrote, after which the next step is the one the
-    /// saved integrator would have taken, bit for bit.  Empty for a one-step method.
-    virtual void save(ByteWriter& /*out*/) const {}
+    /// saved integrator would have taken, bit for bit.  `s` is the state of the engine it
+    /// steps (the history's mark, md/Integrators.hpp).  Empty for a one-step method.
+    virtual void save(const ParticleState& /*s*/, ByteWriter& /*out*/) const {}
     virtual void load(ByteReader& /*in*/) {}
 };
 
@@ -249,16 +260,19 @@ public:
     std::size_t size() const { return s_.size(); }
     /// The particles and the clock.
     const ParticleState& state() const { return s_; }
-    std::vector<double>& x() { return s_.x; }
-    std::vector<double>& y() { return s_.y; }
-    std::vector<double>& vx() { return s_.vx; }
-    std::vector<double>& vy() { return s_.vy; }
+    /// Writable positions and velocities.  Taking one counts as a write (the state's version
+    /// moves on, ParticleState::version), so take it afresh for each write rather than keep
+    /// the reference across steps; a read goes through the const overloads.
+    std::vector<double>& x() { touch_positions(); return s_.x; }
+    std::vector<double>& y() { touch_positions(); return s_.y; }
+    std::vector<double>& vx() { ++s_.version; return s_.vx; }
+    std::vector<double>& vy() { ++s_.version; return s_.vy; }
     const std::vector<double>& x() const { return s_.x; }
     const std::vector<double>& y() const { return s_.y; }
     const std::vector<double>& vx() const { return s_.vx; }
     const std::vector<double>& vy() const { return s_.vy; }
-    const std::vector<double>& fx() const { return s_.fx; }
-    const std::vector<double>& fy() const { return s_.fy; }
+    const ForceArray& fx() const { return s_.fx; }
+    const ForceArray& fy() const { return s_.fy; }
     /// m_i (Geometry::mass, or kParticleMass): the kinetic energy, the damping layer's energy
     /// and the stability bound use it, also for a driven particle, whose inverse mass is 0.
     const std::vector<double>& mass() const { return s_.mass; }
@@ -301,6 +315,13 @@ public:
     // primitives the integrators are made of
     void kick(double h);           ///< v += h f/m (and the absorbing-layer damping)
     double drift(double h);        ///< x += h v; returns max |v| (for the list skin and the guards)
+    /// x += h dx, y += h dy (h = 1: a displacement; else a drift along velocities that are not
+    /// the engine's, e.g. leap-frog's half-step ones).  The contact list's travel counts
+    /// h max |d| as a drift's h max |v|; the max |v| the guards test is left as it is.
+    void move_by(const std::vector<double>& dx, const std::vector<double>& dy, double h = 1.0);
+    /// Takes max |v| of the current velocities as the step's speed the guards test (after an
+    /// integrator wrote the velocities itself instead of kicking them); returns it.
+    double refresh_max_speed();
     /// kick(hk) then drift(hd) in one pass over the particles (same result, less memory traffic)
     double kick_drift(double hk, double hd);
     void compute_forces();         ///< f from links and contacts at the current positions
@@ -373,26 +394,51 @@ public:
     /// saves and restores their own state.  The lateral period (periodic_x) is no state:
     /// it comes with the Geometry, and the minimum image needs nothing stored (the seam
     /// links make link_i/link_j differ, so a non-periodic state is refused on import).
+    /// One part per piece of the engine: the particles, then what each term saves and loads
+    /// itself (LinkForce, LinkRupture, ContactList, EnergyGuard), the damping layer.
     struct State {
-        double dt = 0.0, t = 0.0;
-        std::int64_t steps = 0;
-        std::vector<double> x, y, vx, vy, fx, fy, inv_m;
-        std::vector<std::uint8_t> removed;
-        std::vector<std::int32_t> link_i, link_j;   ///< checked against the lattice on import
-        std::vector<double> link_r0, link_k;
-        std::vector<LinkState> link_state;
-        std::vector<std::int32_t> broken_log;
-        std::vector<std::int64_t> cont_start;       ///< contact candidates (CSR) as last rebuilt
-        std::vector<std::int32_t> cont_j;
-        double list_travel = 0.0;                   ///< Σ max|v| δt since that rebuild
-        std::int64_t rebuilds = 0;
-        std::vector<std::int32_t> damp_i;
-        std::vector<double> damp_gamma;
-        double broken_energy = 0.0, damped_energy = 0.0, work_in = 0.0;
-        double energy0 = 0.0;                       ///< the energy guard's reference
-        bool energy0_set = false;
-        double last_vmax = 0.0;
-        bool stencil = false;                       ///< which force loop was in use
+        double dt = 0.0;  ///< checked against the engine's on import
+        /// The ParticleState without its configuration (the masses come with the Geometry;
+        /// the versions count writes within a run).
+        struct Particles {
+            double t = 0.0;
+            std::int64_t steps = 0;
+            std::vector<double> x, y, vx, vy, fx, fy, inv_m;
+            std::vector<std::uint8_t> removed;
+        } particles;
+        /// The link network (LinkForce::save): end points, checked against the lattice on
+        /// import; rest lengths, stiffnesses and states; which force loop was in use.
+        struct Links {
+            std::vector<std::int32_t> i, j;
+            std::vector<double> r0, k;
+            std::vector<LinkState> state;
+            bool stencil = false;
+        } links;
+        /// The rupture updater (LinkRupture::save): the broken-link log and the energy of the breaks.
+        struct Rupture {
+            std::vector<std::int32_t> log;
+            double energy = 0.0;
+        } rupture;
+        /// The contact candidates (ContactList::save): CSR as last rebuilt, Σ max|v| δt since, rebuilds.
+        struct Contacts {
+            std::vector<std::int64_t> start;
+            std::vector<std::int32_t> j;
+            double travel = 0.0;
+            std::int64_t rebuilds = 0;
+        } contacts;
+        /// The absorbing layer: its particles, their γ and the energy it removed.
+        struct Damping {
+            std::vector<std::int32_t> i;
+            std::vector<double> gamma;
+            double energy = 0.0;
+        } damping;
+        /// The energy guard (EnergyGuard::save): its reference and whether it is set.
+        struct Guard {
+            double energy0 = 0.0;
+            bool set = false;
+        } guard;
+        double work_in = 0.0;    ///< work done by the drivers
+        double last_vmax = 0.0;  ///< max |v| of the last drift
     };
     /// A copy of the state (O(N + links)).
     State export_state() const;
@@ -403,9 +449,12 @@ public:
 
 private:
     template <class F> void for_pairs(F&& visit) const;   ///< visit_pairs without std::function
-    /// After a drift by hd: max |v| from the pass's largest v² (NaN when `probe` says a speed
-    /// was not finite), the contact list's travel, last_vmax_.
+    /// After a motion pass by hd: max |v| from the pass's largest v² (NaN when `probe` says a
+    /// speed was not finite); counts the contact list's travel and the state's version.
     double finish_motion(double vmax2, double probe, double hd);
+    void touch_positions() { ++s_.version; ++s_.positions_version; }
+    /// x += h ux, y += h uy; the contact list's travel += h max |u|; returns max |u| (NaN if not finite).
+    double advance_positions(const double* ux, const double* uy, double h);
 
     LatticeParams p_;
     double dt_;
