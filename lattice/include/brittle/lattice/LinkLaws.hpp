@@ -34,13 +34,8 @@ inline constexpr double kExpm1Clamp = 8.0;
 /// expm1(2y) = e (e + 2) restore expm1(x).  Agrees with std::expm1 to ~1e-13 relative
 /// on |x| ≤ 8 (tests); force and energy use the same function, so F = −dV/dr holds exactly.
 /// Always inlined: a call in the force loops would stop them from vectorizing.
-///
-/// `bound` is the clamp (kExpm1Clamp): the force loops pass it from the law object, so that it
-/// is not a compile-time constant there; with a constant the optimizer splits the loop into a
-/// path per clamped side (the polynomial folds to a constant on each) and the AVX2 code then
-/// needs masked stores, several times slower than plain ones on AMD CPUs.
-[[gnu::always_inline]] inline double fast_expm1(double x, double bound) noexcept {
-    x = x > bound ? bound : (x < -bound ? -bound : x);
+[[gnu::always_inline]] inline double fast_expm1(double x) noexcept {
+    x = x > kExpm1Clamp ? kExpm1Clamp : (x < -kExpm1Clamp ? -kExpm1Clamp : x);
     const double y = x * 0.125;
     // Estrin evaluation of Σ_{n=1}^{15} y^n / n!
     const double y2 = y * y, y4 = y2 * y2, y8 = y4 * y4;
@@ -56,8 +51,6 @@ inline constexpr double kExpm1Clamp = 8.0;
     e = e * (e + 2.0);
     return e;
 }
-/// fast_expm1 with the clamp kExpm1Clamp.
-[[gnu::always_inline]] inline double fast_expm1(double x) noexcept { return fast_expm1(x, kExpm1Clamp); }
 
 /// One parameter of a link law, as brittle-lammps's styles take it on their command lines
 /// (`bond_style brittle LAW P1 P2 …`, `pair_style brittle/contact LAW C1 C2 … LAMBDA K`) and
@@ -101,7 +94,6 @@ struct BornMayerCompression {
     static constexpr const char* kName = "born_mayer";          ///< the scene's lattice.compression value
     static constexpr const char* kLabel = "Born-Mayer (2.16)";  ///< for file headers
     double B = 5.0;  ///< wall steepness [-] (book: 5, 8, 10)
-    double expm1_bound = kExpm1Clamp;  ///< fast_expm1's clamp, read at run time by the force loops (not a parameter)
     static constexpr std::array<LawParameter, 1> kParameters{{{"B", true, false}}};  ///< B, also of the contacts
     std::array<double, 1> parameters() const noexcept { return {B}; }
     static BornMayerCompression from_parameters(const std::array<double, 1>& v) noexcept { return {v[0]}; }
@@ -110,7 +102,7 @@ struct BornMayerCompression {
     }
     /// force() with 1/r0 precomputed (the force loop; saves a division)
     double force(double r, double r0, double inv_r0, double k) const noexcept {
-        return k * r0 / B * fast_expm1(B * (1.0 - r * inv_r0), expm1_bound);
+        return k * r0 / B * fast_expm1(B * (1.0 - r * inv_r0));
     }
     /// V(r) = ∫_r^{r0} f ds = (k r0/B) [ (r0/B)(exp(B(1−r/r0)) − 1) − (r0 − r) ].
     double energy(double r, double r0, double k) const noexcept {
