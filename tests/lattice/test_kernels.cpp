@@ -31,14 +31,14 @@ enum class Layout { stencil, ell, periodic };
 /// A small disordered lattice with breaking and contacts on, squeezed and shaken so that
 /// links break and contacts form (the cases every branch of the law sees), after `steps`
 /// velocity-Verlet steps on path `isa`.
-Engine run(KernelIsa isa, Layout layout, int steps) {
+Engine run(KernelIsa isa, Layout layout, int steps, int threads = 1) {
     LatticeParams p;
     p.nx = 30;
     p.ny = 34;
     p.breaking = true;
     p.periodic_x = layout == Layout::periodic;
     const Geometry g = make_disordered_lattice(p, 8, 0);
-    Engine e(g, p, 0.001);
+    Engine e(g, p, 0.001, threads);
     REQUIRE(e.set_kernel(isa) == isa);
     REQUIRE(e.set_stencil(layout == Layout::stencil) == (layout == Layout::stencil));
     for (std::size_t i = 0; i < e.size(); ++i) {
@@ -137,5 +137,21 @@ TEST_CASE("lattice kernels: the baseline path agrees with the widest one to roun
         CHECK(dx <= 1e-12);  // seen: 7e-15 (2 ulp of a coordinate ~30) on AMD EPYC, AVX-512 against baseline
         CHECK(a.broken_links().size() > 0);
         CHECK(a.broken_links() == b.broken_links());
+    }
+}
+
+TEST_CASE("lattice kernels: on every path, two threads give the bits of one", "[lattice][kernels]") {
+    for (KernelIsa isa : kPaths) {
+        if (!runs(isa)) continue;
+        for (Layout layout : {Layout::stencil, Layout::ell, Layout::periodic}) {
+            INFO(kernel_isa_name(isa) << ", " << layout_name(layout));
+            const Engine a = run(isa, layout, 150, 1);
+            const Engine b = run(isa, layout, 150, 2);
+            CHECK(a.broken_links().size() > 0);
+            CHECK(a.x() == b.x());
+            CHECK(a.y() == b.y());
+            CHECK(a.vx() == b.vx());
+            CHECK(a.broken_links() == b.broken_links());
+        }
     }
 }
