@@ -1,4 +1,5 @@
-// The link force term: the link network's layouts and the stencil and ELL force loops.
+// The link force term: the link network's layouts, and the stencil and ELL force loops run
+// through the kernel table of the CPU's instruction-set path (kernels/LinkKernels.hpp).
 #include "LinkForce.hpp"
 
 #include <algorithm>

@@ -2,7 +2,9 @@
 // The link force term of a lattice Engine (private to brittle::lattice): the link network
 // in the three layouts its force loops read (per-particle CSR slots, the chunked ELL block,
 // the gather-free stencil) with the contact_only pairs beside them, the link law, and the
-// two force loops.  Each particle's force is summed by one thread in a fixed order — its
+// two force loops' driver (the loops themselves are kernels/LinkKernels, one per instruction-
+// set path; this splits their rows or chunks over the threads and records the links they
+// flag as reaching their rupture length).  Each particle's force is summed by one thread in a fixed order — its
 // link slots, then its contact_only pairs, then its contact candidates (ContactList) — so
 // the result is bit-identical for any thread count.
 #include <cmath>
