@@ -6,7 +6,11 @@ target_compile_options(brittle_warnings INTERFACE -Wall -Wextra -Wpedantic)
 # brittle::sanitize — AddressSanitizer + UBSan when BRITTLE_SANITIZE is on (preset "asan").
 add_library(brittle_sanitize INTERFACE)
 if(BRITTLE_SANITIZE)
-  target_compile_options(brittle_sanitize INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -Wno-maybe-uninitialized: under the sanitizers GCC 12 reports it inside libstdc++'s
+  # std::regex and std::function (false positives in system headers, seen in four of our
+  # files); the Release build keeps the warning for our code.
+  target_compile_options(brittle_sanitize INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                         -Wno-maybe-uninitialized)
   target_link_options(brittle_sanitize INTERFACE -fsanitize=address,undefined)
 endif()
 
