@@ -11,6 +11,7 @@
 #include "brittle/common/Error.hpp"
 #include "ContactList.hpp"
 #include "LinkRupture.hpp"
+#include "kernels/Images.hpp"
 
 namespace brittle::lattice {
 namespace {
@@ -22,22 +23,8 @@ constexpr std::uint8_t kSlotDead = static_cast<std::uint8_t>(LinkState::removed)
 constexpr long kPeriodicCells = 3;
 using kernels::kEllChunk;
 
-/// x separation of a non-periodic lattice: the branch vector as it is (no code in the loop).
-struct NoImage {
-    double operator()(double dx) const { return dx; }
-};
-/// 1.5 · 2^52: adding and subtracting it rounds a double |t| < 2^51 to the nearest integer
-/// (IEEE 754 round-to-nearest; no library call, so the force loop still vectorizes).
-constexpr double kRoundShift = 6755399441055744.0;
-/// PB2 (docs/equations/lattice_periodic.md): the minimum image dx − L nint(dx/L) of an x
-/// separation on a lattice of period L; exact for |dx/L| < 2^51.
-struct MinImage {
-    double L, inv_L;
-    double operator()(double dx) const {
-        const double t = dx * inv_L;  // (t + s) − s is not folded to t without -ffast-math
-        return dx - L * ((t + kRoundShift) - kRoundShift);
-    }
-};
+using kernels::MinImage;
+using kernels::NoImage;
 
 }  // namespace
 

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "Images.hpp"
 #include "LinkKernels.hpp"
 
 #define BRITTLE_KERNEL_CAT2(a, b) a##b
@@ -25,24 +26,6 @@ namespace {
 
 /// Smallest distance used as a divisor: a padding slot (self, r = 0) carries f = 0.
 constexpr double kTinyDistance = 1e-300;
-/// 1.5 · 2^52: adding and subtracting it rounds a double |t| < 2^51 to the nearest integer
-/// (IEEE 754 round-to-nearest; no library call, so the loop still vectorizes).
-constexpr double kRoundShift = 6755399441055744.0;
-
-/// x separation of a non-periodic lattice: the branch vector as it is.
-struct NoImage {
-    double operator()(double dx) const { return dx; }
-};
-/// PB2 (docs/equations/lattice_periodic.md): the minimum image dx − L nint(dx/L) of an x
-/// separation on a lattice of period L; exact for |dx/L| < 2^51.
-struct MinImage {
-    double L, inv_L;
-    double operator()(double dx) const {
-        const double t = dx * inv_L;  // (t + s) − s is not folded to t without -ffast-math
-        return dx - L * ((t + kRoundShift) - kRoundShift);
-    }
-};
-
 /// Contact forces on particle i (Fig. 2.6): first its side list of broken /
 /// never-linked-but-close pairs (contact distance and stiffness per pair), then the
 /// cell-list candidates, which repel below the contact distance rc with stiffness kc.
