@@ -112,7 +112,7 @@ void LinkForce::build_ell() {
     const std::size_t chunks = (n + kEllChunk - 1) / kEllChunk;
     const std::size_t total = chunks * kEllChunk * static_cast<std::size_t>(w);
     ell_j_.assign(total, 0);
-    ell_r0_.assign(total, 1.0);
+    ell_r0_.assign(total, 0.0);  // padding: r0 = 0 and k = 0 (never compressed, no force)
     ell_ir0_.assign(total, 1.0);
     ell_k_.assign(total, 0.0);
     link_ell_a_.assign(links(), -1);
@@ -146,7 +146,7 @@ void LinkForce::build_stencil() {
         return;
     }
     for (int d = 0; d < 3; ++d) {
-        st_r0_[d].assign(n, 1.0);
+        st_r0_[d].assign(n, 0.0);  // no link: r0 = 0 and k = 0 (never compressed, no force)
         st_ir0_[d].assign(n, 1.0);
         st_k_[d].assign(n, 0.0);
         st_fx_[d].assign(n, 0.0);
@@ -169,7 +169,8 @@ void LinkForce::build_stencil() {
             return;
         }
         st_link_[d][i] = static_cast<std::int32_t>(l);
-        st_r0_[d][i] = link_r0_[l];
+        const bool gone = st != LinkState::intact && st != LinkState::broken;
+        st_r0_[d][i] = gone ? 0.0 : link_r0_[l];
         st_ir0_[d][i] = 1.0 / link_r0_[l];
         st_k_[d][i] = st == LinkState::intact ? link_k_[l] : (st == LinkState::broken ? -link_k_[l] : 0.0);
         link_st_[l] = static_cast<std::int64_t>(d) * static_cast<std::int64_t>(n) + i;
@@ -182,7 +183,11 @@ void LinkForce::remove_particle(std::size_t i) {
         const std::int32_t l = slot_link_[s];
         link_state_[l] = LinkState::removed;
         slot_state_[link_slot_a_[l]] = slot_state_[link_slot_b_[l]] = kSlotDead;
-        if (stencil_ && link_st_[l] >= 0) st_k_[link_st_[l] / static_cast<std::int64_t>(particles_)][link_st_[l] % static_cast<std::int64_t>(particles_)] = 0.0;
+        if (stencil_ && link_st_[l] >= 0) {
+            const auto d = static_cast<std::size_t>(link_st_[l] / static_cast<std::int64_t>(particles_));
+            const auto at = static_cast<std::size_t>(link_st_[l] % static_cast<std::int64_t>(particles_));
+            st_k_[d][at] = st_r0_[d][at] = 0.0;  // no link: k = 0 and r0 = 0
+        }
     }
     slots_dirty_ = true;
 }

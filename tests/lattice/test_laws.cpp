@@ -4,7 +4,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -123,6 +125,18 @@ void check_law(const L& law) {
                       Approx(law.contact_force(r, r0, k)).epsilon(1e-12).margin(1e-12 * k));
                 CHECK(law.pair_force(r, r0, inv_r0, k, true) == law.force(r, r0, inv_r0, k));
                 CHECK(law.pair_force(r, r0, inv_r0, k, false) == law.contact_force(r, r0, inv_r0, k));
+                // the force loops' stretched-block form: the same bits wherever it applies
+                if (r >= r0)
+                    for (const bool intact : {true, false}) {
+                        const double a = law.stretched_pair_force(r, r0, k, intact);
+                        const double b = law.pair_force(r, r0, inv_r0, k, intact);
+                        CHECK(std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b));
+                    }
+            }
+            {  // at exactly the rest length, as a lattice at rest has it
+                for (const bool intact : {true, false})
+                    CHECK(std::bit_cast<std::uint64_t>(law.stretched_pair_force(r0, r0, k, intact)) ==
+                          std::bit_cast<std::uint64_t>(law.pair_force(r0, r0, inv_r0, k, intact)));
             }
             // rupture: nothing below the rupture length, everything from it on, and the
             // energy lost is V there

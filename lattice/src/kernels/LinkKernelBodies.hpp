@@ -26,6 +26,8 @@ namespace {
 
 /// Smallest distance used as a divisor: a padding slot (self, r = 0) carries f = 0.
 constexpr double kTinyDistance = 1e-300;
+/// Links per block of the stencil loop's compression check (a few vectors on every path).
+constexpr std::int64_t kLinkBlock = 32;
 /// Contact forces on particle i (Fig. 2.6): first its side list of broken /
 /// never-linked-but-close pairs (contact distance and stiffness per pair), then the
 /// cell-list candidates, which repel below the contact distance rc with stiffness kc.
@@ -86,19 +88,41 @@ template <class L>
             const double* __restrict kk = v.k[d];
             for (std::int64_t c = 0; c < c0; ++c) ox[i0 + c] = oy[i0 + c] = 0.0;
             for (std::int64_t c = c1; c < nx; ++c) ox[i0 + c] = oy[i0 + c] = 0.0;
+            // Blocks of kLinkBlock links: first their lengths, and whether any is compressed
+            // (r < r0); a block with none skips the compression branch (the same bits as
+            // pair_force for r ≥ r0), which is most of the arithmetic.  A slot without a link
+            // (k = 0, padding) has r0 = 0 in the layouts, so it never counts as compressed.
+            alignas(64) double len[kLinkBlock];
+            auto links = [&]<bool kMayCompress>(std::int64_t cb, std::int64_t ce) {
 #pragma omp simd reduction(+ : over)
-            for (std::int64_t c = c0; c < c1; ++c) {
-                const std::int64_t i = i0 + c;
-                const double dx = xs[i + o] - xs[i], dy = ys[i + o] - ys[i];
-                const double rr = std::sqrt(dx * dx + dy * dy);
-                const double r0 = kr0[i], ks = kk[i];
-                const double k = std::abs(ks);
-                const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 none
-                const double f = law.pair_force(rr, r0, kir0[i], k, intact);
-                const double fr = f / (rr > kTinyDistance ? rr : kTinyDistance);
-                ox[i] = -fr * dx;  // force on the lower end i (the upper end gets the opposite)
-                oy[i] = -fr * dy;
-                over += (intact && law.ruptures(rr, r0)) ? 1.0 : 0.0;
+                for (std::int64_t c = cb; c < ce; ++c) {
+                    const std::int64_t i = i0 + c;
+                    const double dx = xs[i + o] - xs[i], dy = ys[i + o] - ys[i];
+                    const double rr = len[c - cb];
+                    const double r0 = kr0[i], ks = kk[i];
+                    const double k = std::abs(ks);
+                    const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 none
+                    const double f = kMayCompress ? law.pair_force(rr, r0, kir0[i], k, intact)
+                                                  : law.stretched_pair_force(rr, r0, k, intact);
+                    const double fr = f / (rr > kTinyDistance ? rr : kTinyDistance);
+                    ox[i] = -fr * dx;  // force on the lower end i (the upper end gets the opposite)
+                    oy[i] = -fr * dy;
+                    over += (intact && law.ruptures(rr, r0)) ? 1.0 : 0.0;
+                }
+            };
+            for (std::int64_t cb = c0; cb < c1; cb += kLinkBlock) {
+                const std::int64_t ce = cb + kLinkBlock < c1 ? cb + kLinkBlock : c1;
+                double compressed = 0.0;
+#pragma omp simd reduction(+ : compressed)
+                for (std::int64_t c = cb; c < ce; ++c) {
+                    const std::int64_t i = i0 + c;
+                    const double dx = xs[i + o] - xs[i], dy = ys[i + o] - ys[i];
+                    const double rr = std::sqrt(dx * dx + dy * dy);
+                    len[c - cb] = rr;
+                    compressed += rr < kr0[i] ? 1.0 : 0.0;
+                }
+                if (compressed > 0.0) links.template operator()<true>(cb, ce);
+                else links.template operator()<false>(cb, ce);
             }
         }
         over_rows[r] = over > 0.0 ? 1 : 0;
@@ -199,22 +223,38 @@ template <class L, class Image>
         const std::size_t m = n - i0 < kEllChunk ? n - i0 : kEllChunk;
         alignas(64) double fx[kEllChunk] = {}, fy[kEllChunk] = {};
         double over = 0.0;
+        alignas(64) double len[kEllChunk];
         for (std::size_t s = 0; s < w; ++s) {
             const std::size_t base = (c * w + s) * kEllChunk;
-#pragma omp simd reduction(+ : over)
+            // the slot's lengths first, and whether any link is compressed (as in stencil_links)
+            double compressed = 0.0;
+#pragma omp simd reduction(+ : compressed)
             for (std::size_t q = 0; q < m; ++q) {
                 const std::int32_t j = ej[base + q];
                 const double dx = image(xs[j] - xs[i0 + q]), dy = ys[j] - ys[i0 + q];
                 const double r = std::sqrt(dx * dx + dy * dy);
-                const double r0 = er0[base + q], ks = ek[base + q];
-                const double k = std::abs(ks);
-                const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 padding
-                const double f = law.pair_force(r, r0, eir0[base + q], k, intact);
-                const double fr = f / (r > kTinyDistance ? r : kTinyDistance);
-                fx[q] -= fr * dx;
-                fy[q] -= fr * dy;
-                over += (intact && law.ruptures(r, r0)) ? 1.0 : 0.0;
+                len[q] = r;
+                compressed += r < er0[base + q] ? 1.0 : 0.0;
             }
+            auto links = [&]<bool kMayCompress>() {
+#pragma omp simd reduction(+ : over)
+                for (std::size_t q = 0; q < m; ++q) {
+                    const std::int32_t j = ej[base + q];
+                    const double dx = image(xs[j] - xs[i0 + q]), dy = ys[j] - ys[i0 + q];
+                    const double r = len[q];
+                    const double r0 = er0[base + q], ks = ek[base + q];
+                    const double k = std::abs(ks);
+                    const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 padding
+                    const double f = kMayCompress ? law.pair_force(r, r0, eir0[base + q], k, intact)
+                                                  : law.stretched_pair_force(r, r0, k, intact);
+                    const double fr = f / (r > kTinyDistance ? r : kTinyDistance);
+                    fx[q] -= fr * dx;
+                    fy[q] -= fr * dy;
+                    over += (intact && law.ruptures(r, r0)) ? 1.0 : 0.0;
+                }
+            };
+            if (compressed > 0.0) links.template operator()<true>();
+            else links.template operator()<false>();
         }
         over_chunks[c] = over > 0.0 ? 1 : 0;
         for (std::size_t q = 0; q < m; ++q) {

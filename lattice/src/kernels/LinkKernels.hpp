@@ -25,7 +25,7 @@ struct StencilView {
     double* fx;
     double* fy;
     std::int64_t nx, ny;
-    const double* r0[3];
+    const double* r0[3];  ///< rest length; 0 where there is no link (k = 0)
     const double* inv_r0[3];
     const double* k[3];  ///< +k intact, −k broken, 0 none/removed
     double* ox[3];       ///< force on the lower end of link (d, i)
@@ -49,7 +49,7 @@ struct EllView {
     std::size_t n;
     std::size_t width;  ///< slots per particle in the block
     const std::int32_t* j;
-    const double* r0;
+    const double* r0;  ///< rest length; 0 in a padding slot (k = 0)
     const double* inv_r0;
     const double* k;  ///< +k intact, −k broken, 0 padding
     const std::int64_t* extra_start;

@@ -15,7 +15,9 @@
 /// LAMMPS export writes them and brittle-lammps's styles read them back through the law
 /// (LinkLawValues.hpp), so a new law is added here and in link_law only.
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <concepts>
 #include <cstddef>
 #include <type_traits>
@@ -50,6 +52,14 @@ inline constexpr double kExpm1Clamp = 8.0;
     e = e * (e + 2.0);
     e = e * (e + 2.0);
     return e;
+}
+
+/// c ? a : b, as a bitwise blend: the same value as the conditional, written without
+/// control flow so that the compiler cannot turn the force loops' selects back into
+/// branches and masked stores (slow on AVX2 CPUs) when it threads jumps.
+[[gnu::always_inline]] inline double bit_select(bool c, double a, double b) noexcept {
+    const std::uint64_t m = std::uint64_t{0} - static_cast<std::uint64_t>(c);
+    return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) | (std::bit_cast<std::uint64_t>(b) & ~m));
 }
 
 /// One parameter of a link law, as brittle-lammps's styles take it on their command lines
@@ -126,7 +136,8 @@ struct BornMayerCompression {
 ///   contact_tangent, and the hot-loop contact_force with inv_r0;
 /// - pair_force(r, r0, inv_r0, k, intact): force() if intact, else contact_force(), with
 ///   one evaluation of what the two share (the force loops' primitive; bit-identical to
-///   the two calls).
+///   the two calls), and stretched_pair_force(r, r0, k, intact), the same for r ≥ r0
+///   without the compression branch (the compression branch acts below r0 only).
 template <class T>
 concept LinkLaw = requires(const T& law, double r, double r0, double inv_r0, double k, bool intact) {
     { T::kName } -> std::convertible_to<const char*>;
@@ -147,6 +158,7 @@ concept LinkLaw = requires(const T& law, double r, double r0, double inv_r0, dou
     { law.contact_energy(r, r0, k) } -> std::same_as<double>;
     { law.contact_tangent(r, r0, k) } -> std::same_as<double>;
     { law.pair_force(r, r0, inv_r0, k, intact) } -> std::same_as<double>;
+    { law.stretched_pair_force(r, r0, k, intact) } -> std::same_as<double>;
 };
 
 /// The book's link (§2.2, L9–L12): Hookean and perfectly brittle in tension
@@ -217,7 +229,13 @@ struct BrittleLink {
     double pair_force(double r, double r0, double inv_r0, double k, bool intact) const noexcept {
         // the compression branch holds for both states; Hookean tension only for an intact link
         const double fc = compression.force(r, r0, inv_r0, k);
-        return r < r0 ? fc : (intact ? k * (r0 - r) : 0.0);
+        return bit_select(r < r0, fc, stretched_pair_force(r, r0, k, intact));
+    }
+    /// pair_force() of a link at or beyond its rest length (r ≥ r0), bit for bit, without
+    /// evaluating the compression branch: the force loops take it for a block of links
+    /// none of which is compressed.
+    double stretched_pair_force(double r, double r0, double k, bool intact) const noexcept {
+        return bit_select(intact, k * (r0 - r), 0.0);
     }
 
 private:
