@@ -115,6 +115,7 @@ void LinkForce::build_ell() {
     ell_r0_.assign(total, 0.0);  // padding: r0 = 0 and k = 0 (never compressed, no force)
     ell_ir0_.assign(total, 1.0);
     ell_k_.assign(total, 0.0);
+    ell_f_.assign(total, 0.0);
     link_ell_a_.assign(links(), -1);
     link_ell_b_.assign(links(), -1);
     for (std::size_t i = 0; i < chunks * kEllChunk; ++i) {
@@ -131,6 +132,7 @@ void LinkForce::build_ell() {
             ell_r0_[e] = slot_r0_[sl];
             ell_ir0_[e] = 1.0 / slot_r0_[sl];
             ell_k_[e] = slot_state_[sl] == 0 ? slot_k_[sl] : -slot_k_[sl];
+            ell_f_[e] = link_factor(slot_r0_[sl], slot_k_[sl]);
             const std::int32_t l = slot_link_[sl];
             (link_slot_a_[l] == sl ? link_ell_a_[l] : link_ell_b_[l]) = static_cast<std::int64_t>(e);
         }
@@ -149,6 +151,7 @@ void LinkForce::build_stencil() {
         st_r0_[d].assign(n, 0.0);  // no link: r0 = 0 and k = 0 (never compressed, no force)
         st_ir0_[d].assign(n, 1.0);
         st_k_[d].assign(n, 0.0);
+        st_f_[d].assign(n, 0.0);
         st_fx_[d].assign(n, 0.0);
         st_fy_[d].assign(n, 0.0);
         st_link_[d].assign(n, -1);
@@ -173,6 +176,7 @@ void LinkForce::build_stencil() {
         st_r0_[d][i] = gone ? 0.0 : link_r0_[l];
         st_ir0_[d][i] = 1.0 / link_r0_[l];
         st_k_[d][i] = st == LinkState::intact ? link_k_[l] : (st == LinkState::broken ? -link_k_[l] : 0.0);
+        st_f_[d][i] = link_factor(link_r0_[l], link_k_[l]);
         link_st_[l] = static_cast<std::int64_t>(d) * static_cast<std::int64_t>(n) + i;
     }
     stencil_ok_ = true;
@@ -287,7 +291,7 @@ void LinkForce::compute_ell(const L& law, ParticleState& ps, const ContactList& 
     over_.resize(chunks);
     const kernels::EllView v{ps.x.data(), ps.y.data(), ps.fx.data(), ps.fy.data(), n,
                              static_cast<std::size_t>(ell_w_), ell_j_.data(), ell_r0_.data(), ell_ir0_.data(),
-                             ell_k_.data(), extra_start_.data(), extra_j_.data(), extra_r0_.data(), extra_k_.data(),
+                             ell_k_.data(), ell_f_.data(), extra_start_.data(), extra_j_.data(), extra_r0_.data(), extra_k_.data(),
                              contacts.start().data(), contacts.partners().data(), contact_k_, kContactDistance,
                              period_x_, inv_period_x_};
     const auto& kernel = std::get<kernels::Kernels<L>>(table_);
@@ -327,6 +331,7 @@ void LinkForce::compute_stencil(const L& law, ParticleState& ps, const ContactLi
                            {st_r0_[0].data(), st_r0_[1].data(), st_r0_[2].data()},
                            {st_ir0_[0].data(), st_ir0_[1].data(), st_ir0_[2].data()},
                            {st_k_[0].data(), st_k_[1].data(), st_k_[2].data()},
+                           {st_f_[0].data(), st_f_[1].data(), st_f_[2].data()},
                            {st_fx_[0].data(), st_fx_[1].data(), st_fx_[2].data()},
                            {st_fy_[0].data(), st_fy_[1].data(), st_fy_[2].data()},
                            extra_start_.data(), extra_j_.data(), extra_r0_.data(), extra_k_.data(),

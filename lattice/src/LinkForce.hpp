@@ -93,6 +93,10 @@ private:
     void compact_slots();
     void build_ell();
     void build_stencil();
+    /// The law's link_factor(r0, k) (the layouts precompute it per link).
+    double link_factor(double r0, double k) const {
+        return std::visit([&](const auto& law) { return law.link_factor(r0, k); }, law_);
+    }
 
     AnyLinkLaw law_;            ///< link_law(p), visited once per compute and per for_pairs
     KernelIsa kernel_ = KernelIsa::baseline;  ///< the force loops' instruction-set path
@@ -119,6 +123,7 @@ private:
     std::vector<std::int32_t> ell_j_;
     std::vector<double> ell_r0_, ell_ir0_;          ///< rest length and its inverse
     std::vector<double> ell_k_;                     ///< +k intact (Hookean tension), −k broken (contact only)
+    std::vector<double> ell_f_;                     ///< the law's link_factor(r0, |k|)
     std::vector<std::int64_t> link_ell_a_, link_ell_b_;
     // stencil layout (the default when every real link joins ideal-lattice neighbours):
     // per direction d ∈ {right, up-left, up-right} from the lower end i, the link data
@@ -127,6 +132,7 @@ private:
     // shifted add in a second pass).  Falls back to the ELL gather loop otherwise.
     bool stencil_ = false, stencil_ok_ = false;
     std::vector<double> st_r0_[3], st_ir0_[3], st_k_[3];   ///< k: +intact, −broken, 0 none/removed
+    std::vector<double> st_f_[3];                          ///< the law's link_factor(r0, |k|)
     std::vector<double> st_fx_[3], st_fy_[3];              ///< force on the lower end
     std::vector<std::int32_t> st_link_[3];                 ///< link index (−1: none)
     std::vector<std::int64_t> link_st_;                    ///< link → d·N + i

@@ -125,6 +125,10 @@ void check_law(const L& law) {
                       Approx(law.contact_force(r, r0, k)).epsilon(1e-12).margin(1e-12 * k));
                 CHECK(law.pair_force(r, r0, inv_r0, k, true) == law.force(r, r0, inv_r0, k));
                 CHECK(law.pair_force(r, r0, inv_r0, k, false) == law.contact_force(r, r0, inv_r0, k));
+                // with the layouts' precomputed factor: the same bits
+                for (const bool intact : {true, false})
+                    CHECK(std::bit_cast<std::uint64_t>(law.pair_force(r, r0, inv_r0, k, law.link_factor(r0, k), intact)) ==
+                          std::bit_cast<std::uint64_t>(law.pair_force(r, r0, inv_r0, k, intact)));
                 // the force loops' stretched-block form: the same bits wherever it applies
                 if (r >= r0)
                     for (const bool intact : {true, false}) {

@@ -86,6 +86,7 @@ template <class L>
             const double* __restrict kr0 = v.r0[d];
             const double* __restrict kir0 = v.inv_r0[d];
             const double* __restrict kk = v.k[d];
+            const double* __restrict kf = v.factor[d];
             for (std::int64_t c = 0; c < c0; ++c) ox[i0 + c] = oy[i0 + c] = 0.0;
             for (std::int64_t c = c1; c < nx; ++c) ox[i0 + c] = oy[i0 + c] = 0.0;
             // Blocks of kLinkBlock links: first their lengths, and whether any is compressed
@@ -102,7 +103,7 @@ template <class L>
                     const double r0 = kr0[i], ks = kk[i];
                     const double k = std::abs(ks);
                     const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 none
-                    const double f = kMayCompress ? law.pair_force(rr, r0, kir0[i], k, intact)
+                    const double f = kMayCompress ? law.pair_force(rr, r0, kir0[i], k, kf[i], intact)
                                                   : law.stretched_pair_force(rr, r0, k, intact);
                     const double fr = f / (rr > kTinyDistance ? rr : kTinyDistance);
                     ox[i] = -fr * dx;  // force on the lower end i (the upper end gets the opposite)
@@ -217,6 +218,7 @@ template <class L, class Image>
     const double* __restrict er0 = v.r0;
     const double* __restrict eir0 = v.inv_r0;
     const double* __restrict ek = v.k;
+    const double* __restrict ef = v.factor;
     const double rc = v.contact_distance, rc2 = rc * rc, kc = v.contact_k;
     for (std::size_t c = c_begin; c < c_end; ++c) {
         const std::size_t i0 = c * kEllChunk;
@@ -245,7 +247,7 @@ template <class L, class Image>
                     const double r0 = er0[base + q], ks = ek[base + q];
                     const double k = std::abs(ks);
                     const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 padding
-                    const double f = kMayCompress ? law.pair_force(r, r0, eir0[base + q], k, intact)
+                    const double f = kMayCompress ? law.pair_force(r, r0, eir0[base + q], k, ef[base + q], intact)
                                                   : law.stretched_pair_force(r, r0, k, intact);
                     const double fr = f / (r > kTinyDistance ? r : kTinyDistance);
                     fx[q] -= fr * dx;

@@ -28,6 +28,7 @@ struct StencilView {
     const double* r0[3];  ///< rest length; 0 where there is no link (k = 0)
     const double* inv_r0[3];
     const double* k[3];  ///< +k intact, −k broken, 0 none/removed
+    const double* factor[3];  ///< the law's link_factor(r0, |k|)
     double* ox[3];       ///< force on the lower end of link (d, i)
     double* oy[3];
     const std::int64_t* extra_start;
@@ -52,6 +53,7 @@ struct EllView {
     const double* r0;  ///< rest length; 0 in a padding slot (k = 0)
     const double* inv_r0;
     const double* k;  ///< +k intact, −k broken, 0 padding
+    const double* factor;  ///< the law's link_factor(r0, |k|)
     const std::int64_t* extra_start;
     const std::int32_t* extra_j;
     const double* extra_r0;

@@ -92,6 +92,10 @@ struct HookeCompression {
     double force(double r, double r0, double k) const noexcept { return k * (r0 - r); }
     /// force() with 1/r0 precomputed (the force loop)
     double force(double r, double r0, double /*inv_r0*/, double k) const noexcept { return k * (r0 - r); }
+    /// The per-link factor of force() that the force loops precompute once per link: none (k).
+    double factor(double /*r0*/, double k) const noexcept { return k; }
+    /// force() from 1/r0 and factor(r0, k), precomputed (the same bits)
+    double force(double r, double r0, double /*inv_r0*/, double k, double /*factor*/) const noexcept { return k * (r0 - r); }
     double energy(double r, double r0, double k) const noexcept { const double d = r0 - r; return 0.5 * k * d * d; }
     double tangent(double /*r*/, double /*r0*/, double k) const noexcept { return k; }
 };
@@ -112,7 +116,14 @@ struct BornMayerCompression {
     }
     /// force() with 1/r0 precomputed (the force loop; saves a division)
     double force(double r, double r0, double inv_r0, double k) const noexcept {
-        return k * r0 / B * fast_expm1(B * (1.0 - r * inv_r0));
+        return force(r, r0, inv_r0, k, factor(r0, k));
+    }
+    /// The per-link factor of force() that the force loops precompute once per link: k r0/B
+    /// (a division per link and step otherwise, on the divider the square root also needs).
+    double factor(double r0, double k) const noexcept { return k * r0 / B; }
+    /// force() from 1/r0 and factor(r0, k), precomputed (the same bits)
+    double force(double r, double /*r0*/, double inv_r0, double /*k*/, double factor) const noexcept {
+        return factor * fast_expm1(B * (1.0 - r * inv_r0));
     }
     /// V(r) = ∫_r^{r0} f ds = (k r0/B) [ (r0/B)(exp(B(1−r/r0)) − 1) − (r0 − r) ].
     double energy(double r, double r0, double k) const noexcept {
@@ -137,7 +148,9 @@ struct BornMayerCompression {
 /// - pair_force(r, r0, inv_r0, k, intact): force() if intact, else contact_force(), with
 ///   one evaluation of what the two share (the force loops' primitive; bit-identical to
 ///   the two calls), and stretched_pair_force(r, r0, k, intact), the same for r ≥ r0
-///   without the compression branch (the compression branch acts below r0 only).
+///   without the compression branch (the compression branch acts below r0 only);
+/// - link_factor(r0, k), a per-link factor the force loops precompute when they lay the links
+///   out, and pair_force(r, r0, inv_r0, k, factor, intact) with it (the same bits).
 template <class T>
 concept LinkLaw = requires(const T& law, double r, double r0, double inv_r0, double k, bool intact) {
     { T::kName } -> std::convertible_to<const char*>;
@@ -159,6 +172,8 @@ concept LinkLaw = requires(const T& law, double r, double r0, double inv_r0, dou
     { law.contact_tangent(r, r0, k) } -> std::same_as<double>;
     { law.pair_force(r, r0, inv_r0, k, intact) } -> std::same_as<double>;
     { law.stretched_pair_force(r, r0, k, intact) } -> std::same_as<double>;
+    { law.link_factor(r0, k) } -> std::same_as<double>;
+    { law.pair_force(r, r0, inv_r0, k, law.link_factor(r0, k), intact) } -> std::same_as<double>;
 };
 
 /// The book's link (§2.2, L9–L12): Hookean and perfectly brittle in tension
@@ -227,8 +242,15 @@ struct BrittleLink {
 
     // ---- the force loops' primitive ----
     double pair_force(double r, double r0, double inv_r0, double k, bool intact) const noexcept {
+        return pair_force(r, r0, inv_r0, k, link_factor(r0, k), intact);
+    }
+    /// The per-link factor of the compression branch that the force loops precompute when
+    /// they lay the links out (the compression law's factor(r0, k); for the stiffness k ≥ 0).
+    double link_factor(double r0, double k) const noexcept { return compression.factor(r0, k); }
+    /// pair_force() with link_factor(r0, k) precomputed: the same bits.
+    double pair_force(double r, double r0, double inv_r0, double k, double factor, bool intact) const noexcept {
         // the compression branch holds for both states; Hookean tension only for an intact link
-        const double fc = compression.force(r, r0, inv_r0, k);
+        const double fc = compression.force(r, r0, inv_r0, k, factor);
         return bit_select(r < r0, fc, stretched_pair_force(r, r0, k, intact));
     }
     /// pair_force() of a link at or beyond its rest length (r ≥ r0), bit for bit, without
