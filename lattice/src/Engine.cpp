@@ -267,6 +267,19 @@ MotionSummary move_all(std::size_t n, int threads, double hk, double hd, Particl
     }
     return {vmax2, probe};
 }
+
+/// The largest v² of particles [i0, i1) and the NaN probe Σ (v² − v²) (non-zero, NaN, when
+/// a speed is not finite), as one vector loop: max and sum are reductions in any order.
+MotionSummary speed_range(std::size_t i0, std::size_t i1, const double* __restrict vxs, const double* __restrict vys) {
+    double vmax2 = 0.0, probe = 0.0;
+#pragma omp simd reduction(max : vmax2) reduction(+ : probe)
+    for (std::size_t i = i0; i < i1; ++i) {
+        const double v2 = vxs[i] * vxs[i] + vys[i] * vys[i];
+        vmax2 = v2 > vmax2 ? v2 : vmax2;
+        probe += v2 - v2;
+    }
+    return {vmax2, probe};
+}
 }  // namespace
 
 double Engine::finish_motion(double vmax2, double probe, double hd) {
@@ -296,17 +309,23 @@ void Engine::move_by(const std::vector<double>& dx, const std::vector<double>& d
 
 double Engine::refresh_max_speed() {
     const std::size_t n = size();
-    const double* __restrict vxs = s_.vx.data();
-    const double* __restrict vys = s_.vy.data();
-    double vmax2 = 0.0;
-    int bad = 0;
-#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static) reduction(max : vmax2) reduction(| : bad)
-    for (std::size_t i = 0; i < n; ++i) {
-        const double v2 = vxs[i] * vxs[i] + vys[i] * vys[i];
-        vmax2 = v2 > vmax2 ? v2 : vmax2;
-        bad |= !(v2 < std::numeric_limits<double>::infinity());
+    const double* vxs = s_.vx.data();
+    const double* vys = s_.vy.data();
+    const auto part = [&](std::size_t i0, std::size_t i1) { return speed_range(i0, i1, vxs, vys); };
+    MotionSummary m{};
+    if (threads_ <= 1) m = part(0, n);
+    else {
+        double vmax2 = 0.0, probe = 0.0;
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : vmax2) reduction(+ : probe)
+        for (int t = 0; t < threads_; ++t) {
+            const MotionSummary p = part(n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads_),
+                                         n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads_));
+            vmax2 = p.vmax2 > vmax2 ? p.vmax2 : vmax2;
+            probe += p.probe;
+        }
+        m = {vmax2, probe};
     }
-    last_vmax_ = bad ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(vmax2);
+    last_vmax_ = !(m.probe == 0.0) ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(m.vmax2);
     return last_vmax_;
 }
 

@@ -15,6 +15,7 @@
 #include "brittle/lattice/Engine.hpp"
 #include "brittle/lattice/LinkLaws.hpp"
 #include "LatticeGeometry.hpp"
+#include "kernels/Images.hpp"
 #include "kernels/LinkKernels.hpp"
 
 namespace brittle::lattice {
@@ -41,7 +42,7 @@ public:
     const std::vector<std::int64_t>& slot_start() const { return slot_start_; }
     const std::vector<std::int32_t>& slot_j() const { return slot_j_; }
     /// The minimum image of an x separation (PB2); dx itself if not periodic.
-    double image_dx(double dx) const { return period_x_ > 0.0 ? dx - period_x_ * std::nearbyint(dx * inv_period_x_) : dx; }
+    double image_dx(double dx) const { return period_x_ > 0.0 ? kernels::MinImage{period_x_, inv_period_x_}(dx) : dx; }
 
     /// Drops the slots of removed links from the layouts (after remove_particle), before
     /// the contact list and the force loop read them.
