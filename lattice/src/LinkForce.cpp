@@ -283,6 +283,12 @@ std::pair<I, I> block_of(I count, int t, int threads) {
 }
 }  // namespace
 
+kernels::ContactView LinkForce::contact_view(ParticleState& ps, const ContactList& contacts) const {
+    return {ps.x.data(),        ps.y.data(),  ps.fx.data(), ps.fy.data(), extra_start_.data(), extra_j_.data(),
+            extra_r0_.data(),   extra_k_.data(), contacts.start().data(), contacts.partners().data(), contact_k_,
+            kContactDistance, period_x_,    inv_period_x_};
+}
+
 template <class L>
 void LinkForce::compute_ell(const L& law, ParticleState& ps, const ContactList& contacts, int threads) {
     const std::size_t n = particles_;
@@ -291,9 +297,8 @@ void LinkForce::compute_ell(const L& law, ParticleState& ps, const ContactList& 
     over_.resize(chunks);
     const kernels::EllView v{ps.x.data(), ps.y.data(), ps.fx.data(), ps.fy.data(), n,
                              static_cast<std::size_t>(ell_w_), ell_j_.data(), ell_r0_.data(), ell_ir0_.data(),
-                             ell_k_.data(), ell_f_.data(), extra_start_.data(), extra_j_.data(), extra_r0_.data(), extra_k_.data(),
-                             contacts.start().data(), contacts.partners().data(), contact_k_, kContactDistance,
-                             period_x_, inv_period_x_};
+                             ell_k_.data(), ell_f_.data(), period_x_, inv_period_x_};
+    const kernels::ContactView cv = contact_view(ps, contacts);
     const auto& kernel = std::get<kernels::Kernels<L>>(table_);
     const auto record = [&](const auto& image, std::size_t c, std::vector<std::int32_t>& nb) {
         // rare: record the links at ε ≥ ε_cr once (from their lower end)
@@ -313,7 +318,10 @@ void LinkForce::compute_ell(const L& law, ParticleState& ps, const ContactList& 
         auto& nb = new_breaks_[t];
         nb.clear();
         const auto [c0, c1] = block_of(chunks, t, omp_get_num_threads());
-        kernel.ell(v, law, c0, c1, over_.data());
+        for (std::size_t c = c0; c < c1; ++c) {  // chunk by chunk, its contacts while its forces are in cache
+            kernel.ell(v, law, c, c + 1, over_.data());
+            kernel.contacts(cv, law, c * kEllChunk, std::min(n, (c + 1) * kEllChunk));
+        }
         for (std::size_t c = c0; c < c1; ++c) {
             if (!over_[c]) continue;
             if (period_x_ > 0.0) record(MinImage{period_x_, inv_period_x_}, c, nb);
@@ -333,9 +341,8 @@ void LinkForce::compute_stencil(const L& law, ParticleState& ps, const ContactLi
                            {st_k_[0].data(), st_k_[1].data(), st_k_[2].data()},
                            {st_f_[0].data(), st_f_[1].data(), st_f_[2].data()},
                            {st_fx_[0].data(), st_fx_[1].data(), st_fx_[2].data()},
-                           {st_fy_[0].data(), st_fy_[1].data(), st_fy_[2].data()},
-                           extra_start_.data(), extra_j_.data(), extra_r0_.data(), extra_k_.data(),
-                           contacts.start().data(), contacts.partners().data(), contact_k_, kContactDistance};
+                           {st_fy_[0].data(), st_fy_[1].data(), st_fy_[2].data()}};
+    const kernels::ContactView cv = contact_view(ps, contacts);
     const auto& kernel = std::get<kernels::Kernels<L>>(table_);
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
@@ -362,8 +369,11 @@ void LinkForce::compute_stencil(const L& law, ParticleState& ps, const ContactLi
             }
         }
 #pragma omp barrier
-        // pass 2: f_i = Σ_d F_d[i] − Σ_d F_d[source of i], plus side-list links and contacts
-        kernel.stencil_sum(v, law, r0, r1);
+        // pass 2: f_i = Σ_d F_d[i] − Σ_d F_d[source of i], then the contact term, row by row
+        for (std::int64_t r = r0; r < r1; ++r) {
+            kernel.stencil_sum(v, law, r, r + 1);
+            kernel.contacts(cv, law, static_cast<std::size_t>(r * nx), static_cast<std::size_t>((r + 1) * nx));
+        }
     }
 }
 

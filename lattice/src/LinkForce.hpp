@@ -2,9 +2,10 @@
 // The link force term of a lattice Engine (private to brittle::lattice): the link network
 // in the three layouts its force loops read (per-particle CSR slots, the chunked ELL block,
 // the gather-free stencil) with the contact_only pairs beside them, the link law, and the
-// two force loops' driver (the loops themselves are kernels/LinkKernels, one per instruction-
-// set path; this splits their rows or chunks over the threads and records the links they
-// flag as reaching their rupture length).  Each particle's force is summed by one thread in a fixed order — its
+// driver of the two force loops and of the contact term (those are kernels/LinkKernels, one
+// table per instruction-set path; this splits rows or chunks over the threads, runs the
+// contact term on each right after its link sums, and records the links the loops flag as
+// reaching their rupture length).  Each particle's force is summed by one thread in a fixed order — its
 // link slots, then its contact_only pairs, then its contact candidates (ContactList) — so
 // the result is bit-identical for any thread count.
 #include <cmath>
@@ -90,6 +91,8 @@ public:
 private:
     template <class Law> void compute_ell(const Law& law, ParticleState& s, const ContactList& contacts, int threads);
     template <class Law> void compute_stencil(const Law& law, ParticleState& s, const ContactList& contacts, int threads);
+    /// The contact term's view of `ps`, the side lists and the candidates of `contacts`.
+    kernels::ContactView contact_view(ParticleState& ps, const ContactList& contacts) const;
     void build_slots();
     void compact_slots();
     void build_ell();

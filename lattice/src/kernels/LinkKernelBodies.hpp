@@ -1,4 +1,4 @@
-// The link force loops, compiled once per instruction-set path: a LinkKernels_<path>.cpp
+// The link force loops and the contact term, compiled once per instruction-set path: a LinkKernels_<path>.cpp
 // defines BRITTLE_KERNEL_PATH (its namespace and table function) and includes this file
 // with that path's compiler flags.  Everything here is in the path's own namespace, and the
 // kernels are flattened (every call inlined), so that no out-of-line copy of a shared
@@ -7,7 +7,7 @@
 //
 // Summation order is fixed and the same on every path: per particle, its link slots (ELL)
 // or the directions right, up-left, up-right (stencil), then its contact_only pairs, then its
-// contact candidates.  Paths with FMA (AVX2, AVX-512) contract the same expressions and give
+// contact candidates (the contact term, run on a row or chunk right after its link sums).  Paths with FMA (AVX2, AVX-512) contract the same expressions and give
 // the same bits; the baseline path (no FMA) differs in the last bits (tests).
 #ifndef BRITTLE_KERNEL_PATH
 #error "define BRITTLE_KERNEL_PATH before including LinkKernelBodies.hpp"
@@ -154,10 +154,7 @@ template <class L>
 }
 
 template <class L>
-[[gnu::flatten]] void stencil_sum(const StencilView& v, const L& law_in, std::int64_t r_begin, std::int64_t r_end) {
-    const L law = law_in;
-    const double* __restrict xs = v.x;
-    const double* __restrict ys = v.y;
+[[gnu::flatten]] void stencil_sum(const StencilView& v, const L& /*law*/, std::int64_t r_begin, std::int64_t r_end) {
     double* __restrict fxs = v.fx;
     double* __restrict fys = v.fy;
     const double* __restrict a0x = v.ox[0];
@@ -167,7 +164,6 @@ template <class L>
     const double* __restrict a2x = v.ox[2];
     const double* __restrict a2y = v.oy[2];
     const std::int64_t nx = v.nx;
-    const double rc = v.contact_distance, rc2 = rc * rc, kc = v.contact_k;
     for (std::int64_t r = r_begin; r < r_end; ++r) {
         const std::int64_t i0 = r * nx;
         // sources in the row below (parity of r − 1): up-left from i − oul, up-right from i − our;
@@ -192,17 +188,6 @@ template <class L>
                              fys[i0 + c]);
         }
         if (nx > 1) edge(nx - 1);
-        for (std::int64_t c = 0; c < nx; ++c) {
-            const std::int64_t i = i0 + c;
-            const std::int64_t e0 = v.extra_start[i], e1 = v.extra_start[i + 1];
-            const std::int64_t q0 = v.contact_start[i], q1 = v.contact_start[i + 1];
-            if (e0 == e1 && q0 == q1) continue;
-            double fxi = fxs[i], fyi = fys[i];
-            add_contact_forces(law, NoImage{}, xs, ys, xs[i], ys[i], e0, e1, v.extra_j, v.extra_r0, v.extra_k, q0, q1,
-                               v.contact_j, rc, rc2, kc, fxi, fyi);
-            fxs[i] = fxi;
-            fys[i] = fyi;
-        }
     }
 }
 
@@ -219,7 +204,6 @@ template <class L, class Image>
     const double* __restrict eir0 = v.inv_r0;
     const double* __restrict ek = v.k;
     const double* __restrict ef = v.factor;
-    const double rc = v.contact_distance, rc2 = rc * rc, kc = v.contact_k;
     for (std::size_t c = c_begin; c < c_end; ++c) {
         const std::size_t i0 = c * kEllChunk;
         const std::size_t m = n - i0 < kEllChunk ? n - i0 : kEllChunk;
@@ -260,13 +244,8 @@ template <class L, class Image>
         }
         over_chunks[c] = over > 0.0 ? 1 : 0;
         for (std::size_t q = 0; q < m; ++q) {
-            const std::size_t i = i0 + q;
-            double fxi = fx[q], fyi = fy[q];
-            add_contact_forces(law, image, xs, ys, xs[i], ys[i], v.extra_start[i], v.extra_start[i + 1], v.extra_j,
-                               v.extra_r0, v.extra_k, v.contact_start[i], v.contact_start[i + 1], v.contact_j, rc, rc2,
-                               kc, fxi, fyi);
-            fxs[i] = fxi;
-            fys[i] = fyi;
+            fxs[i0 + q] = fx[q];
+            fys[i0 + q] = fy[q];
         }
     }
 }
@@ -279,9 +258,34 @@ template <class L>
     else ell_chunks(v, law, NoImage{}, c_begin, c_end, over_chunks);
 }
 
+template <class L, class Image>
+[[gnu::always_inline]] inline void contact_range(const ContactView& v, const L& law, const Image& image, std::size_t i0,
+                                                 std::size_t i1) {
+    const double* __restrict xs = v.x;
+    const double* __restrict ys = v.y;
+    const double rc = v.contact_distance, rc2 = rc * rc, kc = v.contact_k;
+    for (std::size_t i = i0; i < i1; ++i) {
+        const std::int64_t e0 = v.extra_start[i], e1 = v.extra_start[i + 1];
+        const std::int64_t q0 = v.contact_start[i], q1 = v.contact_start[i + 1];
+        if (e0 == e1 && q0 == q1) continue;
+        double fxi = v.fx[i], fyi = v.fy[i];
+        add_contact_forces(law, image, xs, ys, xs[i], ys[i], e0, e1, v.extra_j, v.extra_r0, v.extra_k, q0, q1,
+                           v.contact_j, rc, rc2, kc, fxi, fyi);
+        v.fx[i] = fxi;
+        v.fy[i] = fyi;
+    }
+}
+
+template <class L>
+[[gnu::flatten]] void contacts(const ContactView& v, const L& law_in, std::size_t i0, std::size_t i1) {
+    const L law = law_in;
+    if (v.period > 0.0) contact_range(v, law, MinImage{v.period, v.inv_period}, i0, i1);  // PB3
+    else contact_range(v, law, NoImage{}, i0, i1);
+}
+
 template <class... L>
 KernelTable make_table(std::variant<L...>*) {
-    return KernelTable{Kernels<L>{&stencil_links<L>, &stencil_sum<L>, &ell<L>}...};
+    return KernelTable{Kernels<L>{&stencil_links<L>, &stencil_sum<L>, &ell<L>, &contacts<L>}...};
 }
 
 }  // namespace

@@ -31,14 +31,6 @@ struct StencilView {
     const double* factor[3];  ///< the law's link_factor(r0, |k|)
     double* ox[3];       ///< force on the lower end of link (d, i)
     double* oy[3];
-    const std::int64_t* extra_start;
-    const std::int32_t* extra_j;
-    const double* extra_r0;
-    const double* extra_k;
-    const std::int64_t* contact_start;
-    const std::int32_t* contact_j;
-    double contact_k;         ///< stiffness of a contact between never-linked particles
-    double contact_distance;  ///< rc
 };
 
 /// What the ELL loop reads and writes (chunks of kEllChunk particles, slot-major).
@@ -54,14 +46,26 @@ struct EllView {
     const double* inv_r0;
     const double* k;  ///< +k intact, −k broken, 0 padding
     const double* factor;  ///< the law's link_factor(r0, |k|)
-    const std::int64_t* extra_start;
+    double period, inv_period;  ///< lateral period and its inverse (0: not periodic)
+};
+
+/// What the contact term reads and adds to (Fig. 2.6): per particle i, its side list of
+/// contact_only pairs (never linked but initially close: their own contact distance r0 and
+/// stiffness) and its cell-list candidates (never-linked pairs, which repel below the
+/// contact distance rc with stiffness kc, the law's compression branch).
+struct ContactView {
+    const double* x;
+    const double* y;
+    double* fx;
+    double* fy;
+    const std::int64_t* extra_start;  ///< side list of particle i: [extra_start[i], extra_start[i + 1])
     const std::int32_t* extra_j;
     const double* extra_r0;
     const double* extra_k;
-    const std::int64_t* contact_start;
+    const std::int64_t* contact_start;  ///< candidates of particle i: [contact_start[i], contact_start[i + 1])
     const std::int32_t* contact_j;
-    double contact_k;
-    double contact_distance;
+    double contact_k;         ///< kc: stiffness of a contact between never-linked particles
+    double contact_distance;  ///< rc
     double period, inv_period;  ///< lateral period and its inverse (0: not periodic)
 };
 
@@ -74,12 +78,16 @@ struct Kernels {
     /// Pass 1, rows [r0, r1): every link once, from its lower end; over[r] = 1 where an
     /// intact link of row r reached its rupture length, else 0.
     void (*stencil_links)(const StencilView&, const L&, std::int64_t r0, std::int64_t r1, std::uint8_t* over);
-    /// Pass 2, rows [r0, r1): f_i = Σ_d F_d[i] − Σ_d F_d[source of i], then the side-list
-    /// links and contacts.
+    /// Pass 2, rows [r0, r1): f_i = Σ_d F_d[i] − Σ_d F_d[source of i] (assigned).
     void (*stencil_sum)(const StencilView&, const L&, std::int64_t r0, std::int64_t r1);
-    /// Chunks [c0, c1) of the ELL block (the minimum image when view.period > 0);
-    /// over[c] = 1 where an intact link of chunk c reached its rupture length.
+    /// Chunks [c0, c1) of the ELL block (the minimum image when view.period > 0): f_i = the
+    /// sum of i's link slots (assigned); over[c] = 1 where an intact link of chunk c reached
+    /// its rupture length.
     void (*ell)(const EllView&, const L&, std::size_t c0, std::size_t c1, std::uint8_t* over);
+    /// The contact term, particles [i0, i1): adds to f_i its side-list pairs, then its
+    /// candidates (the minimum image when view.period > 0).  Run after the link sums of the
+    /// same particles, it gives the summation order links, side list, candidates.
+    void (*contacts)(const ContactView&, const L&, std::size_t i0, std::size_t i1);
 };
 
 /// One Kernels per alternative of AnyLinkLaw.
