@@ -264,7 +264,7 @@ template <class L, class Image>
     const double* __restrict xs = v.x;
     const double* __restrict ys = v.y;
     const double rc = v.contact_distance, rc2 = rc * rc, kc = v.contact_k;
-    // most rows and chunks have no pair at all (contacts arise where the lattice is broken)
+    // nothing to add in a row or chunk without side-list pairs or candidates
     if (v.extra_start[i0] == v.extra_start[i1] && v.contact_start[i0] == v.contact_start[i1]) return;
     for (std::size_t i = i0; i < i1; ++i) {
         const std::int64_t e0 = v.extra_start[i], e1 = v.extra_start[i + 1];
