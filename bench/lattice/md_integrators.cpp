@@ -55,8 +55,8 @@ std::unique_ptr<Engine> make_system(const std::string& sys, double dt) {
     auto e = std::make_unique<Engine>(g, p, dt);
     for (std::size_t i = 0; i < e->size(); ++i) {
         RandomStream rs(777, 0, i);
-        e->vx()[i] = rs.normal(0.0, 0.02);
-        e->vy()[i] = rs.normal(0.0, 0.02);
+        e->mutable_vx()[i] = rs.normal(0.0, 0.02);
+        e->mutable_vy()[i] = rs.normal(0.0, 0.02);
     }
     return e;
 }

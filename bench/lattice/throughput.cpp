@@ -44,8 +44,8 @@ Rate ideal_rate(int nx, int ny, int steps, int threads, KernelIsa kernel) {
     e.set_kernel(kernel);
     for (std::size_t i = 0; i < e.size(); ++i) {  // thermal noise as in in.bond2d (rms strain << ε_cr)
         RandomStream rs(4928459, 0, i);
-        e.vx()[i] = rs.normal(0.0, 3e-4);
-        e.vy()[i] = rs.normal(0.0, 3e-4);
+        e.mutable_vx()[i] = rs.normal(0.0, 3e-4);
+        e.mutable_vy()[i] = rs.normal(0.0, 3e-4);
     }
     e.step();
     const auto t0 = std::chrono::steady_clock::now();

@@ -78,12 +78,12 @@ BiaxialPoint run_biaxial_point(const BiaxialConfig& c, double ratio, std::uint64
     std::vector<double> sx = g.x, sy = g.y;
     double s_from = 0.0;
     auto solve = [&](double eps) {
-        e.x() = sx;
-        e.y() = sy;
+        e.mutable_x() = sx;
+        e.mutable_y() = sy;
         affine_scale(e, xc, yc, (1.0 - ratio * eps) / (1.0 - ratio * s_from), (1.0 + eps) / (1.0 + s_from));
         for (auto i : frame) {
-            e.x()[i] = xc + (g.x[i] - xc) * (1.0 - ratio * eps);
-            e.y()[i] = yc + (g.y[i] - yc) * (1.0 + eps);
+            e.mutable_x()[i] = xc + (g.x[i] - xc) * (1.0 - ratio * eps);
+            e.mutable_y()[i] = yc + (g.y[i] - yc) * (1.0 + eps);
         }
         const RelaxResult rr = relax_fire(e, fire);
         pt.iterations += rr.iterations;

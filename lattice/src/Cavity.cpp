@@ -194,8 +194,8 @@ private:
         const double vx = rate_ * ux, vy = rate_ * uy;
         // the velocity jump is work done by the rim on the particle
         const double k_before = 0.5 * kParticleMass * (e.vx()[i] * e.vx()[i] + e.vy()[i] * e.vy()[i]);
-        e.vx()[i] = vx;
-        e.vy()[i] = vy;
+        e.mutable_vx()[i] = vx;
+        e.mutable_vy()[i] = vy;
         e.inv_mass()[i] = 0.0;
         e.add_work(0.5 * kParticleMass * (vx * vx + vy * vy) - k_before);
         rim_.push_back(static_cast<std::int32_t>(i));

@@ -63,8 +63,8 @@ MaxLinkStrain max_link_strain(const Engine& e) {
 
 void affine_scale(Engine& e, double cx, double cy, double sx, double sy) {
     for (std::size_t i = 0; i < e.size(); ++i) {
-        e.x()[i] = cx + (e.x()[i] - cx) * sx;
-        e.y()[i] = cy + (e.y()[i] - cy) * sy;
+        e.mutable_x()[i] = cx + (e.x()[i] - cx) * sx;
+        e.mutable_y()[i] = cy + (e.y()[i] - cy) * sy;
     }
 }
 
@@ -85,8 +85,8 @@ RelaxResult relax_fire(Engine& e, const FireOptions& o) {
     RelaxResult res;
     const std::size_t n = e.size();
     const std::size_t breaks0 = e.broken_links().size();
-    auto& vx = e.vx();
-    auto& vy = e.vy();
+    auto& vx = e.mutable_vx();  // FIRE writes them every iteration; kick and drift count the writes
+    auto& vy = e.mutable_vy();
     std::fill(vx.begin(), vx.end(), 0.0);
     std::fill(vy.begin(), vy.end(), 0.0);
     e.compute_forces();

@@ -202,8 +202,8 @@ double add_thermal_velocities(Engine& e, const Specimen& s, const TensionConfig&
     for (std::size_t i = 0; i < e.size(); ++i) {
         if (s.is_grip[i]) continue;
         const double vx0 = e.vx()[i], vy0 = e.vy()[i];
-        e.vx()[i] = vx0 + ux[i] - mx;
-        e.vy()[i] = vy0 + uy[i] - my;
+        e.mutable_vx()[i] = vx0 + ux[i] - mx;
+        e.mutable_vy()[i] = vy0 + uy[i] - my;
         added += 0.5 * kParticleMass * (e.vx()[i] * e.vx()[i] + e.vy()[i] * e.vy()[i] - vx0 * vx0 - vy0 * vy0);
     }
     return added;
@@ -228,8 +228,8 @@ TensionResult run_dynamic(const TensionConfig& c, std::uint64_t realization, con
     for (std::size_t i = 0; i < e.size(); ++i) {
         const double vx = -c.nu_eps * rate * (g.x[i] - s.xc), vy = rate * (g.y[i] - s.yc);
         if (s.is_grip[i] || c.setup == TensionSetup::homogeneous) {
-            e.vx()[i] = vx;
-            e.vy()[i] = vy;
+            e.mutable_vx()[i] = vx;
+            e.mutable_vy()[i] = vy;
             k_initial += 0.5 * kParticleMass * (vx * vx + vy * vy);
         }
         if (s.is_grip[i]) {
@@ -376,8 +376,8 @@ TensionResult run_quasi_static(const TensionConfig& c, std::uint64_t realization
                 // affine part of the increment (T6), grips exactly on the prescribed lines (3.4)
                 affine_scale(e, s.xc, s.yc, (1.0 - c.nu_eps * eps_new) / (1.0 - c.nu_eps * eps), (1.0 + eps_new) / (1.0 + eps));
                 for (auto i : grips) {
-                    e.x()[i] = s.xc + (g.x[i] - s.xc) * (1.0 - c.nu_eps * eps_new);
-                    e.y()[i] = s.yc + (g.y[i] - s.yc) * (1.0 + eps_new);
+                    e.mutable_x()[i] = s.xc + (g.x[i] - s.xc) * (1.0 - c.nu_eps * eps_new);
+                    e.mutable_y()[i] = s.yc + (g.y[i] - s.yc) * (1.0 + eps_new);
                 }
                 eps = eps_new;
                 const RelaxResult rr = relax_fire(e, fire);
@@ -422,8 +422,8 @@ GripDriver::GripDriver(std::vector<std::int32_t> grips, std::vector<double> x0, 
 void GripDriver::apply(Engine& e, double t) {
     for (std::size_t m = 0; m < grips_.size(); ++m) {
         const auto i = static_cast<std::size_t>(grips_[m]);
-        e.x()[i] = x0_[m] + vx_[m] * t;
-        e.y()[i] = y0_[m] + vy_[m] * t;
+        e.mutable_x()[i] = x0_[m] + vx_[m] * t;
+        e.mutable_y()[i] = y0_[m] + vy_[m] * t;
     }
 }
 

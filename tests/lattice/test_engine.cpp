@@ -32,10 +32,10 @@ LatticeParams small_params() {
 void perturb(Engine& e, double u, double v, std::uint64_t seed) {
     for (std::size_t i = 0; i < e.size(); ++i) {
         RandomStream rs(seed, 0, i);
-        e.x()[i] += rs.normal(0.0, u);
-        e.y()[i] += rs.normal(0.0, u);
-        e.vx()[i] = rs.normal(0.0, v);
-        e.vy()[i] = rs.normal(0.0, v);
+        e.mutable_x()[i] += rs.normal(0.0, u);
+        e.mutable_y()[i] += rs.normal(0.0, u);
+        e.mutable_vx()[i] = rs.normal(0.0, v);
+        e.mutable_vy()[i] = rs.normal(0.0, v);
     }
 }
 
@@ -152,8 +152,8 @@ TEST_CASE("lattice: velocity Verlet is time reversible", "[lattice][integrator]"
     double moved = 0.0;
     for (std::size_t i = 0; i < e.size(); ++i) moved = std::max(moved, std::abs(e.x()[i] - x0[i]));
     for (std::size_t i = 0; i < e.size(); ++i) {
-        e.vx()[i] = -e.vx()[i];
-        e.vy()[i] = -e.vy()[i];
+        e.mutable_vx()[i] = -e.vx()[i];
+        e.mutable_vy()[i] = -e.vy()[i];
     }
     for (int s = 0; s < 1000; ++s) e.step();
     double err = 0.0;
@@ -184,7 +184,7 @@ TEST_CASE("lattice: ideal lattice wave speed C_L = 7.5 within 1 %", "[lattice][w
     for (int r = 0; r < ny; ++r) {
         const std::size_t i = static_cast<std::size_t>(r) * nx;
         e.inv_mass()[i] = 0.0;
-        e.vx()[i] = v;
+        e.mutable_vx()[i] = v;
     }
     auto probe = [&](int c) {
         double s = 0.0;
@@ -267,7 +267,7 @@ TEST_CASE("lattice: NaN and energy-error guards name step and cause", "[lattice]
     const Geometry g = make_disordered_lattice(p, 1, 0);
     {
         Engine e(g, p, 0.001);
-        e.vx()[5] = std::numeric_limits<double>::quiet_NaN();
+        e.mutable_vx()[5] = std::numeric_limits<double>::quiet_NaN();
         CHECK_THROWS_WITH(e.step(), Catch::Contains("non-finite") && Catch::Contains("step 1"));
     }
     {

@@ -43,10 +43,10 @@ Engine run(KernelIsa isa, Layout layout, int steps, int threads = 1) {
     REQUIRE(e.set_stencil(layout == Layout::stencil) == (layout == Layout::stencil));
     for (std::size_t i = 0; i < e.size(); ++i) {
         RandomStream rs(6, 0, i);
-        e.x()[i] += rs.normal(0.0, 0.12);
-        e.y()[i] += rs.normal(0.0, 0.12);
-        e.vx()[i] = rs.normal(0.0, 0.5);
-        e.vy()[i] = rs.normal(0.0, 0.5);
+        e.mutable_x()[i] += rs.normal(0.0, 0.12);
+        e.mutable_y()[i] += rs.normal(0.0, 0.12);
+        e.mutable_vx()[i] = rs.normal(0.0, 0.5);
+        e.mutable_vy()[i] = rs.normal(0.0, 0.5);
     }
     e.remove_particle(400);
     e.compute_forces();

@@ -124,8 +124,8 @@ TEST_CASE("periodic: a link across the seam has the rest length and force law of
     Engine e(g, p, 0.01);
     // a uniform deformation that keeps the period: stretch in y by 0.5 %, simple shear 0.3 %
     for (std::size_t i = 0; i < e.size(); ++i) {
-        e.x()[i] += 0.003 * g.y[i];
-        e.y()[i] *= 1.005;
+        e.mutable_x()[i] += 0.003 * g.y[i];
+        e.mutable_y()[i] *= 1.005;
     }
     e.compute_forces();
     // every pair force depends on the branch vector only: seam pairs equal interior pairs
@@ -158,7 +158,7 @@ TEST_CASE("periodic: a link across the seam has the rest length and force law of
     // the break criterion sees the seam too: at 1 % stretch in y every non-horizontal link breaks (ε_cr = 0.1 %)
     LatticeParams pb = periodic_params(nx, ny);
     Engine b(g, pb, 0.01);
-    for (std::size_t i = 0; i < b.size(); ++i) b.y()[i] *= 1.01;
+    for (std::size_t i = 0; i < b.size(); ++i) b.mutable_y()[i] *= 1.01;
     b.compute_forces();
     std::size_t diagonal = 0, broken = 0;
     for (std::size_t l = 0; l < b.links(); ++l) {
@@ -239,7 +239,7 @@ TEST_CASE("periodic: a plane wave stays laterally uniform and conserves momentum
         p.periodic_x = periodic;
         const Geometry g = make_ideal_lattice(nx, ny, p.k_mean, periodic);
         Engine e(g, p, 0.02);
-        for (std::size_t i = 0; i < e.size(); ++i) e.vy()[i] = static_cast<int>(i) / nx < slab ? v0 : 0.0;
+        for (std::size_t i = 0; i < e.size(); ++i) e.mutable_vy()[i] = static_cast<int>(i) / nx < slab ? v0 : 0.0;
         double px0 = 0, py0 = 0;
         for (std::size_t i = 0; i < e.size(); ++i) px0 += e.vx()[i], py0 += e.vy()[i];
         for (int k = 0; k < 250; ++k) e.step();  // t = 5: the front at ≈ 37 of 68 l_c
@@ -271,7 +271,7 @@ TEST_CASE("periodic: export/import of the engine state resumes byte-identically"
     p.eps_cr = 0.001;
     const Geometry g = make_disordered_lattice(p, 2, 0);
     Engine a(g, p, 0.01);
-    for (std::size_t i = 0; i < a.size(); ++i) a.vy()[i] = static_cast<int>(i) / p.nx < 4 ? 0.8 : 0.0;  // breaks links
+    for (std::size_t i = 0; i < a.size(); ++i) a.mutable_vy()[i] = static_cast<int>(i) / p.nx < 4 ? 0.8 : 0.0;  // breaks links
     for (int k = 0; k < 100; ++k) a.step();
     Engine b(g, p, 0.01);
     b.import_state(a.export_state());

@@ -54,8 +54,8 @@ public:
     RollerDriver(std::vector<std::int32_t> idx, std::vector<double> x0) : idx_(std::move(idx)), x0_(std::move(x0)) {}
     void apply(Engine& e, double /*t*/) override {
         for (std::size_t m = 0; m < idx_.size(); ++m) {
-            e.x()[idx_[m]] = x0_[m];
-            e.vx()[idx_[m]] = 0.0;
+            e.mutable_x()[idx_[m]] = x0_[m];
+            e.mutable_vx()[idx_[m]] = 0.0;
         }
     }
 
@@ -230,7 +230,7 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const Ru
     for (std::size_t i = 0; i < n; ++i) (cg.in_flyer[i] ? mf : mt) += kParticleMass;
     const double vP = c.v_over_CL * k0.C_L;
     const double vf = -vP * mt / (mf + mt), vt = vP * mf / (mf + mt);
-    for (std::size_t i = 0; i < n; ++i) e.vy()[i] = cg.in_flyer[i] ? vf : vt;
+    for (std::size_t i = 0; i < n; ++i) e.mutable_vy()[i] = cg.in_flyer[i] ? vf : vt;
     std::vector<std::int32_t> rollers;
     std::vector<double> rx0;
     if (c.rollers)

@@ -107,8 +107,8 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
             gy0.push_back(g.y[i]);
             gvx.push_back(-c.nu_grip * c.rate * (g.x[i] - xc));  // (3.3a)
             gvy.push_back(c.rate * (g.y[i] - yc));               // (3.3b)
-            e.vx()[i] = gvx.back();
-            e.vy()[i] = gvy.back();
+            e.mutable_vx()[i] = gvx.back();
+            e.mutable_vy()[i] = gvy.back();
             e.inv_mass()[i] = 0.0;
         } else {
             if (col < kEdgeColumns) left.push_back(static_cast<std::int32_t>(i));

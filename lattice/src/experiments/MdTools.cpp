@@ -79,8 +79,8 @@ std::size_t append_block(Geometry& g, int nx, int ny, double x0, double y0) {
 
 void SupportDriver::apply(Engine& e, double /*t*/) {
     for (std::size_t m = 0; m < idx_.size(); ++m) {
-        e.y()[idx_[m]] = y0_[m];
-        e.vy()[idx_[m]] = 0.0;
+        e.mutable_y()[idx_[m]] = y0_[m];
+        e.mutable_vy()[idx_[m]] = 0.0;
     }
 }
 

@@ -95,7 +95,7 @@ PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const RunControl&
     Engine e(g, md::md_params(), c.md.dt, c.threads);
     auto pair = set_up_md(e, g, c.md);
     r.v = md::kTungsten.velocity_reduced(c.v_m_s);
-    for (std::size_t i = f0; i < n; ++i) e.vy()[i] = r.v;
+    for (std::size_t i = f0; i < n; ++i) e.mutable_vy()[i] = r.v;
     // supports: the outermost atoms of the target's far (top) row held in y (Fig. 3.10)
     std::vector<std::int32_t> sup;
     std::vector<double> sy0;

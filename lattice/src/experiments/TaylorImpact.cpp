@@ -172,7 +172,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const RunControl& control) {
     r.L0 = (c.ny - 1) * kLjRow;
     r.W0 = c.nx - 1 + (c.ny > 1 ? 0.5 : 0.0);
     r.v = c.striking_v_over_CL() * kLjCL;
-    for (std::size_t i = 0; i < e.size(); ++i) e.vy()[i] = -r.v;
+    for (std::size_t i = 0; i < e.size(); ++i) e.mutable_vy()[i] = -r.v;
     e.compute_forces();
     const Energies en0 = e.energies();
     const double E0 = en0.kinetic + en0.potential;

@@ -106,8 +106,8 @@ void PositionVerlet::step(Engine& e, Driver* driver) {
     if (driver) driver->apply(e, e.time() + h);
     e.compute_forces();
     for (std::size_t i = 0; i < n; ++i) {
-        e.vx()[i] = dx_[i] / h + 0.5 * h * e.fx()[i] * im[i];
-        e.vy()[i] = dy_[i] / h + 0.5 * h * e.fy()[i] * im[i];
+        e.mutable_vx()[i] = dx_[i] / h + 0.5 * h * e.fx()[i] * im[i];
+        e.mutable_vy()[i] = dy_[i] / h + 0.5 * h * e.fy()[i] * im[i];
     }
     e.refresh_max_speed();
     finish(e, driver, h);
@@ -139,8 +139,8 @@ void LeapFrog::step(Engine& e, Driver* driver) {
     if (driver) driver->apply(e, e.time() + h);
     e.compute_forces();
     for (std::size_t i = 0; i < n; ++i) {
-        e.vx()[i] = uh_[i] + 0.5 * h * e.fx()[i] * im[i];
-        e.vy()[i] = wh_[i] + 0.5 * h * e.fy()[i] * im[i];
+        e.mutable_vx()[i] = uh_[i] + 0.5 * h * e.fx()[i] * im[i];
+        e.mutable_vy()[i] = wh_[i] + 0.5 * h * e.fy()[i] * im[i];
     }
     e.refresh_max_speed();
     finish(e, driver, h);
@@ -176,8 +176,8 @@ void Beeman::step(Engine& e, Driver* driver) {
     if (driver) driver->apply(e, e.time() + h);
     e.compute_forces();
     for (std::size_t i = 0; i < n; ++i) {
-        e.vx()[i] += h * (2.0 * e.fx()[i] * im[i] + 5.0 * ax[i] - axp_[i]) / 6.0;
-        e.vy()[i] += h * (2.0 * e.fy()[i] * im[i] + 5.0 * ay[i] - ayp_[i]) / 6.0;
+        e.mutable_vx()[i] += h * (2.0 * e.fx()[i] * im[i] + 5.0 * ax[i] - axp_[i]) / 6.0;
+        e.mutable_vy()[i] += h * (2.0 * e.fy()[i] * im[i] + 5.0 * ay[i] - ayp_[i]) / 6.0;
     }
     axp_.swap(ax);
     ayp_.swap(ay);
@@ -315,8 +315,8 @@ void Gear5::step(Engine& e, Driver* driver) {
         }
     e.move_by(dx_, dy_);
     for (std::size_t i = 0; i < n; ++i) {
-        e.vx()[i] = r_[1][0][i] / h;
-        e.vy()[i] = r_[1][1][i] / h;
+        e.mutable_vx()[i] = r_[1][0][i] / h;
+        e.mutable_vy()[i] = r_[1][1][i] / h;
     }
     e.refresh_max_speed();
     finish(e, driver, h);
@@ -355,8 +355,8 @@ void pack(const State& a, const State& b, State& out) {
 }
 void unpack_velocities(Engine& e, const State& v) {
     const std::size_t n = e.size();
-    std::copy(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n), e.vx().begin());
-    std::copy(v.begin() + static_cast<std::ptrdiff_t>(n), v.end(), e.vy().begin());
+    std::copy(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n), e.mutable_vx().begin());
+    std::copy(v.begin() + static_cast<std::ptrdiff_t>(n), v.end(), e.mutable_vy().begin());
 }
 }  // namespace
 
@@ -444,8 +444,8 @@ void OdeintMcLachlan::step(Engine& e, Driver* driver) {
     // the last stage's force call was at the end-of-step positions: the engine is there
     for (std::size_t i = 0; i < n; ++i) {
         if (im[i] == 0.0) continue;
-        e.vx()[i] = m.p[i] * im[i];
-        e.vy()[i] = m.p[n + i] * im[i];
+        e.mutable_vx()[i] = m.p[i] * im[i];
+        e.mutable_vy()[i] = m.p[n + i] * im[i];
     }
     e.refresh_max_speed();
     finish(e, driver, h);

@@ -39,8 +39,8 @@ LatticeParams md_params() {
 
 void thermalize(Engine& e, double T, std::uint64_t seed) {
     const std::size_t n = e.size();
-    auto& vx = e.vx();
-    auto& vy = e.vy();
+    auto& vx = e.mutable_vx();
+    auto& vy = e.mutable_vy();
     const auto& im = e.inv_mass();
     const auto& m = e.mass();
     double px = 0, py = 0, mass = 0;

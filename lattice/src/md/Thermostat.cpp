@@ -38,8 +38,8 @@ void NoseHoover::half(Engine& e, double h) {
     const auto& im = e.inv_mass();
     for (std::size_t i = 0; i < e.size(); ++i) {
         if (im[i] == 0.0) continue;
-        e.vx()[i] *= q;
-        e.vy()[i] *= q;
+        e.mutable_vx()[i] *= q;
+        e.mutable_vy()[i] *= q;
     }
 }
 

@@ -154,8 +154,8 @@ void VariableCell::step(Engine& e, Driver* driver) {
     e.compute_forces();
     kick_particles(e, 0.5 * dt);
     for (std::size_t i = 0; i < n; ++i) {
-        e.vx()[i] = h.a * ux_[i] + h.b * uy_[i];
-        e.vy()[i] = h.c * ux_[i] + h.d * uy_[i];
+        e.mutable_vx()[i] = h.a * ux_[i] + h.b * uy_[i];
+        e.mutable_vy()[i] = h.c * ux_[i] + h.d * uy_[i];
     }
     kick_cell(e, 0.5 * dt);
     e.refresh_max_speed();

@@ -138,8 +138,8 @@ EngineRun run_engine(const TensionConfig& c, const DataFile& d, double dt, int s
         const auto i = static_cast<std::size_t>(a.id - 1);
         REQUIRE(e.x()[i] == a.x);
         REQUIRE(e.y()[i] == a.y);
-        e.vx()[i] = d.velocity.at(a.id)[0];
-        e.vy()[i] = d.velocity.at(a.id)[1];
+        e.mutable_vx()[i] = d.velocity.at(a.id)[0];
+        e.mutable_vy()[i] = d.velocity.at(a.id)[1];
         if (a.mol == 1 || a.mol == 2) e.inv_mass()[i] = 0.0;
     }
     EngineRun r;

@@ -138,16 +138,20 @@ TEST_CASE("md integrators: the state's version moves on with every write of x or
     (void)ce.vx();
     (void)e.energies();
     CHECK(ce.state().version == v0);  // reads and force evaluations are no writes
-    e.vx();
+    (void)e.x();  // a read through a mutable engine is no write either
+    (void)e.vy();
+    CHECK(ce.state().version == v0);
+    CHECK(ce.state().positions_version == p0);
+    e.mutable_vx();
     CHECK(ce.state().version == v0 + 1);
     CHECK(ce.state().positions_version == p0);  // a velocity write leaves the positions' version
-    e.y();
+    e.mutable_y();
     CHECK(ce.state().positions_version == p0 + 1);
     e.step();  // the first step (re)starts Gear's history: 1 + kRestartEvaluations evaluations
     long before = counter->calls;
     e.step();
     CHECK(counter->calls - before == 1);  // nothing written between the steps: the history goes on
-    e.vx()[3] += 0.0;  // a write that leaves the same bits still counts
+    e.mutable_vx()[3] += 0.0;  // a write that leaves the same bits still counts
     before = counter->calls;
     e.step();
     CHECK(counter->calls - before == 1 + Gear5::kRestartEvaluations);

@@ -51,8 +51,8 @@ struct Oscillator {
         e = std::make_unique<Engine>(g, md_params(), dt);
         e->add_force_term(std::make_shared<Springs>(*e, k));
         e->set_integrator(make_integrator(integ));
-        e->x()[0] = 0.01;  // x(t) = 0.01 cos ωt
-        e->vy()[1] = 0.01;  // y(t) = 0.01 sin(ωt)/ω
+        e->mutable_x()[0] = 0.01;  // x(t) = 0.01 cos ωt
+        e->mutable_vy()[1] = 0.01;  // y(t) = 0.01 sin(ωt)/ω
         e->compute_forces();
     }
 };

@@ -48,8 +48,8 @@ Brute brute_force(const Engine& e, const Box& box, double rc, P pot = P{}) {
 void jiggle(Engine& e, double amp, std::uint64_t seed) {
     for (std::size_t i = 0; i < e.size(); ++i) {
         brittle::RandomStream rs(seed, 1, i);
-        e.x()[i] += rs.uniform(-amp, amp);
-        e.y()[i] += rs.uniform(-amp, amp);
+        e.mutable_x()[i] += rs.uniform(-amp, amp);
+        e.mutable_y()[i] += rs.uniform(-amp, amp);
     }
 }
 
@@ -87,7 +87,7 @@ TEST_CASE("md neighbour list: same pairs and forces as the O(N^2) reference, per
         CHECK(t->list().rebuilds() > r0);
         if (periodic) {
             // unwrapped coordinates: shift a whole row of atoms by one box length in x
-            for (std::size_t i = 0; i < 14; ++i) e.x()[i] += c.box.ax;
+            for (std::size_t i = 0; i < 14; ++i) e.mutable_x()[i] += c.box.ax;
             compare(e, *t, kLammpsLjCutoff);
         }
     }

@@ -65,8 +65,8 @@ TEST_CASE("md temperature field: uniform drift is not heat; thermal velocities g
     Engine e(c.geometry, md_params(), 0.005);
     // pure translation + rigid shear-free drift: correlative motion only, T = 0 everywhere
     for (std::size_t i = 0; i < e.size(); ++i) {
-        e.vx()[i] = 0.3;
-        e.vy()[i] = -0.1;
+        e.mutable_vx()[i] = 0.3;
+        e.mutable_vy()[i] = -0.1;
     }
     TemperatureField f(3.0, c.box);
     f.sample(e);
@@ -75,7 +75,7 @@ TEST_CASE("md temperature field: uniform drift is not heat; thermal velocities g
     CHECK(tmax < 1e-20);
     // thermal velocities at T = 0.04 on top of the drift: field ≈ T (1 − 1/N_i) per disc
     thermalize(e, 0.04, 3);
-    for (std::size_t i = 0; i < e.size(); ++i) e.vx()[i] += 0.3;
+    for (std::size_t i = 0; i < e.size(); ++i) e.mutable_vx()[i] += 0.3;
     TemperatureField g(6.0, c.box);
     g.sample(e);
     double mean = 0;
@@ -89,8 +89,8 @@ TEST_CASE("md temperature field: uniform drift is not heat; thermal velocities g
         const double dx = h.x()[i] - 15.0, dy = h.y()[i] - 13.0;
         if (dx * dx + dy * dy < 9.0) {
             brittle::RandomStream rs(1, 0, i);
-            h.vx()[i] = rs.normal(0.0, 0.3);
-            h.vy()[i] = rs.normal(0.0, 0.3);
+            h.mutable_vx()[i] = rs.normal(0.0, 0.3);
+            h.mutable_vy()[i] = rs.normal(0.0, 0.3);
         }
     }
     TemperatureField k(3.0, c.box);

@@ -260,13 +260,14 @@ public:
     std::size_t size() const { return s_.size(); }
     /// The particles and the clock.
     const ParticleState& state() const { return s_; }
-    /// Writable positions and velocities.  Taking one counts as a write (the state's version
-    /// moves on, ParticleState::version), so take it afresh for each write rather than keep
-    /// the reference across steps; a read goes through the const overloads.
-    std::vector<double>& x() { touch_positions(); return s_.x; }
-    std::vector<double>& y() { touch_positions(); return s_.y; }
-    std::vector<double>& vx() { ++s_.version; return s_.vx; }
-    std::vector<double>& vy() { ++s_.version; return s_.vy; }
+    /// Writable positions and velocities, by a name that says so.  Taking one counts as a
+    /// write (the state's version moves on, ParticleState::version, and for positions
+    /// positions_version), so take it afresh for each write rather than keep the reference
+    /// across steps.  Reads (x(), vx(), …) never count, on a const or a mutable engine.
+    std::vector<double>& mutable_x() { touch_positions(); return s_.x; }
+    std::vector<double>& mutable_y() { touch_positions(); return s_.y; }
+    std::vector<double>& mutable_vx() { ++s_.version; return s_.vx; }
+    std::vector<double>& mutable_vy() { ++s_.version; return s_.vy; }
     const std::vector<double>& x() const { return s_.x; }
     const std::vector<double>& y() const { return s_.y; }
     const std::vector<double>& vx() const { return s_.vx; }
