@@ -6,15 +6,20 @@ import math
 # Bytes one particle-step of the stencil path streams from memory, counted from the arrays
 # each pass reads and writes (8 B doubles; a written array costs its write and, where it is
 # not read first, a write-allocate read):
-#   pass 1 (links):   x, y 16; per direction r0, 1/r0, k 3 x 24 = 72; forces on the lower
-#                     ends 3 x (16 written + 16 allocated) = 96                       -> 184
+#   pass 1 (links):   x, y 16; per direction r0, k 3 x 16 = 48 (a block of links none of
+#                     which is compressed reads no more; a block with one also reads 1/r0 and
+#                     the law's per-link factor, 3 x 16 = 48 more); forces on the lower
+#                     ends 3 x (16 written + 16 allocated) = 96                       -> 160
 #   pass 2 (sum):     the three directions' forces 48; the side-list and contact starts 16;
 #                     f 16 written + 16 allocated                                      -> 96
 #   kick + drift:     x, y, vx, vy, fx, fy, 1/m read 56, x, y, vx, vy written 32      ->  88
 #   closing kick:     vx, vy, fx, fy, 1/m read 40, vx, vy written 16                   ->  56
-# = 424 B.  Not counted: the contact candidates (their list and the partners' positions),
-# the contact list's rebuild and the observers; so the roofline is an upper bound.
-BYTES_PER_PARTICLE_STEP = 424
+# = 400 B with no link compressed, the least a step streams (448 B with every block
+# compressed).  Not counted: the contact candidates (their list and the partners'
+# positions), the contact list's rebuild and the observers; so the roofline is an upper bound.
+PASS_BYTES = {"links": 160, "sum": 96, "kick_drift": 88, "closing_kick": 56}
+COMPRESSED_BLOCK_EXTRA_BYTES = 48
+BYTES_PER_PARTICLE_STEP = sum(PASS_BYTES.values())
 
 
 def bond_table_lines(k=50.0, B=5.0, r0=1.0, n=3001, lo=0.5, hi=2.0):

@@ -54,12 +54,18 @@ inline constexpr double kExpm1Clamp = 8.0;
     return e;
 }
 
-/// c ? a : b, as a bitwise blend: the same value as the conditional, written without
-/// control flow so that the compiler cannot turn the force loops' selects back into
-/// branches and masked stores (slow on AVX2 CPUs) when it threads jumps.
+/// c ? a : b, as a bitwise blend where the instruction set has the vector integer operations
+/// for it (AVX2 and wider): the same value as the conditional, written without control flow
+/// so that the compiler cannot turn the force loops' selects back into branches and masked
+/// stores (slow on AMD CPUs) when it threads jumps.  Below AVX2 (no 64-bit vector compares,
+/// no masked stores) the conditional itself is what vectorizes.
 [[gnu::always_inline]] inline double bit_select(bool c, double a, double b) noexcept {
+#if defined(__AVX2__)
     const std::uint64_t m = std::uint64_t{0} - static_cast<std::uint64_t>(c);
     return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) | (std::bit_cast<std::uint64_t>(b) & ~m));
+#else
+    return c ? a : b;
+#endif
 }
 
 /// One parameter of a link law, as brittle-lammps's styles take it on their command lines
