@@ -35,6 +35,7 @@ void ContactList::rebuild(const ParticleState& s, const LinkForce& links, int th
     if (!(xmax >= xmin) || !std::isfinite(xmax - xmin) || !std::isfinite(ymax - ymin)) {
         start_.assign(n + 1, 0);
         j_.clear();
+        owners_.clear();
         return;
     }
     // periodic (PB3): cells tile one period [0, L) and x is wrapped into it for binning only
@@ -111,6 +112,7 @@ void ContactList::rebuild(const ParticleState& s, const LinkForce& links, int th
         j_.insert(j_.end(), part_j[ts].begin(), part_j[ts].end());
     }
     for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+    index_owners();
 }
 
 std::size_t ContactList::active(const ParticleState& s, const LinkForce& links) const {
@@ -122,6 +124,12 @@ std::size_t ContactList::active(const ParticleState& s, const LinkForce& links) 
             if (dx * dx + dy * dy < kContactDistance * kContactDistance) ++c;
         }
     return c / 2;
+}
+
+void ContactList::index_owners() {
+    owners_.clear();
+    for (std::size_t i = 0; i + 1 < start_.size(); ++i)
+        if (start_[i + 1] > start_[i]) owners_.push_back(static_cast<std::int32_t>(i));
 }
 
 }  // namespace brittle::lattice

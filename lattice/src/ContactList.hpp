@@ -33,6 +33,8 @@ public:
 
     const std::vector<std::int64_t>& start() const { return start_; }
     const std::vector<std::int32_t>& partners() const { return j_; }
+    /// The particles with at least one candidate, ascending (the force loop visits only these).
+    const std::vector<std::int32_t>& owners() const { return owners_; }
     double travel() const { return travel_; }
     int rebuilds() const { return rebuilds_; }
     /// Candidates closer than the contact distance, each pair once.
@@ -44,17 +46,21 @@ public:
         j_ = std::move(j);
         travel_ = travel;
         rebuilds_ = rebuilds;
+        index_owners();
     }
     /// Its part of a checkpoint (Engine::State::Contacts), and back.
     Engine::State::Contacts save() const { return {start_, j_, travel_, rebuilds_}; }
     void load(const Engine::State::Contacts& s) { restore(s.start, s.j, s.travel, static_cast<int>(s.rebuilds)); }
 
 private:
+    void index_owners();  ///< owners_ from start_
+
     bool on_;
     double skin_;
     double period_x_, inv_period_x_;
     std::vector<std::int64_t> start_;
     std::vector<std::int32_t> j_;
+    std::vector<std::int32_t> owners_;
     double travel_ = 0.0;  ///< Σ max|v| δt since the last rebuild
     int rebuilds_ = 0;
 };

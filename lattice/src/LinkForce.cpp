@@ -91,6 +91,7 @@ void LinkForce::build_ell() {
     const std::size_t n = particles_;
     int w = 0;
     extra_start_.assign(n + 1, 0);
+    extra_owners_.clear();
     extra_j_.clear();
     extra_r0_.clear();
     extra_k_.clear();
@@ -106,6 +107,7 @@ void LinkForce::build_ell() {
             }
         }
         extra_start_[i + 1] = static_cast<std::int64_t>(extra_j_.size());
+        if (extra_start_[i + 1] > extra_start_[i]) extra_owners_.push_back(static_cast<std::int32_t>(i));
         w = std::max(w, c);
     }
     ell_w_ = w;
@@ -284,9 +286,24 @@ std::pair<I, I> block_of(I count, int t, int threads) {
 }  // namespace
 
 kernels::ContactView LinkForce::contact_view(ParticleState& ps, const ContactList& contacts) const {
-    return {ps.x.data(),        ps.y.data(),  ps.fx.data(), ps.fy.data(), extra_start_.data(), extra_j_.data(),
-            extra_r0_.data(),   extra_k_.data(), contacts.start().data(), contacts.partners().data(), contact_k_,
-            kContactDistance, period_x_,    inv_period_x_};
+    return {ps.x.data(),
+            ps.y.data(),
+            ps.fx.data(),
+            ps.fy.data(),
+            extra_start_.data(),
+            extra_j_.data(),
+            extra_r0_.data(),
+            extra_k_.data(),
+            extra_owners_.data(),
+            extra_owners_.size(),
+            contacts.start().data(),
+            contacts.partners().data(),
+            contacts.owners().data(),
+            contacts.owners().size(),
+            contact_k_,
+            kContactDistance,
+            period_x_,
+            inv_period_x_};
 }
 
 template <class L>

@@ -142,6 +142,7 @@ private:
     std::vector<std::int64_t> link_st_;                    ///< link → d·N + i
     // contact_only links (never linked, initially closer than λ̄) outside the ELL block
     std::vector<std::int64_t> extra_start_;
+    std::vector<std::int32_t> extra_owners_;  ///< the particles with a contact_only pair, ascending
     std::vector<std::int32_t> extra_j_;
     std::vector<double> extra_r0_, extra_k_;
     std::vector<std::vector<std::int32_t>> new_breaks_;  ///< per thread

@@ -28,36 +28,6 @@ namespace {
 constexpr double kTinyDistance = 1e-300;
 /// Links per block of the stencil loop's compression check (a few vectors on every path).
 constexpr std::int64_t kLinkBlock = 32;
-/// Contact forces on particle i (Fig. 2.6): first its side list of broken /
-/// never-linked-but-close pairs (contact distance and stiffness per pair), then the
-/// cell-list candidates, which repel below the contact distance rc with stiffness kc.
-template <class Law, class Image>
-[[gnu::always_inline]] inline void add_contact_forces(const Law& law, const Image& image, const double* __restrict xs,
-                                                      const double* __restrict ys, double xi, double yi,
-                                                      std::int64_t e0, std::int64_t e1, const std::int32_t* ej,
-                                                      const double* er0, const double* ek, std::int64_t q0,
-                                                      std::int64_t q1, const std::int32_t* cj, double rc, double rc2,
-                                                      double kc, double& fxi, double& fyi) {
-    for (std::int64_t sl = e0; sl < e1; ++sl) {
-        const std::int32_t j = ej[sl];
-        const double dx = image(xs[j] - xi), dy = ys[j] - yi;
-        const double r = std::sqrt(dx * dx + dy * dy);
-        const double fr = law.contact_force(r, er0[sl], ek[sl]) / r;
-        fxi -= fr * dx;
-        fyi -= fr * dy;
-    }
-    for (std::int64_t sl = q0; sl < q1; ++sl) {
-        const std::int32_t j = cj[sl];
-        const double dx = image(xs[j] - xi), dy = ys[j] - yi;
-        const double r2 = dx * dx + dy * dy;
-        if (r2 >= rc2) continue;
-        const double r = std::sqrt(r2);
-        const double fr = law.contact_force(r, rc, kc) / r;
-        fxi -= fr * dx;
-        fyi -= fr * dy;
-    }
-}
-
 template <class L>
 [[gnu::flatten]] void stencil_links(const StencilView& v, const L& law_in, std::int64_t r_begin, std::int64_t r_end,
                                     std::uint8_t* over_rows) {
@@ -258,23 +228,63 @@ template <class L>
     else ell_chunks(v, law, NoImage{}, c_begin, c_end, over_chunks);
 }
 
+/// The first of the ascending particle indices owners[0, n) that is ≥ i (n if none).
+[[gnu::always_inline]] inline std::size_t first_at_or_after(const std::int32_t* owners, std::size_t n, std::size_t i) {
+    std::size_t lo = 0, hi = n;
+    while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (static_cast<std::size_t>(owners[mid]) < i) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo;
+}
+
+/// Contact forces (Fig. 2.6) on the particles [i0, i1) that have any: first each one's side
+/// list of contact_only pairs (contact distance and stiffness per pair), then, in a second
+/// sweep, its cell-list candidates, which repel below the contact distance rc with stiffness
+/// kc.  Per particle that is the order side list, candidates, after its link sum; the sweeps
+/// visit only the particles listed as owning a pair.
 template <class L, class Image>
 [[gnu::always_inline]] inline void contact_range(const ContactView& v, const L& law, const Image& image, std::size_t i0,
                                                  std::size_t i1) {
     const double* __restrict xs = v.x;
     const double* __restrict ys = v.y;
+    double* __restrict fxs = v.fx;
+    double* __restrict fys = v.fy;
+    const std::size_t e_end = first_at_or_after(v.extra_owners, v.n_extra_owners, i1);
+    for (std::size_t p = first_at_or_after(v.extra_owners, v.n_extra_owners, i0); p < e_end; ++p) {
+        const auto i = static_cast<std::size_t>(v.extra_owners[p]);
+        const double xi = xs[i], yi = ys[i];
+        double fxi = fxs[i], fyi = fys[i];
+        for (std::int64_t sl = v.extra_start[i]; sl < v.extra_start[i + 1]; ++sl) {
+            const std::int32_t j = v.extra_j[sl];
+            const double dx = image(xs[j] - xi), dy = ys[j] - yi;
+            const double r = std::sqrt(dx * dx + dy * dy);
+            const double fr = law.contact_force(r, v.extra_r0[sl], v.extra_k[sl]) / r;
+            fxi -= fr * dx;
+            fyi -= fr * dy;
+        }
+        fxs[i] = fxi;
+        fys[i] = fyi;
+    }
     const double rc = v.contact_distance, rc2 = rc * rc, kc = v.contact_k;
-    // nothing to add in a row or chunk without side-list pairs or candidates
-    if (v.extra_start[i0] == v.extra_start[i1] && v.contact_start[i0] == v.contact_start[i1]) return;
-    for (std::size_t i = i0; i < i1; ++i) {
-        const std::int64_t e0 = v.extra_start[i], e1 = v.extra_start[i + 1];
-        const std::int64_t q0 = v.contact_start[i], q1 = v.contact_start[i + 1];
-        if (e0 == e1 && q0 == q1) continue;
-        double fxi = v.fx[i], fyi = v.fy[i];
-        add_contact_forces(law, image, xs, ys, xs[i], ys[i], e0, e1, v.extra_j, v.extra_r0, v.extra_k, q0, q1,
-                           v.contact_j, rc, rc2, kc, fxi, fyi);
-        v.fx[i] = fxi;
-        v.fy[i] = fyi;
+    const std::size_t q_end = first_at_or_after(v.contact_owners, v.n_contact_owners, i1);
+    for (std::size_t p = first_at_or_after(v.contact_owners, v.n_contact_owners, i0); p < q_end; ++p) {
+        const auto i = static_cast<std::size_t>(v.contact_owners[p]);
+        const double xi = xs[i], yi = ys[i];
+        double fxi = fxs[i], fyi = fys[i];
+        for (std::int64_t sl = v.contact_start[i]; sl < v.contact_start[i + 1]; ++sl) {
+            const std::int32_t j = v.contact_j[sl];
+            const double dx = image(xs[j] - xi), dy = ys[j] - yi;
+            const double r2 = dx * dx + dy * dy;
+            if (r2 >= rc2) continue;
+            const double r = std::sqrt(r2);
+            const double fr = law.contact_force(r, rc, kc) / r;
+            fxi -= fr * dx;
+            fyi -= fr * dy;
+        }
+        fxs[i] = fxi;
+        fys[i] = fyi;
     }
 }
 

@@ -62,8 +62,12 @@ struct ContactView {
     const std::int32_t* extra_j;
     const double* extra_r0;
     const double* extra_k;
+    const std::int32_t* extra_owners;  ///< the particles with a side-list pair, ascending
+    std::size_t n_extra_owners;
     const std::int64_t* contact_start;  ///< candidates of particle i: [contact_start[i], contact_start[i + 1])
     const std::int32_t* contact_j;
+    const std::int32_t* contact_owners;  ///< the particles with a candidate, ascending
+    std::size_t n_contact_owners;
     double contact_k;         ///< kc: stiffness of a contact between never-linked particles
     double contact_distance;  ///< rc
     double period, inv_period;  ///< lateral period and its inverse (0: not periodic)
