@@ -182,6 +182,7 @@ public:
     void row(std::initializer_list<CsvCell> cells) { row(std::vector<CsvCell>(cells)); }
     void row(const std::vector<double>& values) { row(std::vector<CsvCell>(values.begin(), values.end())); }
     std::size_t rows() const { return rows_.size(); }
+    const std::vector<std::vector<CsvCell>>& cells() const { return rows_; }  ///< the rows' cells
     void write(const std::filesystem::path& file) const;  ///< atomic (CsvWriter)
     std::string save() const;                             ///< the rows as a checkpoint section
     void load(std::string_view bytes, const std::string& what);  ///< replaces the rows; CheckpointError when malformed

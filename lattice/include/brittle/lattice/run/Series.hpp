@@ -4,15 +4,20 @@
 /// (name, unit, member, what it is), from which the CSV file, the checkpoint section, the
 /// reading back of both and the summaries over a column derive.
 ///
-/// A column holds a number (double), an integer (std::int64_t or int) or a group of numbers
-/// (std::vector<double>, one CSV column per entry: the gauges of a curve).  Its CSV header is
-/// its name followed by its unit's suffix (`delta_a` in l_c: `delta_a_over_lc`); a group's
-/// headers number the entries (`eps_A1`, `eps_A2`, …).  A table lists its columns in CSV order
-/// and may keep its checkpoint section in another order (`stored`, by header), so that a
-/// section keeps its layout when the CSV puts a column elsewhere.
+/// A column holds a number (double), an integer (std::int64_t or int), a flag (bool, 0 or 1)
+/// or a group of numbers (std::vector<double>, one CSV column per entry: the gauges of a
+/// curve).  Its CSV header is its name followed by its unit's suffix (`delta_a` in l_c:
+/// `delta_a_over_lc`); a group's headers number the entries (`eps_A1`, `eps_A2`, …), or label
+/// them (`T_R3`, `T_R6`: the radii of a run), or name the gauge first (`P1_sigma_y_GPa`).
+/// A table lists its columns in CSV order and may keep its checkpoint section in another
+/// order (`stored`, by header), so that a section keeps its layout when the CSV puts a column
+/// elsewhere.
 ///
 /// The checkpoint holds the row count, then per row each column in stored order: a number
-/// f64, an integer i64, a group u64 count then f64 each (little-endian, Checkpoint.hpp).
+/// f64, an integer or flag i64, a group u64 count then f64 each (little-endian,
+/// Checkpoint.hpp).  A table may instead keep the cell form of CsvRows (save_cells: column
+/// count, row count, each CSV cell tagged), or the column form (save_columns: each CSV column
+/// as a vector): the layouts of the Taylor and planar-impact sections.
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
@@ -50,6 +55,10 @@ inline constexpr Unit l_c{"l_c", "_over_lc"};                    ///< a length o
 inline constexpr Unit K0{"K0", "_over_K0"};                      ///< a stress or modulus over the pristine bulk modulus
 inline constexpr Unit E0{"E0", "_over_E0"};                      ///< a stress or modulus over the pristine Young's modulus
 inline constexpr Unit n_over_N{"n/N", "_n_over_N"};              ///< broken links over all links
+inline constexpr Unit ps{"ps", "_ps"};                           ///< picoseconds (an MD run in SI units)
+inline constexpr Unit kelvin{"K", "_K"};                         ///< kelvin (an MD run in SI units)
+inline constexpr Unit GPa{"GPa", "_GPa"};                        ///< gigapascal (an MD run in SI units)
+inline constexpr Unit deg{"deg", "_deg"};                        ///< an angle in degrees
 }  // namespace units
 
 /// How a column's value appears in the CSV: as the number it is, or an integer 0, 1, …
@@ -58,7 +67,7 @@ enum class CsvForm { value, letter };
 
 /// Where a row keeps a column's value.
 template <class T>
-using Member = std::variant<double T::*, std::int64_t T::*, int T::*, std::vector<double> T::*>;
+using Member = std::variant<double T::*, std::int64_t T::*, int T::*, bool T::*, std::vector<double> T::*>;
 
 /// One column of rows of type T.
 template <class T>
@@ -70,13 +79,22 @@ struct Column {
     CsvForm form = CsvForm::value;
     /// Text after the unit in the header: which statistic of the quantity it is (`_mean`).
     std::string_view qualifier = {};
+    /// A group of gauges: entry k's header is the gauge, its number, `_` and the name
+    /// (`P1_sigma_y_GPa`); empty: the name, then the entry's number (`eps_A1`).
+    std::string_view gauge = {};
+    /// A group's entries' labels in place of their numbers (`T_R` with "3", "6": `T_R3`, `T_R6`).
+    std::span<const std::string> labels = {};
 
     bool is_group() const { return std::holds_alternative<std::vector<double> T::*>(member); }
     /// The CSV header of a single column; of a group, the stem of its headers (no entry number).
-    std::string header() const { return std::string(name) + std::string(unit.suffix) + std::string(qualifier); }
+    std::string header() const {
+        return std::string(gauge) + (gauge.empty() ? "" : "_") + std::string(name) + std::string(unit.suffix) + std::string(qualifier);
+    }
     /// The CSV header of entry k (from 0) of a group.
     std::string header(std::size_t k) const {
-        return std::string(name) + std::to_string(k + 1) + std::string(unit.suffix) + std::string(qualifier);
+        const std::string entry = k < labels.size() ? labels[k] : std::to_string(k + 1);
+        const std::string stem = gauge.empty() ? std::string(name) + entry : std::string(gauge) + entry + "_" + std::string(name);
+        return stem + std::string(unit.suffix) + std::string(qualifier);
     }
 };
 
@@ -186,7 +204,11 @@ std::vector<T> load_rows(ByteReader& rd, const Table<T>& table, const std::strin
                 if constexpr (std::is_same_v<M, double T::*>) r.*m = rd.f64();
                 else if constexpr (std::is_same_v<M, std::vector<double> T::*>) r.*m = rd.vec<double>();
                 else if constexpr (std::is_same_v<M, std::int64_t T::*>) r.*m = rd.i64();
-                else {
+                else if constexpr (std::is_same_v<M, bool T::*>) {
+                    const std::int64_t v = rd.i64();
+                    if (v != 0 && v != 1) throw CheckpointError(what + ": " + c->header() + " = " + std::to_string(v) + " is no flag 0/1");
+                    r.*m = v != 0;
+                } else {
                     const std::int64_t v = rd.i64();
                     if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
                         throw CheckpointError(what + ": " + c->header() + " = " + std::to_string(v) + " out of range");
@@ -212,6 +234,25 @@ std::vector<T> load_rows(const Table<T>& table, std::string_view bytes, const st
     return rows;
 }
 
+/// Row `r`'s CSV cells, appended to `cells`: a number, an integer (a flag 0 or 1), a letter
+/// as text, a group's numbers.
+template <class T>
+void append_cells(std::vector<CsvCell>& cells, const Table<T>& table, const T& r) {
+    for (const auto& c : table.columns)
+        std::visit([&](auto m) {
+            using M = decltype(m);
+            if constexpr (std::is_same_v<M, double T::*>) cells.emplace_back(r.*m);
+            else if constexpr (std::is_same_v<M, std::vector<double> T::*>) cells.insert(cells.end(), (r.*m).begin(), (r.*m).end());
+            else if constexpr (std::is_same_v<M, bool T::*>) cells.emplace_back(std::int64_t{r.*m ? 1 : 0});
+            else if (c.form == CsvForm::letter) {
+                if (r.*m < 0 || r.*m >= 26)
+                    throw Error("table: " + c.header() + " = " + std::to_string(r.*m) + " has no letter A-Z");
+                cells.emplace_back(std::string(1, static_cast<char>('A' + r.*m)));
+            }
+            else cells.emplace_back(static_cast<std::int64_t>(r.*m));
+        }, c.member);
+}
+
 /// The rows as a CSV file (header: header(table, rows)), written atomically.
 template <class T>
 void write_rows_csv(const std::filesystem::path& file, const Table<T>& table, const std::vector<T>& rows) {
@@ -219,21 +260,151 @@ void write_rows_csv(const std::filesystem::path& file, const Table<T>& table, co
     std::vector<CsvCell> cells;
     for (const T& r : rows) {
         cells.clear();
-        for (const auto& c : table.columns)
-            std::visit([&](auto m) {
-                using M = decltype(m);
-                if constexpr (std::is_same_v<M, double T::*>) cells.emplace_back(r.*m);
-                else if constexpr (std::is_same_v<M, std::vector<double> T::*>) cells.insert(cells.end(), (r.*m).begin(), (r.*m).end());
-                else if (c.form == CsvForm::letter) {
-                    if (r.*m < 0 || r.*m >= 26)
-                        throw Error("table: " + c.header() + " = " + std::to_string(r.*m) + " has no letter A-Z");
-                    cells.emplace_back(std::string(1, static_cast<char>('A' + r.*m)));
-                }
-                else cells.emplace_back(static_cast<std::int64_t>(r.*m));
-            }, c.member);
+        append_cells(cells, table, r);
         w.row(cells);
     }
     w.commit();
+}
+
+/// The rows in the column form: per CSV column, in CSV order, a vector (u64 count, then the
+/// values: f64 for a number or a group's entry, i64 for an integer, a flag or a letter); each
+/// of the table's groups `group_width` wide (Error when a row's is not).
+template <class T>
+std::string save_columns(const Table<T>& table, const std::vector<T>& rows, std::size_t group_width = 0) {
+    const std::vector<std::size_t> widths = group_widths(table, rows);
+    for (std::size_t k = 0; k < table.columns.size(); ++k)
+        if (table.columns[k].is_group() && !rows.empty() && widths[k] != group_width)
+            throw Error("table: column group " + table.columns[k].header() + " of " + std::to_string(widths[k]) + " entries, not " +
+                        std::to_string(group_width));
+    ByteWriter w;
+    for (std::size_t k = 0; k < table.columns.size(); ++k)
+        std::visit([&](auto m) {
+            using M = decltype(m);
+            if constexpr (std::is_same_v<M, std::vector<double> T::*>) {
+                for (std::size_t j = 0; j < group_width; ++j) {
+                    std::vector<double> v;
+                    for (const T& r : rows) v.push_back((r.*m)[j]);
+                    w.vec(v);
+                }
+            } else {
+                std::vector<std::conditional_t<std::is_same_v<M, double T::*>, double, std::int64_t>> v;
+                for (const T& r : rows) v.push_back(r.*m);
+                w.vec(v);
+            }
+        }, table.columns[k].member);
+    return std::move(w.bytes());
+}
+
+/// The rows of a section save_columns wrote with this `group_width`;
+/// CheckpointError (`what`: series of unequal length, truncated, a value out of range).
+template <class T>
+std::vector<T> load_columns(const Table<T>& table, std::string_view bytes, const std::string& what, std::size_t group_width = 0) {
+    ByteReader rd(bytes, what);
+    std::vector<T> rows;
+    bool first = true;
+    auto sized = [&](std::size_t n) {  // the first column sets the row count, the others must match
+        if (first) rows.resize(n), first = false;
+        else if (n != rows.size()) throw CheckpointError(what + ": series of unequal length");
+    };
+    for (const auto& c : table.columns)
+        std::visit([&](auto m) {
+            using M = decltype(m);
+            if constexpr (std::is_same_v<M, std::vector<double> T::*>) {
+                for (std::size_t j = 0; j < group_width; ++j) {
+                    const std::vector<double> v = rd.vec<double>();
+                    sized(v.size());
+                    for (std::size_t i = 0; i < v.size(); ++i) (rows[i].*m).push_back(v[i]);
+                }
+            } else if constexpr (std::is_same_v<M, double T::*>) {
+                const std::vector<double> v = rd.vec<double>();
+                sized(v.size());
+                for (std::size_t i = 0; i < v.size(); ++i) rows[i].*m = v[i];
+            } else {
+                const std::vector<std::int64_t> v = rd.vec<std::int64_t>();
+                sized(v.size());
+                for (std::size_t i = 0; i < v.size(); ++i) {
+                    if constexpr (std::is_same_v<M, bool T::*>) {
+                        if (v[i] != 0 && v[i] != 1) throw CheckpointError(what + ": " + c.header() + " = " + std::to_string(v[i]) + " is no flag 0/1");
+                        rows[i].*m = v[i] != 0;
+                    } else if constexpr (std::is_same_v<M, int T::*>) {
+                        if (v[i] < std::numeric_limits<int>::min() || v[i] > std::numeric_limits<int>::max())
+                            throw CheckpointError(what + ": " + c.header() + " = " + std::to_string(v[i]) + " out of range");
+                        rows[i].*m = static_cast<int>(v[i]);
+                    } else rows[i].*m = v[i];
+                }
+            }
+        }, c.member);
+    rd.expect_done();
+    return rows;
+}
+
+/// The rows as CsvRows (header(table, rows)): what a run publishes (RunControl::on_table).
+template <class T>
+CsvRows csv_rows(const Table<T>& table, const std::vector<T>& rows) {
+    CsvRows out(header(table, rows));
+    for (const T& r : rows) {
+        std::vector<CsvCell> cells;
+        append_cells(cells, table, r);
+        out.row(std::move(cells));
+    }
+    return out;
+}
+
+/// The rows as a checkpoint section in CsvRows' cell form (CsvRows::save).
+template <class T>
+std::string save_cells(const Table<T>& table, const std::vector<T>& rows) {
+    return csv_rows(table, rows).save();
+}
+
+/// The rows of a section save_cells wrote, each of the table's groups `group_width` wide;
+/// CheckpointError (`what`: another number of columns, a cell of another kind, truncated)
+/// when it is not such a section.
+template <class T>
+std::vector<T> load_cells(const Table<T>& table, std::string_view bytes, const std::string& what, std::size_t group_width = 0) {
+    std::vector<std::string> names;
+    for (const auto& c : table.columns) {
+        if (!c.is_group()) names.push_back(c.header());
+        else
+            for (std::size_t j = 0; j < group_width; ++j) names.push_back(c.header(j));
+    }
+    CsvRows cells(names);
+    cells.load(bytes, what);
+    std::vector<T> rows;
+    for (const auto& cs : cells.cells()) {
+        T r{};
+        std::size_t k = 0;
+        auto take = [&](auto kind) {  // the next cell, of kind decltype(kind)
+            const auto* v = std::get_if<decltype(kind)>(&cs[k]);
+            if (!v) throw CheckpointError(what + ": " + names[k] + " holds a cell of another kind");
+            ++k;
+            return *v;
+        };
+        for (const auto& c : table.columns)
+            std::visit([&](auto m) {
+                using M = decltype(m);
+                if constexpr (std::is_same_v<M, double T::*>) r.*m = take(double{});
+                else if constexpr (std::is_same_v<M, std::vector<double> T::*>) {
+                    for (std::size_t j = 0; j < group_width; ++j) (r.*m).push_back(take(double{}));
+                } else if constexpr (std::is_same_v<M, bool T::*>) {
+                    const std::int64_t v = take(std::int64_t{});
+                    if (v != 0 && v != 1) throw CheckpointError(what + ": " + c.header() + " = " + std::to_string(v) + " is no flag 0/1");
+                    r.*m = v != 0;
+                } else if (c.form == CsvForm::letter) {
+                    const std::string s = take(std::string{});
+                    if (s.size() != 1 || s[0] < 'A' || s[0] > 'Z') throw CheckpointError(what + ": " + c.header() + " = '" + s + "' is no letter A-Z");
+                    r.*m = s[0] - 'A';
+                } else {
+                    const std::int64_t v = take(std::int64_t{});
+                    if constexpr (std::is_same_v<M, int T::*>) {
+                        if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+                            throw CheckpointError(what + ": " + c.header() + " = " + std::to_string(v) + " out of range");
+                        r.*m = static_cast<int>(v);
+                    } else r.*m = v;
+                }
+            }, c.member);
+        rows.push_back(std::move(r));
+    }
+    return rows;
 }
 
 /// The rows of a CSV file that write_rows_csv wrote (columns found by header, others ignored;
@@ -257,6 +428,10 @@ std::vector<T> read_rows_csv(const std::filesystem::path& file, const Table<T>& 
                 for (std::size_t i = 0; i < rows.size(); ++i) {
                     if constexpr (std::is_same_v<M, double T::*>) {
                         rows[i].*m = csv.number(i, col);
+                    } else if constexpr (std::is_same_v<M, bool T::*>) {
+                        const std::string& s = csv.text(i, col);
+                        if (s != "0" && s != "1") throw ConfigError(csv.file, csv.lines[i], csv.header[col], s.empty() ? "(empty)" : s, "0 or 1");
+                        rows[i].*m = s == "1";
                     } else if (c.form == CsvForm::letter) {
                         const std::string& s = csv.text(i, col);
                         if (s.size() != 1 || s[0] < 'A' || s[0] > 'Z')
