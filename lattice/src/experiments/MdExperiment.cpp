@@ -64,7 +64,7 @@ void publish_snapshot(const RunControl& control, const Engine& e) {
     if (control.on_snapshot) control.on_snapshot(0, Frame{e.step_count(), e.time(), e, 0.0});
 }
 
-void keep_md_run(run::StepLoop& loop, Engine& e, md::PairTerm& pair, const MdSeries& series) {
+void keep_md_run(run::StepLoop& loop, Engine& e, md::PairTerm& pair) {
     run::keep_engine(loop, e);
     loop.keep(
         "pairs", [&pair] { return md::encode_pair_list(pair); },
@@ -72,11 +72,6 @@ void keep_md_run(run::StepLoop& loop, Engine& e, md::PairTerm& pair, const MdSer
     loop.keep(
         "integrator", [&e] { return md::encode_integrator(e); },
         [&e](std::string_view b, const std::string& what) { md::restore_integrator(e.integrator(), b, what); });
-    for (const auto& [name, rows] : series)
-        if (rows)
-            loop.keep(
-                name, [rows] { return rows->save(); },
-                [rows, name](std::string_view b, const std::string& what) { rows->load(b, what + " [" + name + "]"); });
 }
 
 }  // namespace brittle::lattice

@@ -135,7 +135,7 @@ PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const RunControl&
     // frames; the supports, gauges and bonds above are of the initial state
     constexpr std::uint64_t kRealization = 0;  // one specimen per run
     run::StepLoop loop("plate_impact", kRealization, control, [&] { return plate_config_hash(c); });
-    keep_md_run(loop, e, *pair, {});
+    keep_md_run(loop, e, *pair);
     loop.keep(
         "plate",
         [&] {

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <limits>
 #include <memory>
+#include <span>
 
 #include <fmt/format.h>
 
@@ -56,6 +57,30 @@ double mean_vy(const Engine& e, const std::vector<std::int32_t>& idx) {
 }
 
 
+/// The columns of `all` that a run shows: those in ps and K only with SI units (`si`); the
+/// groups' entries labelled by `labels` when given.
+template <class T>
+std::vector<run::Column<T>> shown_columns(std::span<const run::Column<T>> all, bool si, std::span<const std::string> labels = {}) {
+    std::vector<run::Column<T>> shown;
+    for (run::Column<T> c : all) {
+        if (!si && (c.unit.symbol == run::units::ps.symbol || c.unit.symbol == run::units::kelvin.symbol)) continue;
+        if (c.is_group() && !labels.empty()) c.labels = labels;
+        shown.push_back(c);
+    }
+    return shown;
+}
+
+/// A series as a checkpoint section `name` in the cell form of CsvRows (run::save_cells),
+/// its groups `width` wide.
+template <class T>
+void keep_series(run::StepLoop& loop, const std::string& name, const run::Table<T>& table, std::vector<T>& rows, std::size_t width = 0) {
+    loop.keep(
+        name, [&table, &rows] { return run::save_cells(table, rows); },
+        [&table, &rows, name, width](std::string_view b, const std::string& what) {
+            rows = run::load_cells(table, b, what + " [" + name + "]", width);
+        });
+}
+
 void put_f64s(ByteWriter& w, std::initializer_list<double> v) {
     for (double x : v) w.f64(x);
 }
@@ -70,7 +95,7 @@ std::string save_taylor_progress(const TaylorResult& r, int field_no) {
     w.u64(r.mb.size());
     for (const auto& m : r.mb) {
         put_f64s(w, {m.time, m.v_mean, m.temperature, m.chi2, m.p_value});
-        w.u64(m.atoms);
+        w.u64(static_cast<std::uint64_t>(m.atoms));
         w.i64(m.dof);
         for (bool b : {m.tested, m.consistent}) w.u8(b);
     }
@@ -89,7 +114,7 @@ void load_taylor_progress(std::string_view bytes, const std::string& what, Taylo
     r.mb.resize(b.u64());
     for (auto& m : r.mb) {
         for (double* v : {&m.time, &m.v_mean, &m.temperature, &m.chi2, &m.p_value}) *v = b.f64();
-        m.atoms = b.u64();
+        m.atoms = static_cast<std::int64_t>(b.u64());
         m.dof = static_cast<int>(b.i64());
         for (bool* f : {&m.tested, &m.consistent}) *f = b.u8() != 0;
     }
@@ -190,27 +215,41 @@ TaylorResult run_taylor(const TaylorConfig& c, const RunControl& control) {
     const std::int64_t nsteps = static_cast<std::int64_t>(std::ceil(t_end / c.md.dt));
     const std::int64_t every = std::max<std::int64_t>(1, nsteps / c.samples);
     const std::int64_t snap_every = c.snapshots > 0 ? std::max<std::int64_t>(1, nsteps / (c.snapshots + 1)) : 0;
-    // the series are held in memory (CsvRows) until the end, so that a checkpoint holds them;
-    // they, the field maps and the defect tables are made only when the runner takes tables
+    // the series are held in memory until the end, so that a checkpoint holds them; they, the
+    // field maps and the defect tables are made only when the runner takes tables
     const bool tables = static_cast<bool>(control.on_table);
-    const auto publish = [&](const std::string& name, const CsvRows& rows) { control.on_table(0, name, rows); };
-    std::unique_ptr<CsvRows> hist, gcsv, tcsv;
-    if (tables) {
-        hist = std::make_unique<CsvRows>(std::vector<std::string>{"time", "v_mean", "kinetic", "potential", "wall_force"});
-        if (c.gauges) {
-            std::vector<std::string> cols{"time"};
-            for (int k = 1; k <= 6; ++k) cols.push_back(fmt::format("M{}_vy", k));
-            gcsv = std::make_unique<CsvRows>(cols);
-        }
-        if (!c.temperature_radii.empty()) {
-            std::vector<std::string> cols{"time"};
-            if (c.md.tungsten()) cols.push_back("time_ps");
-            for (double R : c.temperature_radii) cols.push_back(fmt::format("T_R{}", R));
-            if (c.md.tungsten())
-                for (double R : c.temperature_radii) cols.push_back(fmt::format("T_R{}_K", R));
-            tcsv = std::make_unique<CsvRows>(cols);
-        }
-    }
+    const bool si = c.md.tungsten();
+    const auto ps = [&](double t) { return si ? md::kTungsten.time_s(t) * 1e12 : 0.0; };
+    const auto kelvin = [&](const std::vector<double>& T) {
+        std::vector<double> K;
+        if (si)
+            for (double x : T) K.push_back(md::kTungsten.temperature_K(x));
+        return K;
+    };
+    std::vector<std::string> radius_labels;
+    for (double R : c.temperature_radii) radius_labels.push_back(fmt::format("{}", R));
+    const auto temperature_columns = shown_columns<TaylorTemperatureRow>(kTaylorTemperatureColumns, si, radius_labels);
+    const auto field_columns = shown_columns<TaylorFieldPoint>(kTaylorFieldColumns, si);
+    const auto defect_columns = shown_columns<TaylorDefectAtom>(kTaylorDefectColumns, si);
+    const auto count_columns = shown_columns<TaylorDefectCount>(kTaylorDefectCountColumns, si);
+    const auto dislocation_columns = shown_columns<TaylorDislocation>(kTaylorDislocationColumns, si);
+    const run::Table<TaylorSample> history_table(kTaylorHistoryColumns);
+    const run::Table<TaylorGaugeRow> gauge_table(kTaylorGaugeColumns);
+    const run::Table<TaylorTemperatureRow> temperature_table(temperature_columns);
+    const run::Table<TaylorFieldPoint> field_table(field_columns);
+    const run::Table<TaylorDefectAtom> defect_table(defect_columns);
+    const run::Table<TaylorDefectCount> count_table(count_columns);
+    const run::Table<TaylorDislocation> dislocation_table(dislocation_columns);
+    const auto publish = [&]<class T>(const std::string& name, const run::Table<T>& table, const std::vector<T>& rows) {
+        control.on_table(0, name, run::csv_rows(table, rows));
+    };
+    std::vector<TaylorSample> history;
+    std::vector<TaylorGaugeRow> gauge_rows;
+    std::vector<TaylorTemperatureRow> temperature_rows;
+    std::vector<TaylorDefectAtom> defect_rows;
+    std::vector<TaylorDefectCount> count_rows;
+    std::vector<TaylorDislocation> dislocation_rows;
+    const bool keep_gauges = tables && c.gauges, keep_temperature = tables && !c.temperature_radii.empty();
     std::vector<double> field_steps;
     for (double f : c.field_times_over_transit) field_steps.push_back(std::round(f * r.L0 / kLjCL / c.md.dt));
     int field_no = 0;
@@ -222,37 +261,29 @@ TaylorResult run_taylor(const TaylorConfig& c, const RunControl& control) {
             x0 = std::min(x0, e.x()[i]), x1 = std::max(x1, e.x()[i]);
             y0 = std::min(y0, e.y()[i]), y1 = std::max(y1, e.y()[i]);
         }
-        std::vector<std::string> cols{"x", "y", "T"};
-        if (c.md.tungsten()) cols.push_back("T_K");
-        CsvRows f(cols);
+        std::vector<TaylorFieldPoint> points;
         for (double y = y0; y <= y1; y += c.field_spacing)
             for (double x = x0; x <= x1; x += c.field_spacing) {
                 const auto idx = atoms_in_circle(e, x, y, c.field_radius);
                 if (idx.size() < kMinFieldAtoms) continue;
                 const double T = local_temperature(e, idx);
                 r.max_temperature = std::max(r.max_temperature, T);
-                if (c.md.tungsten()) f.row({x, y, T, md::kTungsten.temperature_K(T)});
-                else f.row({x, y, T});
+                points.push_back({x, y, T, si ? md::kTungsten.temperature_K(T) : 0.0});
             }
-        publish(fmt::format("field_{}", field_no++), f);
+        publish(fmt::format("field_{}", field_no++), field_table, points);
     };
     auto sample = [&]() {
         double vm = 0.0;
         for (std::size_t i = 0; i < e.size(); ++i) vm += e.vy()[i];
         vm /= static_cast<double>(e.size());
-        if (hist) {
+        if (tables) {
             const Energies en = e.energies();
-            hist->row({e.time(), vm, en.kinetic, en.potential, wall->last_force()});
+            history.push_back({e.time(), vm, en.kinetic, en.potential, wall->last_force()});
         }
-        if (tcsv) {
-            std::vector<double> row{e.time()};
-            if (c.md.tungsten()) row.push_back(md::kTungsten.time_s(e.time()) * 1e12);
+        if (keep_temperature) {
             std::vector<double> Ts;
             for (double R : c.temperature_radii) Ts.push_back(local_temperature(e, atoms_in_circle(e, xc, y_nose + kProbeFraction * r.L0, R)));
-            row.insert(row.end(), Ts.begin(), Ts.end());
-            if (c.md.tungsten())
-                for (double T : Ts) row.push_back(md::kTungsten.temperature_K(T));
-            tcsv->row(row);
+            temperature_rows.push_back({e.time(), ps(e.time()), Ts, kelvin(Ts)});
         }
         return vm;
     };
@@ -283,7 +314,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const RunControl& control) {
             vy.push_back(e.vy()[i] - sy / cnt);
         }
         m.v_mean = vm / static_cast<double>(e.size());
-        m.atoms = vx.size();
+        m.atoms = static_cast<std::int64_t>(vx.size());
         double mx = 0.0, my = 0.0, var = 0.0;
         for (std::size_t q = 0; q < vx.size(); ++q) mx += vx[q], my += vy[q];
         if (!vx.empty()) mx /= static_cast<double>(vx.size()), my /= static_cast<double>(vx.size());
@@ -302,19 +333,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const RunControl& control) {
     };
     // Fig. 3.8: defect atoms (interior atoms with coordination ≠ 6, Defects.hpp, M11)
     const std::int64_t defect_every = c.defect_frames > 0 ? std::max<std::int64_t>(1, nsteps / c.defect_frames) : 0;
-    std::unique_ptr<CsvRows> dcsv, dncsv, bcsv;
-    if (tables && defect_every > 0) {
-        std::vector<std::string> cols{"frame", "time"};
-        if (c.md.tungsten()) cols.push_back("time_ps");
-        auto cols_n = cols, cols_b = cols;
-        cols.insert(cols.end(), {"atom", "x", "y", "coordination"});
-        cols_n.insert(cols_n.end(), {"defects", "dislocations", "closed_regions", "open_regions", "max_rotation_deg"});
-        cols_b.insert(cols_b.end(), {"x", "y", "n1", "n2", "bx", "by", "bx_lab", "by_lab", "glide_deg", "rotation_deg", "triangles",
-                                     "circuit_bonds", "corner_distance", "height"});
-        dcsv = std::make_unique<CsvRows>(cols);
-        dncsv = std::make_unique<CsvRows>(cols_n);
-        bcsv = std::make_unique<CsvRows>(cols_b);
-    }
+    const bool keep_defects = tables && defect_every > 0;
     // the nose corners: the first and last atom of row 0 (append_block's order), followed as they move
     const std::array<std::size_t, 2> corners{0, static_cast<std::size_t>(c.nx - 1)};
     auto defect_frame = [&]() {
@@ -329,41 +348,35 @@ TaylorResult run_taylor(const TaylorConfig& c, const RunControl& control) {
         r.defect_times.push_back(e.time());
         r.defect_counts.push_back(static_cast<std::int64_t>(d.size()));
         r.dislocation_counts.push_back(static_cast<std::int64_t>(disl.size()));
-        if (!dcsv) return;
-        std::vector<CsvCell> head{frame, e.time()};
-        if (c.md.tungsten()) head.emplace_back(md::kTungsten.time_s(e.time()) * 1e12);
-        auto row_n = head;
-        row_n.insert(row_n.end(), {CsvCell{static_cast<std::int64_t>(d.size())}, CsvCell{static_cast<std::int64_t>(disl.size())},
-                                   CsvCell{static_cast<std::int64_t>(ba.regions.size())}, CsvCell{static_cast<std::int64_t>(ba.open_regions)},
-                                   CsvCell{ba.max_rotation * kDegPerRad}});
-        dncsv->row(row_n);
+        if (!keep_defects) return;
+        const double t = e.time(), t_ps = ps(t);
+        count_rows.push_back({frame, t, t_ps, static_cast<std::int64_t>(d.size()), static_cast<std::int64_t>(disl.size()),
+                              static_cast<std::int64_t>(ba.regions.size()), static_cast<std::int64_t>(ba.open_regions),
+                              ba.max_rotation * kDegPerRad});
         for (const auto& q : disl) {
             double corner = 1e300;
             for (auto k : corners) corner = std::min(corner, std::hypot(q.x - e.x()[k], q.y - e.y()[k]));
             // glide direction of an edge dislocation in 2D: along b (the line is ±z), taken in [0°, 180°)
             const double glide = std::fmod(std::atan2(q.by_lab, q.bx_lab) * kDegPerRad + kHalfTurnDeg, kHalfTurnDeg);
-            auto row = head;
-            row.insert(row.end(), {CsvCell{q.x}, CsvCell{q.y}, CsvCell{static_cast<std::int64_t>(q.n1)}, CsvCell{static_cast<std::int64_t>(q.n2)},
-                                   CsvCell{q.bx}, CsvCell{q.by}, CsvCell{q.bx_lab}, CsvCell{q.by_lab}, CsvCell{glide},
-                                   CsvCell{q.rotation * kDegPerRad}, CsvCell{static_cast<std::int64_t>(q.triangles)},
-                                   CsvCell{static_cast<std::int64_t>(q.circuit_bonds)}, CsvCell{corner}, CsvCell{q.y}});
-            bcsv->row(row);
+            dislocation_rows.push_back({frame, t, t_ps, q.x, q.y, q.n1, q.n2, q.bx, q.by, q.bx_lab, q.by_lab, glide,
+                                        q.rotation * kDegPerRad, q.triangles, q.circuit_bonds, corner, q.y});
         }
-        for (const auto& a : d) {
-            auto row = head;
-            row.insert(row.end(), {CsvCell{static_cast<std::int64_t>(a.index)}, CsvCell{e.x()[a.index]}, CsvCell{e.y()[a.index]},
-                                   CsvCell{static_cast<std::int64_t>(a.coordination)}});
-            dcsv->row(row);
-        }
+        for (const auto& a : d)
+            defect_rows.push_back({frame, t, t_ps, a.index, e.x()[a.index], e.y()[a.index], a.coordination});
     };
     // checkpoints (docs/scenes/lattice_checkpoint.md): what the loop accumulated, the pair
     // list and the series; the gauges, corners and E0 above are of the initial state
-    const MdSeries series{{"rows.history", hist.get()},         {"rows.gauges", gcsv.get()},  {"rows.temperature", tcsv.get()},
-                        {"rows.defects", dcsv.get()},         {"rows.defect_counts", dncsv.get()},
-                        {"rows.dislocations", bcsv.get()}};
     constexpr std::uint64_t kRealization = 0;  // one specimen per run
     run::StepLoop loop("taylor", kRealization, control, [&] { return taylor_config_hash(c); });
-    keep_md_run(loop, e, *pair, series);
+    keep_md_run(loop, e, *pair);
+    if (tables) keep_series(loop, "rows.history", history_table, history);
+    if (keep_gauges) keep_series(loop, "rows.gauges", gauge_table, gauge_rows, gauges.size());
+    if (keep_temperature) keep_series(loop, "rows.temperature", temperature_table, temperature_rows, c.temperature_radii.size());
+    if (keep_defects) {
+        keep_series(loop, "rows.defects", defect_table, defect_rows);
+        keep_series(loop, "rows.defect_counts", count_table, count_rows);
+        keep_series(loop, "rows.dislocations", dislocation_table, dislocation_rows);
+    }
     loop.keep(
         "taylor", [&] { return save_taylor_progress(r, field_no); },
         [&](std::string_view bytes, const std::string& what) { load_taylor_progress(bytes, what, r, field_no); });
@@ -384,11 +397,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const RunControl& control) {
                 vs.push_back(v);
                 if (r.arrival[m] < 0 && v + r.v > c.arrival_fraction * r.v) r.arrival[m] = e.time();
             }
-            if (gcsv && e.step_count() % std::max<std::int64_t>(1, every / 4) == 0) {
-                std::vector<double> row{e.time()};
-                row.insert(row.end(), vs.begin(), vs.end());
-                gcsv->row(row);
-            }
+            if (keep_gauges && e.step_count() % std::max<std::int64_t>(1, every / 4) == 0) gauge_rows.push_back({e.time(), vs});
         });
     if (tables)
         loop.observe(run::always(), [&] {  // a field per listed time (a time listed twice: two files)
@@ -442,22 +451,20 @@ TaylorResult run_taylor(const TaylorConfig& c, const RunControl& control) {
     r.energy_drift = std::abs(en1.kinetic + en1.potential - E0) / std::abs(E0);
     publish_snapshot(control, e);  // the final state
     if (tables) {
-        publish("history", *hist);
-        if (gcsv) publish("gauges", *gcsv);
-        if (tcsv) publish("temperature", *tcsv);
-        if (dcsv) publish("defects", *dcsv), publish("defect_counts", *dncsv), publish("dislocations", *bcsv);
+        publish("history", history_table, history);
+        if (keep_gauges) publish("gauges", gauge_table, gauge_rows);
+        if (keep_temperature) publish("temperature", temperature_table, temperature_rows);
+        if (keep_defects) {
+            publish("defects", defect_table, defect_rows);
+            publish("defect_counts", count_table, count_rows);
+            publish("dislocations", dislocation_table, dislocation_rows);
+        }
         std::vector<double> m, n;
         cumulative_distribution(r.fragment_sizes, m, n);
-        CsvRows f({"size", "cumulative_count"});
-        for (std::size_t k = 0; k < m.size(); ++k) f.row({m[k], n[k]});
-        publish("fragments", f);
-        if (!r.mb.empty()) {
-            CsvRows mc({"time", "v_mean", "atoms", "tested", "temperature", "chi2", "dof", "p_value", "consistent"});
-            for (const auto& q : r.mb)
-                mc.row({q.time, q.v_mean, static_cast<std::int64_t>(q.atoms), static_cast<std::int64_t>(q.tested), q.temperature, q.chi2,
-                        static_cast<std::int64_t>(q.dof), q.p_value, static_cast<std::int64_t>(q.consistent)});
-            publish("maxwell_boltzmann", mc);
-        }
+        std::vector<TaylorFragmentRow> fragments;
+        for (std::size_t k = 0; k < m.size(); ++k) fragments.push_back({m[k], n[k]});
+        publish("fragments", run::Table<TaylorFragmentRow>(kTaylorFragmentColumns), fragments);
+        if (!r.mb.empty()) publish("maxwell_boltzmann", run::Table<TaylorMbSample>(kTaylorMbColumns), r.mb);
     }
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return r;

@@ -18,6 +18,7 @@
 #include "brittle/lattice/Output.hpp"
 #include "brittle/lattice/Tension.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
+#include "brittle/lattice/experiments/TaylorImpact.hpp"
 #include "brittle/lattice/run/Series.hpp"
 
 namespace fs = std::filesystem;
@@ -248,3 +249,70 @@ TEST_CASE("series: traction_mean.csv reads back to its rows, and the sweep's pea
     REQUIRE(peak == &rows[1]);
     CHECK(peak->delta_a_over_lc == 0.0675);
 }
+
+// ---- the MD tests' tables -------------------------------------------------------------------
+
+TEST_CASE("series: the Taylor tables' CSV headers are the names users and scripts read", "[series]") {
+    CHECK(join(run::header<TaylorSample>(kTaylorHistoryColumns)) == "time,v_mean,kinetic,potential,wall_force");
+    CHECK(join(run::header<TaylorGaugeRow>(kTaylorGaugeColumns, {{0.0, std::vector<double>(6, 0.0)}})) ==
+          "time,M1_vy,M2_vy,M3_vy,M4_vy,M5_vy,M6_vy");
+    // the temperature groups labelled by the radii, as a run labels them
+    const std::vector<std::string> radii{"3", "6.5"};
+    std::vector<run::Column<TaylorTemperatureRow>> tc(std::begin(kTaylorTemperatureColumns), std::end(kTaylorTemperatureColumns));
+    for (auto& c : tc)
+        if (c.is_group()) c.labels = radii;
+    CHECK(join(run::header(run::Table<TaylorTemperatureRow>(tc), {{0.0, 0.0, {1.0, 2.0}, {3.0, 4.0}}})) ==
+          "time,time_ps,T_R3,T_R6.5,T_R3_K,T_R6.5_K");
+    CHECK(join(run::header<TaylorFieldPoint>(kTaylorFieldColumns)) == "x,y,T,T_K");
+    CHECK(join(run::header<TaylorDefectAtom>(kTaylorDefectColumns)) == "frame,time,time_ps,atom,x,y,coordination");
+    CHECK(join(run::header<TaylorDefectCount>(kTaylorDefectCountColumns)) ==
+          "frame,time,time_ps,defects,dislocations,closed_regions,open_regions,max_rotation_deg");
+    CHECK(join(run::header<TaylorDislocation>(kTaylorDislocationColumns)) ==
+          "frame,time,time_ps,x,y,n1,n2,bx,by,bx_lab,by_lab,glide_deg,rotation_deg,triangles,circuit_bonds,corner_distance,height");
+    CHECK(join(run::header<TaylorFragmentRow>(kTaylorFragmentColumns)) == "size,cumulative_count");
+    CHECK(join(run::header<TaylorMbSample>(kTaylorMbColumns)) == "time,v_mean,atoms,tested,temperature,chi2,dof,p_value,consistent");
+}
+
+TEST_CASE("series: a table in the cell form keeps the layout of the CsvRows the Taylor series were", "[series]") {
+    // the gauges (a group) and the Maxwell-Boltzmann tests (integers and flags) as the run
+    // wrote them before the tables, cell by cell
+    const std::vector<TaylorGaugeRow> gauges{{0.5, {-1.0, 0.25, 1e-300}}, {1.0, {-0.0, 2.0, 3.5}}};
+    CsvRows gauge_cells({"time", "M1_vy", "M2_vy", "M3_vy"});
+    for (const auto& g : gauges) gauge_cells.row({g.time, g.vy[0], g.vy[1], g.vy[2]});
+    const run::Table<TaylorGaugeRow> gauge_table(kTaylorGaugeColumns);
+    const std::string bytes = run::save_cells(gauge_table, gauges);
+    CHECK(bytes == gauge_cells.save());
+    const auto back = run::load_cells(gauge_table, bytes, "gauges", 3);
+    REQUIRE(back.size() == 2);
+    for (std::size_t k = 0; k < back.size(); ++k) CHECK((back[k].time == gauges[k].time && back[k].vy == gauges[k].vy));
+    CHECK_THROWS_WITH(run::load_cells(gauge_table, bytes, "gauges", 6), Catch::Contains("another number of columns"));
+
+    std::vector<TaylorMbSample> mb(2);
+    mb[0] = {0.1, -0.5, 0.0, 0.0, 0.0, 12, 0, false, false};
+    mb[1] = {0.2, -0.25, 0.03, 4.5, 0.8, 64, 7, true, true};
+    CsvRows mb_cells({"time", "v_mean", "atoms", "tested", "temperature", "chi2", "dof", "p_value", "consistent"});
+    for (const auto& q : mb)
+        mb_cells.row({q.time, q.v_mean, q.atoms, std::int64_t{q.tested}, q.temperature, q.chi2, std::int64_t{q.dof}, q.p_value,
+                      std::int64_t{q.consistent}});
+    const run::Table<TaylorMbSample> mb_table(kTaylorMbColumns);
+    const std::string mb_bytes = run::save_cells(mb_table, mb);
+    CHECK(mb_bytes == mb_cells.save());
+    const auto mb_back = run::load_cells(mb_table, mb_bytes, "mb");
+    REQUIRE(mb_back.size() == 2);
+    CHECK((mb_back[1].atoms == 64 && mb_back[1].dof == 7 && mb_back[1].tested && mb_back[1].consistent && mb_back[1].chi2 == 4.5));
+    CHECK((!mb_back[0].tested && !mb_back[0].consistent));
+    // a number where the table has an integer, and a flag other than 0/1, are refused
+    CsvRows wrong({"time", "v_mean", "atoms", "tested", "temperature", "chi2", "dof", "p_value", "consistent"});
+    wrong.row({0.1, -0.5, 12.0, std::int64_t{0}, 0.0, 0.0, std::int64_t{0}, 0.0, std::int64_t{0}});
+    CHECK_THROWS_WITH(run::load_cells(mb_table, wrong.save(), "mb"), Catch::Contains("atoms holds a cell of another kind"));
+    CsvRows flag({"time", "v_mean", "atoms", "tested", "temperature", "chi2", "dof", "p_value", "consistent"});
+    flag.row({0.1, -0.5, std::int64_t{12}, std::int64_t{2}, 0.0, 0.0, std::int64_t{0}, 0.0, std::int64_t{0}});
+    CHECK_THROWS_WITH(run::load_cells(mb_table, flag.save(), "mb"), Catch::Contains("no flag"));
+    // the CSV of the flags and integers is the one CsvRows wrote
+    const fs::path dir = fresh_dir("mb");
+    run::csv_rows(mb_table, mb).write(dir / "a.csv");
+    mb_cells.write(dir / "b.csv");
+    CHECK(brittle::testing::slurp(dir / "a.csv") == brittle::testing::slurp(dir / "b.csv"));
+    CHECK(run::read_rows_csv(dir / "a.csv", mb_table)[1].consistent);
+}
+

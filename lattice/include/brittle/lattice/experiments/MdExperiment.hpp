@@ -17,6 +17,7 @@
 #include "brittle/lattice/Engine.hpp"
 #include "brittle/lattice/md/Config.hpp"
 #include "brittle/lattice/md/PairTerm.hpp"
+#include "brittle/lattice/run/Series.hpp"
 
 namespace brittle {
 class Scene;
@@ -52,14 +53,24 @@ md::MdConfig read_lj_test_md(Scene& scene, const md::MdConfig& start, double& bo
 /// `g`'s atoms, `c`'s integrator (with the thermostat) and guards.
 std::shared_ptr<md::PairTerm> set_up_md(Engine& e, const Geometry& g, const md::MdConfig& c);
 
-/// The series of a run (section name, rows; null: not kept, as without an output folder).
-using MdSeries = std::vector<std::pair<std::string, CsvRows*>>;
+/// The reduced MD units of the tests' tables (ε = 1, r0 = 1, m = 1; md/Units.hpp): the
+/// headers carry no unit (the SI columns do: run::units::ps, kelvin, GPa).
+namespace md_units {
+inline constexpr run::Unit t0{"t0", ""};                ///< time, r0 sqrt(m / ε)
+inline constexpr run::Unit r0{"r0", ""};                ///< length, the potential's r0
+inline constexpr run::Unit energy{"ε", ""};             ///< energy, the well depth
+inline constexpr run::Unit velocity{"r0/t0", ""};
+inline constexpr run::Unit force{"ε/r0", ""};
+inline constexpr run::Unit stress{"ε/r0²", ""};         ///< a 2D stress
+inline constexpr run::Unit temperature{"ε/k_B", ""};
+}  // namespace md_units
+
 /// Shows the state of the one specimen to the runner (its snapshot writer), if it looks.
 void publish_snapshot(const RunControl& control, const Engine& e);
 
-/// What a checkpoint of an MD run holds: the engine, the pair list, the integrator's
-/// history, the series (each a section of `loop`).  The snapshot frames are the runner's
-/// (OutputFolder lists an earlier session's from its lattice.pvd).
-void keep_md_run(run::StepLoop& loop, Engine& e, md::PairTerm& pair, const MdSeries& series);
+/// What a checkpoint of an MD run holds besides the test's series: the engine, the pair list,
+/// the integrator's history (each a section of `loop`).  The snapshot frames are the
+/// runner's (OutputFolder lists an earlier session's from its lattice.pvd).
+void keep_md_run(run::StepLoop& loop, Engine& e, md::PairTerm& pair);
 
 }  // namespace brittle::lattice

@@ -16,6 +16,7 @@
 
 #include "brittle/lattice/Tension.hpp"
 #include "brittle/lattice/experiments/MdExperiment.hpp"
+#include "brittle/lattice/run/Series.hpp"
 
 namespace brittle {
 class Scene;
@@ -56,6 +57,139 @@ struct TaylorConfig {
     double striking_v_over_CL() const;
 };
 
+// ---- the Taylor test's tables (run/Series.hpp): CSV files and checkpoint sections ----------
+// The columns in ps and K (time_ps, T_R…_K, T_K) are shown only with md.units = "tungsten".
+
+/// A row of history.csv: the whole projectile at a sample point.
+struct TaylorSample {
+    double time = 0, v_mean = 0, kinetic = 0, potential = 0, wall_force = 0;
+};
+inline constexpr run::Column<TaylorSample> kTaylorHistoryColumns[] = {
+    {"time", md_units::t0, &TaylorSample::time},
+    {"v_mean", md_units::velocity, &TaylorSample::v_mean, "mean v_y of all atoms"},
+    {"kinetic", md_units::energy, &TaylorSample::kinetic, "kinetic energy of all atoms"},
+    {"potential", md_units::energy, &TaylorSample::potential, "pair energy of all atoms"},
+    {"wall_force", md_units::force, &TaylorSample::wall_force, "force of the rigid wall on the projectile"}};
+
+/// A row of gauges.csv: the axis gauges M1–M6.
+struct TaylorGaugeRow {
+    double time = 0;
+    std::vector<double> vy;  ///< per gauge
+};
+inline constexpr run::Column<TaylorGaugeRow> kTaylorGaugeColumns[] = {
+    {"time", md_units::t0, &TaylorGaugeRow::time},
+    {"vy", md_units::velocity, &TaylorGaugeRow::vy, "mean v_y of the atoms of gauge Mk", run::CsvForm::value, {}, "M"}};
+
+/// A row of temperature.csv: the probe at 0.2 L0 from the nose, one circle per R_av.
+struct TaylorTemperatureRow {
+    double time = 0, time_ps = 0;
+    std::vector<double> T, T_K;  ///< per radius (temperature.radii), [ε/k_B] and [K]
+};
+/// Its groups' entries are labelled by the radii (T_R3, T_R3_K: the run sets the labels).
+inline constexpr run::Column<TaylorTemperatureRow> kTaylorTemperatureColumns[] = {
+    {"time", md_units::t0, &TaylorTemperatureRow::time},
+    {"time", run::units::ps, &TaylorTemperatureRow::time_ps, "time in picoseconds"},
+    {"T_R", md_units::temperature, &TaylorTemperatureRow::T, "kinetic temperature in the circle of radius R_av"},
+    {"T_R", run::units::kelvin, &TaylorTemperatureRow::T_K, "the same in kelvin"}};
+
+/// A point of field_N.csv: the temperature map at one instant.
+struct TaylorFieldPoint {
+    double x = 0, y = 0, T = 0, T_K = 0;
+};
+inline constexpr run::Column<TaylorFieldPoint> kTaylorFieldColumns[] = {
+    {"x", md_units::r0, &TaylorFieldPoint::x, "grid point"},
+    {"y", md_units::r0, &TaylorFieldPoint::y, "grid point"},
+    {"T", md_units::temperature, &TaylorFieldPoint::T, "kinetic temperature in the circle of temperature.field_radius"},
+    {"T", run::units::kelvin, &TaylorFieldPoint::T_K, "the same in kelvin"}};
+
+/// A row of defects.csv: one defect atom (coordination ≠ 6) of a frame.
+struct TaylorDefectAtom {
+    std::int64_t frame = 0;
+    double time = 0, time_ps = 0;
+    std::int64_t atom = 0;
+    double x = 0, y = 0;
+    std::int64_t coordination = 0;
+};
+inline constexpr run::Column<TaylorDefectAtom> kTaylorDefectColumns[] = {
+    {"frame", run::units::one, &TaylorDefectAtom::frame, "defect frame, from 0"},
+    {"time", md_units::t0, &TaylorDefectAtom::time},
+    {"time", run::units::ps, &TaylorDefectAtom::time_ps, "time in picoseconds"},
+    {"atom", run::units::one, &TaylorDefectAtom::atom, "atom index"},
+    {"x", md_units::r0, &TaylorDefectAtom::x, "position"},
+    {"y", md_units::r0, &TaylorDefectAtom::y, "position"},
+    {"coordination", run::units::one, &TaylorDefectAtom::coordination, "neighbours within defects.cutoff"}};
+
+/// A row of defect_counts.csv: one frame.
+struct TaylorDefectCount {
+    std::int64_t frame = 0;
+    double time = 0, time_ps = 0;
+    std::int64_t defects = 0, dislocations = 0, closed_regions = 0, open_regions = 0;
+    double max_rotation_deg = 0;
+};
+inline constexpr run::Column<TaylorDefectCount> kTaylorDefectCountColumns[] = {
+    {"frame", run::units::one, &TaylorDefectCount::frame, "defect frame, from 0"},
+    {"time", md_units::t0, &TaylorDefectCount::time},
+    {"time", run::units::ps, &TaylorDefectCount::time_ps, "time in picoseconds"},
+    {"defects", run::units::one, &TaylorDefectCount::defects, "defect atoms"},
+    {"dislocations", run::units::one, &TaylorDefectCount::dislocations, "closed defect regions with b ≠ 0"},
+    {"closed_regions", run::units::one, &TaylorDefectCount::closed_regions, "defect regions inside a closed circuit"},
+    {"open_regions", run::units::one, &TaylorDefectCount::open_regions, "regions reaching the free surface"},
+    {"max_rotation", run::units::deg, &TaylorDefectCount::max_rotation_deg, "largest |rotation| over the bonds of good triangles"}};
+
+/// A row of dislocations.csv: one dislocation (M12) of a frame, b = n1 a1 + n2 a2.
+struct TaylorDislocation {
+    std::int64_t frame = 0;
+    double time = 0, time_ps = 0, x = 0, y = 0;
+    std::int64_t n1 = 0, n2 = 0;
+    double bx = 0, by = 0, bx_lab = 0, by_lab = 0, glide_deg = 0, rotation_deg = 0;
+    std::int64_t triangles = 0, circuit_bonds = 0;
+    double corner_distance = 0, height = 0;
+};
+inline constexpr run::Column<TaylorDislocation> kTaylorDislocationColumns[] = {
+    {"frame", run::units::one, &TaylorDislocation::frame, "defect frame, from 0"},
+    {"time", md_units::t0, &TaylorDislocation::time},
+    {"time", run::units::ps, &TaylorDislocation::time_ps, "time in picoseconds"},
+    {"x", md_units::r0, &TaylorDislocation::x, "core: mean of its triangles' centroids"},
+    {"y", md_units::r0, &TaylorDislocation::y, "core: mean of its triangles' centroids"},
+    {"n1", run::units::one, &TaylorDislocation::n1, "Burgers vector along a1, in lattice vectors"},
+    {"n2", run::units::one, &TaylorDislocation::n2, "Burgers vector along a2, in lattice vectors"},
+    {"bx", md_units::r0, &TaylorDislocation::bx, "Burgers vector b in the lattice frame"},
+    {"by", md_units::r0, &TaylorDislocation::by, "Burgers vector b in the lattice frame"},
+    {"bx_lab", md_units::r0, &TaylorDislocation::bx_lab, "b rotated by the local lattice rotation at the region"},
+    {"by_lab", md_units::r0, &TaylorDislocation::by_lab, "b rotated by the local lattice rotation at the region"},
+    {"glide", run::units::deg, &TaylorDislocation::glide_deg, "glide direction (along b) in [0, 180)"},
+    {"rotation", run::units::deg, &TaylorDislocation::rotation_deg, "local lattice rotation around the region"},
+    {"triangles", run::units::one, &TaylorDislocation::triangles, "triangles of the defect region"},
+    {"circuit_bonds", run::units::one, &TaylorDislocation::circuit_bonds, "bonds of its tightest circuit"},
+    {"corner_distance", md_units::r0, &TaylorDislocation::corner_distance, "distance to the nearer nose corner"},
+    {"height", md_units::r0, &TaylorDislocation::height, "height above the anvil (y)"}};
+
+/// A row of fragments.csv: the cumulative fragment-size distribution at the end (Fig. 3.1).
+struct TaylorFragmentRow {
+    double size = 0, cumulative_count = 0;
+};
+inline constexpr run::Column<TaylorFragmentRow> kTaylorFragmentColumns[] = {
+    {"size", run::units::one, &TaylorFragmentRow::size, "fragment size m [atoms]"},
+    {"cumulative_count", run::units::one, &TaylorFragmentRow::cumulative_count, "fragments of size >= m"}};
+
+/// A Maxwell–Boltzmann test of the proximal area (Fig. 3.5): a row of maxwell_boltzmann.csv.
+struct TaylorMbSample {
+    double time = 0, v_mean = 0, temperature = 0, chi2 = 0, p_value = 0;
+    std::int64_t atoms = 0;
+    int dof = 0;
+    bool tested = false, consistent = false;
+};
+inline constexpr run::Column<TaylorMbSample> kTaylorMbColumns[] = {
+    {"time", md_units::t0, &TaylorMbSample::time},
+    {"v_mean", md_units::velocity, &TaylorMbSample::v_mean, "mean v_y of all atoms"},
+    {"atoms", run::units::one, &TaylorMbSample::atoms, "atoms of the proximal area"},
+    {"tested", run::units::one, &TaylorMbSample::tested, "1: enough atoms and vibration for the chi-square bins"},
+    {"temperature", md_units::temperature, &TaylorMbSample::temperature, "temperature of the fitted distribution"},
+    {"chi2", run::units::one, &TaylorMbSample::chi2, "chi-square against the 2D Maxwell-Boltzmann law"},
+    {"dof", run::units::one, &TaylorMbSample::dof, "degrees of freedom of the test"},
+    {"p_value", run::units::one, &TaylorMbSample::p_value, "probability of a larger chi-square"},
+    {"consistent", run::units::one, &TaylorMbSample::consistent, "1: consistent at the 95 % level"}};
+
 struct TaylorResult {
     double L0 = 0, W0 = 0, v = 0;         ///< [r0], [r0/t0]
     double L1 = 0;                        ///< length of the largest fragment at rest (or at the end) [r0]
@@ -71,12 +205,7 @@ struct TaylorResult {
     std::size_t atoms = 0;
     double max_temperature = 0;           ///< highest field value seen [ε/k_B]
     double energy_drift = 0;              ///< |E_end − E_0| / E_0 (conservative system) [-]
-    struct MbSample {
-        double time = 0, v_mean = 0, temperature = 0, chi2 = 0, p_value = 0;
-        std::size_t atoms = 0;
-        int dof = 0;
-        bool tested = false, consistent = false;
-    };
+    using MbSample = TaylorMbSample;
     std::vector<MbSample> mb;             ///< Fig. 3.5: χ² tests of md::maxwell_boltzmann_test (95 %)
     std::vector<double> defect_times;     ///< Fig. 3.8: instants of the defect frames [t0]
     std::vector<std::int64_t> defect_counts;  ///< defect atoms at each frame [-]
