@@ -124,32 +124,23 @@ PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const RunControl&
     const double t_end = c.t_end_over_transit * (r.target_thickness + r.flyer_thickness) / kLjCL;
     const std::int64_t nsteps = static_cast<std::int64_t>(std::ceil(t_end / c.md.dt));
     const std::int64_t every = std::max<std::int64_t>(1, nsteps / c.samples);
-    std::vector<double> times;
-    std::vector<std::vector<double>> sig(5);
+    std::vector<PlateSample> samples;
     auto sample = [&]() {
         const auto s = gauges.measure(e, *pair);
-        times.push_back(e.time());
-        for (int k = 0; k < 5; ++k) sig[k].push_back(s[k].yy);
+        PlateSample p{e.time(), {}};
+        for (int k = 0; k < 5; ++k) p.sigma_y.push_back(s[k].yy);
+        samples.push_back(std::move(p));
     };
-    // the loop (run/StepLoop.hpp); a checkpoint holds the σ_y series, the pair list and the
-    // frames; the supports, gauges and bonds above are of the initial state
+    // the loop (run/StepLoop.hpp); a checkpoint holds the σ_y samples (column by column, as
+    // the section "plate"), the pair list and the integrator; the supports, gauges and bonds
+    // above are of the initial state
     constexpr std::uint64_t kRealization = 0;  // one specimen per run
     run::StepLoop loop("plate_impact", kRealization, control, [&] { return plate_config_hash(c); });
     keep_md_run(loop, e, *pair);
     loop.keep(
-        "plate",
-        [&] {
-            ByteWriter w;
-            w.vec(times);
-            for (const auto& g : sig) w.vec(g);
-            return std::move(w.bytes());
-        },
+        "plate", [&] { return run::save_columns<PlateSample>(kPlateSampleColumns, samples, gauges.size()); },
         [&](std::string_view bytes, const std::string& what) {
-            ByteReader b(bytes, what + " [plate]");
-            times = b.vec<double>();
-            for (auto& g : sig)
-                if ((g = b.vec<double>()).size() != times.size()) throw CheckpointError(what + " [plate]: series of unequal length");
-            b.expect_done();
+            samples = run::load_columns<PlateSample>(kPlateSampleColumns, bytes, what + " [plate]", gauges.size());
         });
     loop.meta([&] { return nlohmann::json{{"time", e.time()}, {"particles", e.size()}}; });
     loop.advance([&] { e.step(&drive); }, [&] { return e.step_count(); }, nsteps)
@@ -178,12 +169,13 @@ PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const RunControl&
         window[k] = t_contact + std::min(2.0 * r.target_thickness - r.gauge_depth[k], 2.0 * r.flyer_thickness + r.gauge_depth[k]) / kLjCL;
     r.peak_sigma_y.assign(5, 0.0);
     for (int k = 0; k < 5; ++k)
-        for (std::size_t q = 0; q < times.size() && times[q] <= window[k]; ++q) r.peak_sigma_y[k] = std::max(r.peak_sigma_y[k], -sig[k][q]);
+        for (std::size_t q = 0; q < samples.size() && samples[q].time <= window[k]; ++q)
+            r.peak_sigma_y[k] = std::max(r.peak_sigma_y[k], -samples[q].sigma_y[k]);
     r.arrival.assign(5, -1.0);
     for (int k = 0; k < 5; ++k)
-        for (std::size_t q = 0; q < times.size() && times[q] <= window[k]; ++q)
-            if (-sig[k][q] >= kArrivalFraction * r.peak_sigma_y[k]) {
-                r.arrival[k] = times[q];
+        for (std::size_t q = 0; q < samples.size() && samples[q].time <= window[k]; ++q)
+            if (-samples[q].sigma_y[k] >= kArrivalFraction * r.peak_sigma_y[k]) {
+                r.arrival[k] = samples[q].time;
                 break;
             }
     if (r.arrival[0] >= 0 && r.arrival[4] > r.arrival[0])
@@ -208,17 +200,17 @@ PlateImpactResult run_plate_impact(const PlateImpactConfig& c, const RunControl&
     publish_snapshot(control, e);  // the final state
     if (control.on_table) {
         const md::MdPreset& W = md::kTungsten;
-        CsvRows sc({"time", "time_ps", "P1_sigma_y_GPa", "P2_sigma_y_GPa", "P3_sigma_y_GPa", "P4_sigma_y_GPa", "P5_sigma_y_GPa"});
-        for (std::size_t q = 0; q < times.size(); ++q) {
-            std::vector<double> row{times[q], W.time_s(times[q]) * 1e12};
-            for (int k = 0; k < 5; ++k) row.push_back(W.stress_Pa(sig[k][q]) * 1e-9);
-            sc.row(row);
+        std::vector<PlateStressRow> stress;
+        for (const PlateSample& p : samples) {
+            PlateStressRow row{p.time, W.time_s(p.time) * 1e12, {}};
+            for (double s : p.sigma_y) row.sigma_y_GPa.push_back(W.stress_Pa(s) * 1e-9);
+            stress.push_back(std::move(row));
         }
-        control.on_table(0, "stress", sc);
-        CsvRows dc({"depth_from_free_surface", "bond_loss"});
+        control.on_table(0, "stress", run::csv_rows<PlateStressRow>(kPlateStressColumns, stress));
+        std::vector<PlateDamageRow> damage;
         for (int q = c.target_ny - 1; q >= 0; --q)
-            if (row_b[q] > 0) dc.row({(c.target_ny - 1 - q) * kLjRow + 0.5 * kLjRow, row_l[q] / row_b[q]});
-        control.on_table(0, "damage_profile", dc);
+            if (row_b[q] > 0) damage.push_back({(c.target_ny - 1 - q) * kLjRow + 0.5 * kLjRow, row_l[q] / row_b[q]});
+        control.on_table(0, "damage_profile", run::csv_rows<PlateDamageRow>(kPlateDamageColumns, damage));
     }
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return r;

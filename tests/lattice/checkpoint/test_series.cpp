@@ -18,6 +18,7 @@
 #include "brittle/lattice/Output.hpp"
 #include "brittle/lattice/Tension.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
+#include "brittle/lattice/experiments/PlateImpact.hpp"
 #include "brittle/lattice/experiments/TaylorImpact.hpp"
 #include "brittle/lattice/run/Series.hpp"
 
@@ -252,7 +253,7 @@ TEST_CASE("series: traction_mean.csv reads back to its rows, and the sweep's pea
 
 // ---- the MD tests' tables -------------------------------------------------------------------
 
-TEST_CASE("series: the Taylor tables' CSV headers are the names users and scripts read", "[series]") {
+TEST_CASE("series: the Taylor and planar-impact tables' CSV headers are the names users and scripts read", "[series]") {
     CHECK(join(run::header<TaylorSample>(kTaylorHistoryColumns)) == "time,v_mean,kinetic,potential,wall_force");
     CHECK(join(run::header<TaylorGaugeRow>(kTaylorGaugeColumns, {{0.0, std::vector<double>(6, 0.0)}})) ==
           "time,M1_vy,M2_vy,M3_vy,M4_vy,M5_vy,M6_vy");
@@ -271,6 +272,11 @@ TEST_CASE("series: the Taylor tables' CSV headers are the names users and script
           "frame,time,time_ps,x,y,n1,n2,bx,by,bx_lab,by_lab,glide_deg,rotation_deg,triangles,circuit_bonds,corner_distance,height");
     CHECK(join(run::header<TaylorFragmentRow>(kTaylorFragmentColumns)) == "size,cumulative_count");
     CHECK(join(run::header<TaylorMbSample>(kTaylorMbColumns)) == "time,v_mean,atoms,tested,temperature,chi2,dof,p_value,consistent");
+    CHECK(join(run::header<PlateStressRow>(kPlateStressColumns, {{0.0, 0.0, std::vector<double>(5, 0.0)}})) ==
+          "time,time_ps,P1_sigma_y_GPa,P2_sigma_y_GPa,P3_sigma_y_GPa,P4_sigma_y_GPa,P5_sigma_y_GPa");
+    CHECK(join(run::header<PlateDamageRow>(kPlateDamageColumns)) == "depth_from_free_surface,bond_loss");
+    // a group of gauges is found by its stem, gauge first
+    CHECK(run::Table<PlateSample>(kPlateSampleColumns).column("P_sigma_y").gauge == "P");
 }
 
 TEST_CASE("series: a table in the cell form keeps the layout of the CsvRows the Taylor series were", "[series]") {
@@ -316,3 +322,23 @@ TEST_CASE("series: a table in the cell form keeps the layout of the CsvRows the 
     CHECK(run::read_rows_csv(dir / "a.csv", mb_table)[1].consistent);
 }
 
+TEST_CASE("series: a table in the column form keeps the layout of the planar impact's series", "[series]") {
+    const std::vector<PlateSample> samples{{0.0, {1.0, 2.0, 3.0, 4.0, 5.0}}, {0.5, {-1.0, -2.0, -3.0, -4.0, 1e-300}}};
+    // the section as the run wrote it before the table: the times, then one vector per gauge
+    ByteWriter w;
+    w.vec(std::vector<double>{0.0, 0.5});
+    for (int k = 0; k < 5; ++k) w.vec(std::vector<double>{samples[0].sigma_y[k], samples[1].sigma_y[k]});
+    const run::Table<PlateSample> table(kPlateSampleColumns);
+    const std::string bytes = run::save_columns(table, samples, 5);
+    CHECK(bytes == w.bytes());
+    const auto back = run::load_columns(table, bytes, "plate", 5);
+    REQUIRE(back.size() == 2);
+    for (std::size_t k = 0; k < 2; ++k) CHECK((back[k].time == samples[k].time && back[k].sigma_y == samples[k].sigma_y));
+    CHECK(run::save_columns(table, std::vector<PlateSample>{}, 5).size() == 6 * sizeof(std::uint64_t));  // six empty series
+    CHECK_THROWS_AS(run::save_columns(table, samples, 4), Error);
+    CHECK_THROWS_WITH(run::load_columns(table, bytes, "plate", 4), Catch::Contains("plate"));  // bytes left over
+    ByteWriter uneven;
+    uneven.vec(std::vector<double>{0.0, 0.5});
+    for (int k = 0; k < 5; ++k) uneven.vec(std::vector<double>(k == 3 ? 1 : 2, 0.0));
+    CHECK_THROWS_WITH(run::load_columns(table, uneven.bytes(), "plate", 5), Catch::Contains("series of unequal length"));
+}

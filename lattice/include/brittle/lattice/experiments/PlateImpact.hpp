@@ -13,6 +13,7 @@
 
 #include "brittle/lattice/Tension.hpp"
 #include "brittle/lattice/experiments/MdExperiment.hpp"
+#include "brittle/lattice/run/Series.hpp"
 
 namespace brittle {
 class Scene;
@@ -36,6 +37,36 @@ struct PlateImpactConfig {
     double t_end_over_transit = 3.0;      ///< run length in target thickness / C_L [-]
     int samples = 600;
 };
+
+// ---- the planar impact's tables (run/Series.hpp) ------------------------------------------
+
+/// A sample of the gauges P1–P5 in reduced units: the checkpoint's `plate` section (column form).
+struct PlateSample {
+    double time = 0;
+    std::vector<double> sigma_y;  ///< per gauge
+};
+inline constexpr run::Column<PlateSample> kPlateSampleColumns[] = {
+    {"time", md_units::t0, &PlateSample::time},
+    {"sigma_y", md_units::stress, &PlateSample::sigma_y, "σ_yy over the circle of gauge Pk (tension +)", run::CsvForm::value, {}, "P"}};
+
+/// A row of stress.csv: a sample in SI units.
+struct PlateStressRow {
+    double time = 0, time_ps = 0;
+    std::vector<double> sigma_y_GPa;  ///< per gauge
+};
+inline constexpr run::Column<PlateStressRow> kPlateStressColumns[] = {
+    {"time", md_units::t0, &PlateStressRow::time},
+    {"time", run::units::ps, &PlateStressRow::time_ps, "time in picoseconds"},
+    {"sigma_y", run::units::GPa, &PlateStressRow::sigma_y_GPa, "σ_yy over the circle of gauge Pk (tension +)", run::CsvForm::value, {},
+     "P"}};
+
+/// A row of damage_profile.csv: one row of target atoms, from the free surface down.
+struct PlateDamageRow {
+    double depth = 0, bond_loss = 0;
+};
+inline constexpr run::Column<PlateDamageRow> kPlateDamageColumns[] = {
+    {"depth_from_free_surface", md_units::r0, &PlateDamageRow::depth, "depth of a target row's bonds below the free surface"},
+    {"bond_loss", run::units::one, &PlateDamageRow::bond_loss, "fraction of their initial nearest-neighbour bonds stretched past md.bond_cutoff"}};
 
 struct PlateImpactResult {
     double v = 0;                         ///< [r0/t0]
