@@ -35,24 +35,6 @@ double mean_of(const std::vector<double>& v, const std::vector<std::int32_t>& id
     return idx.empty() ? 0.0 : s / static_cast<double>(idx.size());
 }
 
-// ---- checkpoints (docs/scenes/lattice_checkpoint.md) --------------------------------------
-/// The history so far, field by field (the loop position is the engine's step count).
-std::string save_history(const std::vector<ElasticTransitionSample>& h) {
-    ByteWriter w;
-    w.u64(h.size());
-    for (const auto& s : h)
-        for (double v : {s.time, s.eps_y, s.eps_x, s.sigma_y, s.sigma_x, s.nu}) w.f64(v);
-    return std::move(w.bytes());
-}
-std::vector<ElasticTransitionSample> load_history(std::string_view bytes, const std::string& what) {
-    ByteReader r(bytes, what + " [history]");
-    std::vector<ElasticTransitionSample> h(r.u64());
-    for (auto& s : h)
-        for (double* v : {&s.time, &s.eps_y, &s.eps_x, &s.sigma_y, &s.sigma_x, &s.nu}) *v = r.f64();
-    r.expect_done();
-    return h;
-}
-
 }  // namespace
 
 std::uint64_t elastic_transition_config_hash(const ElasticTransitionConfig& c) {
@@ -119,6 +101,10 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
     const double L0 = mean_of(e.y(), top) - mean_of(e.y(), bottom);
     const double W0 = mean_of(e.x(), right) - mean_of(e.x(), left);
     const double area0 = static_cast<double>(material_links(e)) * area_per_link();
+    auto derive = [&](ElasticTransitionSample& s) {  // the columns the checkpoint leaves out
+        s.t_over_t0 = s.time / r.t0;
+        s.sigma_y_over_rate = s.sigma_y / c.rate;
+    };
     auto record = [&]() {
         ElasticTransitionSample s;
         s.time = e.time();
@@ -128,6 +114,7 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
         s.sigma_y = st.yy;
         s.sigma_x = st.xx;
         s.nu = s.eps_y > 0.0 ? -s.eps_x / s.eps_y : 0.0;
+        derive(s);
         r.history.push_back(s);
     };
     // the loop (run/StepLoop.hpp); a checkpoint holds the engine, the grips and the history
@@ -138,8 +125,11 @@ ElasticTransitionResult run_elastic_transition(const ElasticTransitionConfig& c,
     loop.keep(
         "grips", [&] { return drive.save(); }, [&](std::string_view bytes, const std::string& what) { drive.load(bytes, what); });
     loop.keep(
-        "history", [&] { return save_history(r.history); },
-        [&](std::string_view bytes, const std::string& what) { r.history = load_history(bytes, what); });
+        "history", [&] { return run::save_rows(kElasticTransitionHistoryTable, r.history); },
+        [&](std::string_view bytes, const std::string& what) {
+            r.history = run::load_rows(kElasticTransitionHistoryTable, bytes, what + " [history]");
+            for (auto& s : r.history) derive(s);
+        });
     loop.meta([&] { return run::lattice_meta(e, c.seed, c.lattice); });
     loop.advance([&] { e.step(&drive); }, [&] { return e.step_count(); }, nsteps)
         .on_start([&] {

@@ -85,10 +85,7 @@ int run_elastic_transition_scene(Scene& scene, const RunControl& o) {
     const fs::path out = prepare_output(scene, o);
     const ElasticTransitionResult r = run_elastic_transition(c, o);
     if (run::resumable(r.stop_reason)) return static_cast<int>(ExitCode::interrupted);  // outputs on --resume
-    CsvWriter csv(out / "history.csv", {"time", "t_over_t0", "eps_y", "eps_x", "sigma_y", "sigma_x", "sigma_y_over_rate", "nu"});
-    for (const auto& h : r.history)
-        csv.row({h.time, h.time / r.t0, h.eps_y, h.eps_x, h.sigma_y, h.sigma_x, h.sigma_y / c.rate, h.nu});
-    csv.commit();
+    run::write_rows_csv(out / "history.csv", kElasticTransitionHistoryTable, r.history);
     const nlohmann::json summary = {{"experiment", "elastic_transition"},
                   {"nx", c.lattice.nx},
                   {"ny", c.lattice.ny},

@@ -18,6 +18,7 @@
 #include "brittle/lattice/Output.hpp"
 #include "brittle/lattice/Tension.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
+#include "brittle/lattice/experiments/ElasticTransition.hpp"
 #include "brittle/lattice/experiments/PlateImpact.hpp"
 #include "brittle/lattice/experiments/TaylorImpact.hpp"
 #include "brittle/lattice/run/Series.hpp"
@@ -341,4 +342,27 @@ TEST_CASE("series: a table in the column form keeps the layout of the planar imp
     uneven.vec(std::vector<double>{0.0, 0.5});
     for (int k = 0; k < 5; ++k) uneven.vec(std::vector<double>(k == 3 ? 1 : 2, 0.0));
     CHECK_THROWS_WITH(run::load_columns(table, uneven.bytes(), "plate", 5), Catch::Contains("series of unequal length"));
+}
+
+TEST_CASE("series: the elastic transition's history leaves its derived columns out of the checkpoint, in the layout of the field-by-field serializer", "[series]") {
+    CHECK(join(run::header(kElasticTransitionHistoryTable)) == "time,t_over_t0,eps_y,eps_x,sigma_y,sigma_x,sigma_y_over_rate,nu");
+    const std::vector<ElasticTransitionSample> rows{{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+                                                    {0.5, 0.125, 1e-4, -2.5e-5, 3.0, -1e-300, 30000.0, 0.25}};
+    ByteWriter w;  // the history as written field by field: t, eps_y, eps_x, sigma_y, sigma_x, nu
+    w.u64(rows.size());
+    for (const auto& r : rows)
+        for (double v : {r.time, r.eps_y, r.eps_x, r.sigma_y, r.sigma_x, r.nu}) w.f64(v);
+    const std::string bytes = run::save_rows(kElasticTransitionHistoryTable, rows);
+    CHECK(bytes == w.bytes());
+    const auto back = run::load_rows(kElasticTransitionHistoryTable, bytes, "history");
+    REQUIRE(back.size() == 2);
+    CHECK((back[1].time == 0.5 && back[1].eps_y == 1e-4 && back[1].sigma_x == -1e-300 && back[1].nu == 0.25));
+    CHECK((back[1].t_over_t0 == 0.0 && back[1].sigma_y_over_rate == 0.0));  // derived: the run computes them again
+    // a derived column may not also be stored, and a stored order must name every other column
+    constexpr std::string_view both[] = {"time", "t_over_t0", "eps_y", "eps_x", "sigma_y", "sigma_x", "nu"};
+    CHECK_THROWS_WITH((run::Table<ElasticTransitionSample>(kElasticTransitionHistoryColumns, both, kElasticTransitionDerived).storage_order()),
+                      Catch::Contains("both stored and derived"));
+    constexpr std::string_view fewer[] = {"time", "eps_y", "eps_x", "sigma_y", "nu"};
+    CHECK_THROWS_WITH((run::Table<ElasticTransitionSample>(kElasticTransitionHistoryColumns, fewer, kElasticTransitionDerived).storage_order()),
+                      Catch::Contains("leaves out columns"));
 }

@@ -12,6 +12,7 @@
 
 #include "brittle/lattice/Engine.hpp"
 #include "brittle/lattice/Tension.hpp"
+#include "brittle/lattice/run/Series.hpp"
 
 namespace brittle {
 class Scene;
@@ -39,10 +40,27 @@ struct ElasticTransitionConfig {
 };
 
 struct ElasticTransitionSample {
-    double time = 0, eps_y = 0, eps_x = 0;
+    double time = 0, t_over_t0 = 0, eps_y = 0, eps_x = 0;
     double sigma_y = 0, sigma_x = 0;   ///< virial, tension positive [force/length]
+    double sigma_y_over_rate = 0;      ///< σ_y / ε̇, whose slope against t is the modulus [force/length · time]
     double nu = 0;                     ///< −ε_x/ε_y [-]
 };
+/// The unit of σ_y / ε̇.
+inline constexpr run::Unit kStressTime{"reduced stress · reduced time", ""};
+/// The columns of history.csv and of the checkpoint's `history` section, which leaves out
+/// the two the run computes from the others (t / t0, σ_y / ε̇).
+inline constexpr run::Column<ElasticTransitionSample> kElasticTransitionHistoryColumns[] = {
+    {"time", run::units::reduced_time, &ElasticTransitionSample::time},
+    {"t_over_t0", run::units::one, &ElasticTransitionSample::t_over_t0, "time over t0 = 2π l_c / C_L (D2)"},
+    {"eps_y", run::units::one, &ElasticTransitionSample::eps_y, "strain along the load: change of the grips' distance / L0"},
+    {"eps_x", run::units::one, &ElasticTransitionSample::eps_x, "lateral strain: change of the edge columns' distance / W0"},
+    {"sigma_y", run::units::reduced_stress, &ElasticTransitionSample::sigma_y, "virial stress along the load, tension +"},
+    {"sigma_x", run::units::reduced_stress, &ElasticTransitionSample::sigma_x, "lateral virial stress, tension +"},
+    {"sigma_y_over_rate", kStressTime, &ElasticTransitionSample::sigma_y_over_rate, "sigma_y over the strain rate transition.rate"},
+    {"nu", run::units::one, &ElasticTransitionSample::nu, "-eps_x / eps_y (0 while eps_y <= 0)"}};
+inline constexpr std::string_view kElasticTransitionDerived[] = {"t_over_t0", "sigma_y_over_rate"};
+inline constexpr run::Table<ElasticTransitionSample> kElasticTransitionHistoryTable{kElasticTransitionHistoryColumns, {},
+                                                                                  kElasticTransitionDerived};
 
 struct ElasticTransitionResult {
     std::vector<ElasticTransitionSample> history;

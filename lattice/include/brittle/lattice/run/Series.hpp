@@ -11,13 +11,15 @@
 /// them (`T_R3`, `T_R6`: the radii of a run), or name the gauge first (`P1_sigma_y_GPa`).
 /// A table lists its columns in CSV order and may keep its checkpoint section in another
 /// order (`stored`, by header), so that a section keeps its layout when the CSV puts a column
-/// elsewhere.
+/// elsewhere, and without the columns it names `derived` (a value the run computes from the
+/// others, again after loading the section).
 ///
 /// The checkpoint holds the row count, then per row each column in stored order: a number
 /// f64, an integer or flag i64, a group u64 count then f64 each (little-endian,
 /// Checkpoint.hpp).  A table may instead keep the cell form of CsvRows (save_cells: column
 /// count, row count, each CSV cell tagged), or the column form (save_columns: each CSV column
 /// as a vector): the layouts of the Taylor and planar-impact sections.
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
@@ -51,6 +53,7 @@ inline constexpr Unit reduced_time{"reduced time", ""};          ///< the unit o
 inline constexpr Unit reduced_energy{"reduced energy", ""};      ///< m l_c² / reduced time²
 inline constexpr Unit reduced_velocity{"reduced velocity", ""};  ///< l_c / reduced time
 inline constexpr Unit reduced_momentum{"reduced momentum", ""};  ///< m l_c / reduced time
+inline constexpr Unit reduced_stress{"reduced stress", ""};      ///< reduced force / l_c (a 2D stress)
 inline constexpr Unit l_c{"l_c", "_over_lc"};                    ///< a length over the mean link length
 inline constexpr Unit K0{"K0", "_over_K0"};                      ///< a stress or modulus over the pristine bulk modulus
 inline constexpr Unit E0{"E0", "_over_E0"};                      ///< a stress or modulus over the pristine Young's modulus
@@ -103,8 +106,10 @@ template <class T>
 struct Table {
     std::span<const Column<T>> columns;          ///< in CSV order
     std::span<const std::string_view> stored{};  ///< the checkpoint section's order by header(); empty: CSV order
+    std::span<const std::string_view> derived{}; ///< columns the checkpoint section leaves out, by header()
 
-    constexpr Table(std::span<const Column<T>> c, std::span<const std::string_view> s = {}) : columns(c), stored(s) {}
+    constexpr Table(std::span<const Column<T>> c, std::span<const std::string_view> s = {}, std::span<const std::string_view> d = {})
+        : columns(c), stored(s), derived(d) {}
     template <std::size_t N>
     constexpr Table(const Column<T> (&c)[N]) : columns(c) {}
 
@@ -116,20 +121,26 @@ struct Table {
         for (const auto& c : columns) known += (known.empty() ? "" : ", ") + c.header();
         throw Error("table: no column '" + std::string(header) + "' (columns: " + known + ")");
     }
-    /// The columns in the checkpoint's order; Error when `stored` is not an order of the columns.
+    /// The columns in the checkpoint's order, without the derived ones; Error when `stored`
+    /// is not an order of the other columns.
     std::vector<const Column<T>*> storage_order() const {
+        std::vector<const Column<T>*> left_out;
+        for (std::string_view h : derived) left_out.push_back(&column(h));
+        const auto is_left_out = [&](const Column<T>* c) { return std::find(left_out.begin(), left_out.end(), c) != left_out.end(); };
         std::vector<const Column<T>*> order;
         if (stored.empty()) {
-            for (const auto& c : columns) order.push_back(&c);
+            for (const auto& c : columns)
+                if (!is_left_out(&c)) order.push_back(&c);
             return order;
         }
         for (std::string_view h : stored) {
             const Column<T>* c = &column(h);
+            if (is_left_out(c)) throw Error("table: column '" + std::string(h) + "' both stored and derived");
             for (const auto* o : order)
                 if (o == c) throw Error("table: column '" + std::string(h) + "' stored twice");
             order.push_back(c);
         }
-        if (order.size() != columns.size()) throw Error("table: the stored order leaves out columns");
+        if (order.size() + left_out.size() != columns.size()) throw Error("table: the stored order leaves out columns");
         return order;
     }
 };
