@@ -18,6 +18,9 @@
 #include "brittle/lattice/Output.hpp"
 #include "brittle/lattice/Tension.hpp"
 #include "brittle/lattice/experiments/ConcreteImpact.hpp"
+#include "brittle/lattice/experiments/ElasticTransition.hpp"
+#include "brittle/lattice/experiments/PlateImpact.hpp"
+#include "brittle/lattice/experiments/TaylorImpact.hpp"
 #include "brittle/lattice/run/Series.hpp"
 
 namespace fs = std::filesystem;
@@ -247,4 +250,119 @@ TEST_CASE("series: traction_mean.csv reads back to its rows, and the sweep's pea
     const TractionMeanPoint* peak = run::max_row<TractionMeanPoint>(kTractionMeanColumns, rows, "sigma_r_over_K0_mean");
     REQUIRE(peak == &rows[1]);
     CHECK(peak->delta_a_over_lc == 0.0675);
+}
+
+// ---- the MD tests' tables -------------------------------------------------------------------
+
+TEST_CASE("series: the Taylor and planar-impact tables' CSV headers are the names users and scripts read", "[series]") {
+    CHECK(join(run::header<TaylorSample>(kTaylorHistoryColumns)) == "time,v_mean,kinetic,potential,wall_force");
+    CHECK(join(run::header<TaylorGaugeRow>(kTaylorGaugeColumns, {{0.0, std::vector<double>(6, 0.0)}})) ==
+          "time,M1_vy,M2_vy,M3_vy,M4_vy,M5_vy,M6_vy");
+    // the temperature groups labelled by the radii, as a run labels them
+    const std::vector<std::string> radii{"3", "6.5"};
+    std::vector<run::Column<TaylorTemperatureRow>> tc(std::begin(kTaylorTemperatureColumns), std::end(kTaylorTemperatureColumns));
+    for (auto& c : tc)
+        if (c.is_group()) c.labels = radii;
+    CHECK(join(run::header(run::Table<TaylorTemperatureRow>(tc), {{0.0, 0.0, {1.0, 2.0}, {3.0, 4.0}}})) ==
+          "time,time_ps,T_R3,T_R6.5,T_R3_K,T_R6.5_K");
+    CHECK(join(run::header<TaylorFieldPoint>(kTaylorFieldColumns)) == "x,y,T,T_K");
+    CHECK(join(run::header<TaylorDefectAtom>(kTaylorDefectColumns)) == "frame,time,time_ps,atom,x,y,coordination");
+    CHECK(join(run::header<TaylorDefectCount>(kTaylorDefectCountColumns)) ==
+          "frame,time,time_ps,defects,dislocations,closed_regions,open_regions,max_rotation_deg");
+    CHECK(join(run::header<TaylorDislocation>(kTaylorDislocationColumns)) ==
+          "frame,time,time_ps,x,y,n1,n2,bx,by,bx_lab,by_lab,glide_deg,rotation_deg,triangles,circuit_bonds,corner_distance,height");
+    CHECK(join(run::header<TaylorFragmentRow>(kTaylorFragmentColumns)) == "size,cumulative_count");
+    CHECK(join(run::header<TaylorMbSample>(kTaylorMbColumns)) == "time,v_mean,atoms,tested,temperature,chi2,dof,p_value,consistent");
+    CHECK(join(run::header<PlateStressRow>(kPlateStressColumns, {{0.0, 0.0, std::vector<double>(5, 0.0)}})) ==
+          "time,time_ps,P1_sigma_y_GPa,P2_sigma_y_GPa,P3_sigma_y_GPa,P4_sigma_y_GPa,P5_sigma_y_GPa");
+    CHECK(join(run::header<PlateDamageRow>(kPlateDamageColumns)) == "depth_from_free_surface,bond_loss");
+    // a group of gauges is found by its stem, gauge first
+    CHECK(run::Table<PlateSample>(kPlateSampleColumns).column("P_sigma_y").gauge == "P");
+}
+
+TEST_CASE("series: a table in the cell form keeps the layout of the CsvRows the Taylor series were", "[series]") {
+    // the gauges (a group) and the Maxwell-Boltzmann tests (integers and flags) as the run
+    // wrote them before the tables, cell by cell
+    const std::vector<TaylorGaugeRow> gauges{{0.5, {-1.0, 0.25, 1e-300}}, {1.0, {-0.0, 2.0, 3.5}}};
+    CsvRows gauge_cells({"time", "M1_vy", "M2_vy", "M3_vy"});
+    for (const auto& g : gauges) gauge_cells.row({g.time, g.vy[0], g.vy[1], g.vy[2]});
+    const run::Table<TaylorGaugeRow> gauge_table(kTaylorGaugeColumns);
+    const std::string bytes = run::save_cells(gauge_table, gauges);
+    CHECK(bytes == gauge_cells.save());
+    const auto back = run::load_cells(gauge_table, bytes, "gauges", 3);
+    REQUIRE(back.size() == 2);
+    for (std::size_t k = 0; k < back.size(); ++k) CHECK((back[k].time == gauges[k].time && back[k].vy == gauges[k].vy));
+    CHECK_THROWS_WITH(run::load_cells(gauge_table, bytes, "gauges", 6), Catch::Contains("another number of columns"));
+
+    std::vector<TaylorMbSample> mb(2);
+    mb[0] = {0.1, -0.5, 0.0, 0.0, 0.0, 12, 0, false, false};
+    mb[1] = {0.2, -0.25, 0.03, 4.5, 0.8, 64, 7, true, true};
+    CsvRows mb_cells({"time", "v_mean", "atoms", "tested", "temperature", "chi2", "dof", "p_value", "consistent"});
+    for (const auto& q : mb)
+        mb_cells.row({q.time, q.v_mean, q.atoms, std::int64_t{q.tested}, q.temperature, q.chi2, std::int64_t{q.dof}, q.p_value,
+                      std::int64_t{q.consistent}});
+    const run::Table<TaylorMbSample> mb_table(kTaylorMbColumns);
+    const std::string mb_bytes = run::save_cells(mb_table, mb);
+    CHECK(mb_bytes == mb_cells.save());
+    const auto mb_back = run::load_cells(mb_table, mb_bytes, "mb");
+    REQUIRE(mb_back.size() == 2);
+    CHECK((mb_back[1].atoms == 64 && mb_back[1].dof == 7 && mb_back[1].tested && mb_back[1].consistent && mb_back[1].chi2 == 4.5));
+    CHECK((!mb_back[0].tested && !mb_back[0].consistent));
+    // a number where the table has an integer, and a flag other than 0/1, are refused
+    CsvRows wrong({"time", "v_mean", "atoms", "tested", "temperature", "chi2", "dof", "p_value", "consistent"});
+    wrong.row({0.1, -0.5, 12.0, std::int64_t{0}, 0.0, 0.0, std::int64_t{0}, 0.0, std::int64_t{0}});
+    CHECK_THROWS_WITH(run::load_cells(mb_table, wrong.save(), "mb"), Catch::Contains("atoms holds a cell of another kind"));
+    CsvRows flag({"time", "v_mean", "atoms", "tested", "temperature", "chi2", "dof", "p_value", "consistent"});
+    flag.row({0.1, -0.5, std::int64_t{12}, std::int64_t{2}, 0.0, 0.0, std::int64_t{0}, 0.0, std::int64_t{0}});
+    CHECK_THROWS_WITH(run::load_cells(mb_table, flag.save(), "mb"), Catch::Contains("no flag"));
+    // the CSV of the flags and integers is the one CsvRows wrote
+    const fs::path dir = fresh_dir("mb");
+    run::csv_rows(mb_table, mb).write(dir / "a.csv");
+    mb_cells.write(dir / "b.csv");
+    CHECK(brittle::testing::slurp(dir / "a.csv") == brittle::testing::slurp(dir / "b.csv"));
+    CHECK(run::read_rows_csv(dir / "a.csv", mb_table)[1].consistent);
+}
+
+TEST_CASE("series: a table in the column form keeps the layout of the planar impact's series", "[series]") {
+    const std::vector<PlateSample> samples{{0.0, {1.0, 2.0, 3.0, 4.0, 5.0}}, {0.5, {-1.0, -2.0, -3.0, -4.0, 1e-300}}};
+    // the section as the run wrote it before the table: the times, then one vector per gauge
+    ByteWriter w;
+    w.vec(std::vector<double>{0.0, 0.5});
+    for (int k = 0; k < 5; ++k) w.vec(std::vector<double>{samples[0].sigma_y[k], samples[1].sigma_y[k]});
+    const run::Table<PlateSample> table(kPlateSampleColumns);
+    const std::string bytes = run::save_columns(table, samples, 5);
+    CHECK(bytes == w.bytes());
+    const auto back = run::load_columns(table, bytes, "plate", 5);
+    REQUIRE(back.size() == 2);
+    for (std::size_t k = 0; k < 2; ++k) CHECK((back[k].time == samples[k].time && back[k].sigma_y == samples[k].sigma_y));
+    CHECK(run::save_columns(table, std::vector<PlateSample>{}, 5).size() == 6 * sizeof(std::uint64_t));  // six empty series
+    CHECK_THROWS_AS(run::save_columns(table, samples, 4), Error);
+    CHECK_THROWS_WITH(run::load_columns(table, bytes, "plate", 4), Catch::Contains("plate"));  // bytes left over
+    ByteWriter uneven;
+    uneven.vec(std::vector<double>{0.0, 0.5});
+    for (int k = 0; k < 5; ++k) uneven.vec(std::vector<double>(k == 3 ? 1 : 2, 0.0));
+    CHECK_THROWS_WITH(run::load_columns(table, uneven.bytes(), "plate", 5), Catch::Contains("series of unequal length"));
+}
+
+TEST_CASE("series: the elastic transition's history leaves its derived columns out of the checkpoint, in the layout of the field-by-field serializer", "[series]") {
+    CHECK(join(run::header(kElasticTransitionHistoryTable)) == "time,t_over_t0,eps_y,eps_x,sigma_y,sigma_x,sigma_y_over_rate,nu");
+    const std::vector<ElasticTransitionSample> rows{{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+                                                    {0.5, 0.125, 1e-4, -2.5e-5, 3.0, -1e-300, 30000.0, 0.25}};
+    ByteWriter w;  // the history as written field by field: t, eps_y, eps_x, sigma_y, sigma_x, nu
+    w.u64(rows.size());
+    for (const auto& r : rows)
+        for (double v : {r.time, r.eps_y, r.eps_x, r.sigma_y, r.sigma_x, r.nu}) w.f64(v);
+    const std::string bytes = run::save_rows(kElasticTransitionHistoryTable, rows);
+    CHECK(bytes == w.bytes());
+    const auto back = run::load_rows(kElasticTransitionHistoryTable, bytes, "history");
+    REQUIRE(back.size() == 2);
+    CHECK((back[1].time == 0.5 && back[1].eps_y == 1e-4 && back[1].sigma_x == -1e-300 && back[1].nu == 0.25));
+    CHECK((back[1].t_over_t0 == 0.0 && back[1].sigma_y_over_rate == 0.0));  // derived: the run computes them again
+    // a derived column may not also be stored, and a stored order must name every other column
+    constexpr std::string_view both[] = {"time", "t_over_t0", "eps_y", "eps_x", "sigma_y", "sigma_x", "nu"};
+    CHECK_THROWS_WITH((run::Table<ElasticTransitionSample>(kElasticTransitionHistoryColumns, both, kElasticTransitionDerived).storage_order()),
+                      Catch::Contains("both stored and derived"));
+    constexpr std::string_view fewer[] = {"time", "eps_y", "eps_x", "sigma_y", "nu"};
+    CHECK_THROWS_WITH((run::Table<ElasticTransitionSample>(kElasticTransitionHistoryColumns, fewer, kElasticTransitionDerived).storage_order()),
+                      Catch::Contains("leaves out columns"));
 }
