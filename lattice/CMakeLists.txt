@@ -42,12 +42,11 @@ foreach(path ${BRITTLE_KERNEL_PATHS})
   target_sources(brittle_lattice_kernels PRIVATE src/kernels/LinkKernels_${path}.cpp)
   set_source_files_properties(src/kernels/LinkKernels_${path}.cpp PROPERTIES COMPILE_OPTIONS "${brittle_kernel_flags_${path}}")
 endforeach()
-# The kernels' paths set their own instruction sets (-march=native would add its ISA flags
-# to every path); a native build tunes their scheduling for the build machine.
+# The kernels' paths set their own instruction sets and keep GCC's generic tuning in every
+# build (-march=native would add its ISA flags to every path; -mtune=native made the baseline
+# path's force loop 1.5-1.9x slower on Zen 5 and the wide paths no faster), so a native and a
+# portable build run the same kernel code.
 target_compile_options(brittle_lattice_kernels PRIVATE -fno-math-errno -fno-trapping-math)
-if(BRITTLE_LATTICE_NATIVE)
-  target_compile_options(brittle_lattice_kernels PRIVATE -mtune=native)
-endif()
 target_include_directories(brittle_lattice_kernels PRIVATE include src)
 target_link_libraries(brittle_lattice_kernels PRIVATE brittle::common brittle::warnings brittle_sanitize)
 target_compile_features(brittle_lattice_kernels PRIVATE cxx_std_20)
@@ -75,12 +74,6 @@ brittle_add_executable(brittle-lattice SOURCES app/main.cpp LIBS brittle::lattic
 foreach(area lammps)
   include(${CMAKE_CURRENT_SOURCE_DIR}/app/${area}.cmake)
 endforeach()
-# The kernels' paths set their own instruction sets (-march=native would add its ISA flags
-# to every path); a native build tunes their scheduling for the build machine.
-target_compile_options(brittle_lattice_kernels PRIVATE -fno-math-errno -fno-trapping-math)
-if(BRITTLE_LATTICE_NATIVE)
-  target_compile_options(brittle_lattice_kernels PRIVATE -mtune=native)
-endif()
 # The force loops (links, contacts, the md pair term) are the hot spot: let the compiler use
 # the build machine's vector units (AVX2/AVX-512 gathers, vector sqrt) and drop errno from
 # sqrt.  -fno-trapping-math: nothing here reads the floating-point exception flags, so the
@@ -95,9 +88,3 @@ foreach(lib brittle_lattice brittle_md brittle_lattice_experiments)
     target_compile_options(${lib} PRIVATE -march=native -mprefer-vector-width=512)
   endif()
 endforeach()
-# The kernels' paths set their own instruction sets (-march=native would add its ISA flags
-# to every path); a native build tunes their scheduling for the build machine.
-target_compile_options(brittle_lattice_kernels PRIVATE -fno-math-errno -fno-trapping-math)
-if(BRITTLE_LATTICE_NATIVE)
-  target_compile_options(brittle_lattice_kernels PRIVATE -mtune=native)
-endif()
