@@ -244,48 +244,55 @@ template <class L>
 /// sweep, its cell-list candidates, which repel below the contact distance rc with stiffness
 /// kc.  Per particle that is the order side list, candidates, after its link sum; the sweeps
 /// visit only the particles listed as owning a pair.
+/// For each particle i of owners[0, n) in [i0, i1): f_i −= Σ over its slots [start[i],
+/// start[i + 1]) of the pair force fr·(dx, dy) that pair(sl, dx, dy, fr) gives (false: none).
+template <class Image, class Pair>
+[[gnu::always_inline]] inline void add_pair_forces(const ContactView& v, const Image& image, const std::int32_t* owners,
+                                                   std::size_t n, const std::int64_t* start, const std::int32_t* js,
+                                                   std::size_t i0, std::size_t i1, const Pair& pair) {
+    const double* __restrict xs = v.x;
+    const double* __restrict ys = v.y;
+    const std::size_t end = first_at_or_after(owners, n, i1);
+    for (std::size_t p = first_at_or_after(owners, n, i0); p < end; ++p) {
+        const auto i = static_cast<std::size_t>(owners[p]);
+        const double xi = xs[i], yi = ys[i];
+        double fxi = v.fx[i], fyi = v.fy[i];
+        for (std::int64_t sl = start[i]; sl < start[i + 1]; ++sl) {
+            const std::int32_t j = js[sl];
+            const double dx = image(xs[j] - xi), dy = ys[j] - yi;
+            double fr = 0.0;
+            if (!pair(sl, dx, dy, fr)) continue;
+            fxi -= fr * dx;
+            fyi -= fr * dy;
+        }
+        v.fx[i] = fxi;
+        v.fy[i] = fyi;
+    }
+}
+
+/// Contact forces (Fig. 2.6) on the particles [i0, i1) that have any: first each one's side
+/// list of contact_only pairs (contact distance and stiffness per pair), then, in a second
+/// sweep, its cell-list candidates, which repel below the contact distance rc with stiffness
+/// kc.  Per particle that is the order side list, candidates, after its link sum; the sweeps
+/// visit only the particles listed as owning a pair.
 template <class L, class Image>
 [[gnu::always_inline]] inline void contact_range(const ContactView& v, const L& law, const Image& image, std::size_t i0,
                                                  std::size_t i1) {
-    const double* __restrict xs = v.x;
-    const double* __restrict ys = v.y;
-    double* __restrict fxs = v.fx;
-    double* __restrict fys = v.fy;
-    const std::size_t e_end = first_at_or_after(v.extra_owners, v.n_extra_owners, i1);
-    for (std::size_t p = first_at_or_after(v.extra_owners, v.n_extra_owners, i0); p < e_end; ++p) {
-        const auto i = static_cast<std::size_t>(v.extra_owners[p]);
-        const double xi = xs[i], yi = ys[i];
-        double fxi = fxs[i], fyi = fys[i];
-        for (std::int64_t sl = v.extra_start[i]; sl < v.extra_start[i + 1]; ++sl) {
-            const std::int32_t j = v.extra_j[sl];
-            const double dx = image(xs[j] - xi), dy = ys[j] - yi;
-            const double r = std::sqrt(dx * dx + dy * dy);
-            const double fr = law.contact_force(r, v.extra_r0[sl], v.extra_k[sl]) / r;
-            fxi -= fr * dx;
-            fyi -= fr * dy;
-        }
-        fxs[i] = fxi;
-        fys[i] = fyi;
-    }
+    add_pair_forces(v, image, v.extra_owners, v.n_extra_owners, v.extra_start, v.extra_j, i0, i1,
+                    [&](std::int64_t sl, double dx, double dy, double& fr) {
+                        const double r = std::sqrt(dx * dx + dy * dy);
+                        fr = law.contact_force(r, v.extra_r0[sl], v.extra_k[sl]) / r;
+                        return true;
+                    });
     const double rc = v.contact_distance, rc2 = rc * rc, kc = v.contact_k;
-    const std::size_t q_end = first_at_or_after(v.contact_owners, v.n_contact_owners, i1);
-    for (std::size_t p = first_at_or_after(v.contact_owners, v.n_contact_owners, i0); p < q_end; ++p) {
-        const auto i = static_cast<std::size_t>(v.contact_owners[p]);
-        const double xi = xs[i], yi = ys[i];
-        double fxi = fxs[i], fyi = fys[i];
-        for (std::int64_t sl = v.contact_start[i]; sl < v.contact_start[i + 1]; ++sl) {
-            const std::int32_t j = v.contact_j[sl];
-            const double dx = image(xs[j] - xi), dy = ys[j] - yi;
-            const double r2 = dx * dx + dy * dy;
-            if (r2 >= rc2) continue;
-            const double r = std::sqrt(r2);
-            const double fr = law.contact_force(r, rc, kc) / r;
-            fxi -= fr * dx;
-            fyi -= fr * dy;
-        }
-        fxs[i] = fxi;
-        fys[i] = fyi;
-    }
+    add_pair_forces(v, image, v.contact_owners, v.n_contact_owners, v.contact_start, v.contact_j, i0, i1,
+                    [&](std::int64_t, double dx, double dy, double& fr) {
+                        const double r2 = dx * dx + dy * dy;
+                        if (r2 >= rc2) return false;
+                        const double r = std::sqrt(r2);
+                        fr = law.contact_force(r, rc, kc) / r;
+                        return true;
+                    });
 }
 
 template <class L>
