@@ -54,6 +54,23 @@ std::vector<Row> sample_rows() {
             {0.5, std::numeric_limits<std::int64_t>::max(), 25, {3.0, 4.0}, 2.0}};
 }
 
+// A text and an unsigned integer column: CSV order index, name, v; stored in the same order.
+struct Named {
+    std::uint64_t index = 0;
+    std::string name;
+    double v = 0;
+    bool operator==(const Named&) const = default;
+};
+constexpr run::Column<Named> kNamedColumns[] = {
+    {"index", run::units::one, &Named::index},
+    {"name", run::units::one, &Named::name, "a method's name"},
+    {"v", run::units::l_c, &Named::v}};
+constexpr run::Table<Named> kNamedTable{kNamedColumns};
+
+std::vector<Named> named_rows() {
+    return {{0, "dynamic", 0.5}, {static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()), "quasi_static", -1e-300}, {7, "", 2.0}};
+}
+
 std::string join(const std::vector<std::string>& h) {
     std::string s;
     for (const auto& x : h) s += (s.empty() ? "" : ",") + x;
@@ -176,6 +193,42 @@ TEST_CASE("series: summaries over a declared column", "[series]") {
     rows[0].e = 2.0;  // equal to the last row's: the first is the peak
     CHECK(run::max_row(kRowTable, rows, "e_over_lc_mean") == &rows[0]);
     CHECK(run::max_row(kRowTable, std::vector<Row>{}, "e_over_lc_mean") == nullptr);
+}
+
+TEST_CASE("series: a text and an unsigned integer column round-trip through every form", "[series]") {
+    const std::vector<Named> rows = named_rows();
+    const std::string bytes = run::save_rows(kNamedTable, rows);
+    CHECK(run::load_rows(kNamedTable, bytes, "test") == rows);
+    // the layout: count, then per row index (u64), name (str), v (f64)
+    ByteWriter w;
+    w.u64(rows.size());
+    for (const Named& r : rows) {
+        w.u64(r.index);
+        w.str(r.name);
+        w.f64(r.v);
+    }
+    CHECK(bytes == w.bytes());
+    CHECK(run::load_cells(kNamedTable, run::save_cells(kNamedTable, rows), "test") == rows);
+    CHECK(run::load_columns(kNamedTable, run::save_columns(kNamedTable, rows), "test") == rows);
+    CHECK_THROWS_AS(run::load_columns(kNamedTable, run::save_columns(kNamedTable, rows).substr(0, 40), "test"), CheckpointError);
+
+    const fs::path dir = fresh_dir("named");
+    run::write_rows_csv(dir / "named.csv", kNamedTable, rows);
+    CHECK(brittle::testing::slurp(dir / "named.csv") ==
+          "index,name,v_over_lc\n0,dynamic,0.5\n9223372036854775807,quasi_static,-1e-300\n7,,2\n");
+    CHECK(run::read_rows_csv(dir / "named.csv", kNamedTable) == rows);
+    CHECK(run::values(kNamedTable, rows, "index") == std::vector<double>{0.0, 9223372036854775807.0, 7.0});
+    CHECK_THROWS_AS(run::values(kNamedTable, rows, "name"), Error);  // a text is no number
+
+    // an index a CSV integer cannot hold, a negative one in a CSV or a cell
+    std::vector<Named> big = rows;
+    big[0].index = std::numeric_limits<std::uint64_t>::max();
+    CHECK_THROWS_AS(run::write_rows_csv(dir / "big.csv", kNamedTable, big), Error);
+    write_file_atomic(dir / "negative.csv", "index,name,v_over_lc\n-1,a,0\n");
+    CHECK_THROWS_AS(run::read_rows_csv(dir / "negative.csv", kNamedTable), ConfigError);
+    CsvRows negative({"index", "name", "v_over_lc"});
+    negative.row({std::int64_t{-1}, std::string("a"), 0.0});
+    CHECK_THROWS_AS(run::load_cells(kNamedTable, negative.save(), "test"), CheckpointError);
 }
 
 // ---- the shipped checkpoint sections keep their layout ------------------------------------

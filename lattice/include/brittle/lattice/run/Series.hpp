@@ -4,9 +4,10 @@
 /// (name, unit, member, what it is), from which the CSV file, the checkpoint section, the
 /// reading back of both and the summaries over a column derive.
 ///
-/// A column holds a number (double), an integer (std::int64_t or int), a flag (bool, 0 or 1)
-/// or a group of numbers (std::vector<double>, one CSV column per entry: the gauges of a
-/// curve).  Its CSV header is its name followed by its unit's suffix (`delta_a` in l_c:
+/// A column holds a number (double), an integer (std::int64_t, int or std::uint64_t), a flag
+/// (bool, 0 or 1), a text (std::string: a name such as a method or a stop reason, in the CSV as
+/// it is) or a group of numbers (std::vector<double>, one CSV column per entry: the gauges of
+/// a curve).  Its CSV header is its name followed by its unit's suffix (`delta_a` in l_c:
 /// `delta_a_over_lc`); a group's headers number the entries (`eps_A1`, `eps_A2`, …), or label
 /// them (`T_R3`, `T_R6`: the radii of a run), or name the gauge first (`P1_sigma_y_GPa`).
 /// A table lists its columns in CSV order and may keep its checkpoint section in another
@@ -15,8 +16,8 @@
 /// others, again after loading the section).
 ///
 /// The checkpoint holds the row count, then per row each column in stored order: a number
-/// f64, an integer or flag i64, a group u64 count then f64 each (little-endian,
-/// Checkpoint.hpp).  A table may instead keep the cell form of CsvRows (save_cells: column
+/// f64, an integer or flag i64, an unsigned integer u64, a text str, a group u64 count then
+/// f64 each (little-endian, Checkpoint.hpp).  A table may instead keep the cell form of CsvRows (save_cells: column
 /// count, row count, each CSV cell tagged), or the column form (save_columns: each CSV column
 /// as a vector): the layouts of the Taylor and planar-impact sections.
 #include <algorithm>
@@ -55,6 +56,8 @@ inline constexpr Unit reduced_velocity{"reduced velocity", ""};  ///< l_c / redu
 inline constexpr Unit reduced_momentum{"reduced momentum", ""};  ///< m l_c / reduced time
 inline constexpr Unit reduced_stress{"reduced stress", ""};      ///< reduced force / l_c (a 2D stress)
 inline constexpr Unit l_c{"l_c", "_over_lc"};                    ///< a length over the mean link length
+inline constexpr Unit position{"l_c", ""};                       ///< a coordinate or a segment's extent in l_c, its header without a suffix (x, dx)
+inline constexpr Unit seconds{"s", "_s"};                        ///< seconds of wall-clock time
 inline constexpr Unit K0{"K0", "_over_K0"};                      ///< a stress or modulus over the pristine bulk modulus
 inline constexpr Unit E0{"E0", "_over_E0"};                      ///< a stress or modulus over the pristine Young's modulus
 inline constexpr Unit n_over_N{"n/N", "_n_over_N"};              ///< broken links over all links
@@ -64,13 +67,14 @@ inline constexpr Unit GPa{"GPa", "_GPa"};                        ///< gigapascal
 inline constexpr Unit deg{"deg", "_deg"};                        ///< an angle in degrees
 }  // namespace units
 
-/// How a column's value appears in the CSV: as the number it is, or an integer 0, 1, …
+/// How a column's value appears in the CSV: as the number it is, or a signed integer 0, 1, …
 /// as the letter A, B, … (the regions of the cavity).
 enum class CsvForm { value, letter };
 
 /// Where a row keeps a column's value.
 template <class T>
-using Member = std::variant<double T::*, std::int64_t T::*, int T::*, bool T::*, std::vector<double> T::*>;
+using Member = std::variant<double T::*, std::int64_t T::*, int T::*, std::uint64_t T::*, bool T::*, std::string T::*,
+                            std::vector<double> T::*>;
 
 /// One column of rows of type T.
 template <class T>
@@ -187,6 +191,8 @@ void save_rows(ByteWriter& w, const Table<T>& table, const std::vector<T>& rows)
                 using M = decltype(m);
                 if constexpr (std::is_same_v<M, double T::*>) w.f64(r.*m);
                 else if constexpr (std::is_same_v<M, std::vector<double> T::*>) w.vec(r.*m);
+                else if constexpr (std::is_same_v<M, std::uint64_t T::*>) w.u64(r.*m);
+                else if constexpr (std::is_same_v<M, std::string T::*>) w.str(r.*m);
                 else w.i64(static_cast<std::int64_t>(r.*m));
             }, c->member);
 }
@@ -208,13 +214,15 @@ std::vector<T> load_rows(ByteReader& rd, const Table<T>& table, const std::strin
     const std::uint64_t n = rd.u64();
     std::vector<T> rows;
     for (std::uint64_t k = 0; k < n; ++k) {  // row by row: a corrupt count ends as "truncated"
-        T r{};
+        T& r = rows.emplace_back();
         for (const Column<T>* c : order)
             std::visit([&](auto m) {
                 using M = decltype(m);
                 if constexpr (std::is_same_v<M, double T::*>) r.*m = rd.f64();
                 else if constexpr (std::is_same_v<M, std::vector<double> T::*>) r.*m = rd.vec<double>();
                 else if constexpr (std::is_same_v<M, std::int64_t T::*>) r.*m = rd.i64();
+                else if constexpr (std::is_same_v<M, std::uint64_t T::*>) r.*m = rd.u64();
+                else if constexpr (std::is_same_v<M, std::string T::*>) r.*m = rd.str();
                 else if constexpr (std::is_same_v<M, bool T::*>) {
                     const std::int64_t v = rd.i64();
                     if (v != 0 && v != 1) throw CheckpointError(what + ": " + c->header() + " = " + std::to_string(v) + " is no flag 0/1");
@@ -226,7 +234,6 @@ std::vector<T> load_rows(ByteReader& rd, const Table<T>& table, const std::strin
                     r.*m = static_cast<int>(v);
                 }
             }, c->member);
-        rows.push_back(std::move(r));
     }
     try {
         group_widths(table, rows);
@@ -246,7 +253,8 @@ std::vector<T> load_rows(const Table<T>& table, std::string_view bytes, const st
 }
 
 /// Row `r`'s CSV cells, appended to `cells`: a number, an integer (a flag 0 or 1), a letter
-/// as text, a group's numbers.
+/// or a text as text, a group's numbers; Error for an unsigned integer beyond a CSV integer's
+/// range.
 template <class T>
 void append_cells(std::vector<CsvCell>& cells, const Table<T>& table, const T& r) {
     for (const auto& c : table.columns)
@@ -255,6 +263,12 @@ void append_cells(std::vector<CsvCell>& cells, const Table<T>& table, const T& r
             if constexpr (std::is_same_v<M, double T::*>) cells.emplace_back(r.*m);
             else if constexpr (std::is_same_v<M, std::vector<double> T::*>) cells.insert(cells.end(), (r.*m).begin(), (r.*m).end());
             else if constexpr (std::is_same_v<M, bool T::*>) cells.emplace_back(std::int64_t{r.*m ? 1 : 0});
+            else if constexpr (std::is_same_v<M, std::string T::*>) cells.emplace_back(r.*m);
+            else if constexpr (std::is_same_v<M, std::uint64_t T::*>) {
+                if (r.*m > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+                    throw Error("table: " + c.header() + " = " + std::to_string(r.*m) + " does not fit a CSV integer");
+                cells.emplace_back(static_cast<std::int64_t>(r.*m));
+            }
             else if (c.form == CsvForm::letter) {
                 if (r.*m < 0 || r.*m >= 26)
                     throw Error("table: " + c.header() + " = " + std::to_string(r.*m) + " has no letter A-Z");
@@ -278,8 +292,9 @@ void write_rows_csv(const std::filesystem::path& file, const Table<T>& table, co
 }
 
 /// The rows in the column form: per CSV column, in CSV order, a vector (u64 count, then the
-/// values: f64 for a number or a group's entry, i64 for an integer, a flag or a letter); each
-/// of the table's groups `group_width` wide (Error when a row's is not).
+/// values: f64 for a number or a group's entry, i64 for an integer (an unsigned one by its
+/// bits), a flag or a letter, str for a text); each of the table's groups `group_width` wide
+/// (Error when a row's is not).
 template <class T>
 std::string save_columns(const Table<T>& table, const std::vector<T>& rows, std::size_t group_width = 0) {
     const std::vector<std::size_t> widths = group_widths(table, rows);
@@ -297,9 +312,12 @@ std::string save_columns(const Table<T>& table, const std::vector<T>& rows, std:
                     for (const T& r : rows) v.push_back((r.*m)[j]);
                     w.vec(v);
                 }
+            } else if constexpr (std::is_same_v<M, std::string T::*>) {
+                w.u64(rows.size());
+                for (const T& r : rows) w.str(r.*m);
             } else {
                 std::vector<std::conditional_t<std::is_same_v<M, double T::*>, double, std::int64_t>> v;
-                for (const T& r : rows) v.push_back(r.*m);
+                for (const T& r : rows) v.push_back(static_cast<typename decltype(v)::value_type>(r.*m));
                 w.vec(v);
             }
         }, table.columns[k].member);
@@ -330,6 +348,12 @@ std::vector<T> load_columns(const Table<T>& table, std::string_view bytes, const
                 const std::vector<double> v = rd.vec<double>();
                 sized(v.size());
                 for (std::size_t i = 0; i < v.size(); ++i) rows[i].*m = v[i];
+            } else if constexpr (std::is_same_v<M, std::string T::*>) {
+                const std::uint64_t n = rd.u64();
+                std::vector<std::string> v;  // text by text: a corrupt count ends as "truncated"
+                for (std::uint64_t i = 0; i < n; ++i) v.push_back(rd.str());
+                sized(v.size());
+                for (std::size_t i = 0; i < v.size(); ++i) rows[i].*m = std::move(v[i]);
             } else {
                 const std::vector<std::int64_t> v = rd.vec<std::int64_t>();
                 sized(v.size());
@@ -341,6 +365,8 @@ std::vector<T> load_columns(const Table<T>& table, std::string_view bytes, const
                         if (v[i] < std::numeric_limits<int>::min() || v[i] > std::numeric_limits<int>::max())
                             throw CheckpointError(what + ": " + c.header() + " = " + std::to_string(v[i]) + " out of range");
                         rows[i].*m = static_cast<int>(v[i]);
+                    } else if constexpr (std::is_same_v<M, std::uint64_t T::*>) {
+                        rows[i].*m = static_cast<std::uint64_t>(v[i]);
                     } else rows[i].*m = v[i];
                 }
             }
@@ -396,6 +422,12 @@ std::vector<T> load_cells(const Table<T>& table, std::string_view bytes, const s
                 if constexpr (std::is_same_v<M, double T::*>) r.*m = take(double{});
                 else if constexpr (std::is_same_v<M, std::vector<double> T::*>) {
                     for (std::size_t j = 0; j < group_width; ++j) (r.*m).push_back(take(double{}));
+                } else if constexpr (std::is_same_v<M, std::string T::*>) {
+                    r.*m = take(std::string{});
+                } else if constexpr (std::is_same_v<M, std::uint64_t T::*>) {
+                    const std::int64_t v = take(std::int64_t{});
+                    if (v < 0) throw CheckpointError(what + ": " + c.header() + " = " + std::to_string(v) + " out of range");
+                    r.*m = static_cast<std::uint64_t>(v);
                 } else if constexpr (std::is_same_v<M, bool T::*>) {
                     const std::int64_t v = take(std::int64_t{});
                     if (v != 0 && v != 1) throw CheckpointError(what + ": " + c.header() + " = " + std::to_string(v) + " is no flag 0/1");
@@ -439,6 +471,8 @@ std::vector<T> read_rows_csv(const std::filesystem::path& file, const Table<T>& 
                 for (std::size_t i = 0; i < rows.size(); ++i) {
                     if constexpr (std::is_same_v<M, double T::*>) {
                         rows[i].*m = csv.number(i, col);
+                    } else if constexpr (std::is_same_v<M, std::string T::*>) {
+                        rows[i].*m = csv.text(i, col);
                     } else if constexpr (std::is_same_v<M, bool T::*>) {
                         const std::string& s = csv.text(i, col);
                         if (s != "0" && s != "1") throw ConfigError(csv.file, csv.lines[i], csv.header[col], s.empty() ? "(empty)" : s, "0 or 1");
@@ -464,7 +498,8 @@ std::vector<T> read_rows_csv(const std::filesystem::path& file, const Table<T>& 
     return rows;
 }
 
-/// The values of a number or integer column over the rows (a summary's input).
+/// The values of a number or integer column over the rows (a summary's input); Error for a
+/// group or a text.
 template <class T>
 std::vector<double> values(const Table<T>& table, const std::vector<T>& rows, std::string_view header) {
     const Column<T>& c = table.column(header);
@@ -474,6 +509,8 @@ std::vector<double> values(const Table<T>& table, const std::vector<T>& rows, st
         using M = decltype(m);
         if constexpr (std::is_same_v<M, std::vector<double> T::*>)
             throw Error("table: " + std::string(header) + " is a column group, not one value per row");
+        else if constexpr (std::is_same_v<M, std::string T::*>)
+            throw Error("table: " + std::string(header) + " is a text, not a number");
         else
             for (const T& r : rows) v.push_back(static_cast<double>(r.*m));
     }, c.member);
