@@ -315,12 +315,11 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const Ru
     double total = 0.0;
     int peak = 0;
     for (int b = 0; b < nb; ++b) {
-        r.profile_y.push_back((b + 0.5) * h / nb);
-        r.profile_damage.push_back(links_in[b] > 0 ? broken_in[b] / links_in[b] : 0.0);
+        r.profile.push_back({(b + 0.5) * h / nb, links_in[b] > 0 ? broken_in[b] / links_in[b] : 0.0});
         total += broken_in[b];
         if (broken_in[b] > broken_in[peak]) peak = b;
     }
-    r.peak_bin_depth = r.profile_y[peak];
+    r.peak_bin_depth = r.profile[peak].depth;
     std::vector<double> sorted = broken_in;
     std::sort(sorted.rbegin(), sorted.rend());
     double acc = 0.0;
@@ -344,16 +343,9 @@ ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const Ru
 
 void write_concrete_impact(const fs::path& out, const ConcreteImpactResult& r) {
     run::write_rows_csv<ConcreteImpactSample>(out / "history.csv", kConcreteHistoryColumns, r.history);
-    CsvWriter pc(out / "profile.csv", {"depth_over_lc", "broken_fraction"});
-    for (std::size_t b = 0; b < r.profile_y.size(); ++b) pc.row({r.profile_y[b], r.profile_damage[b]});
-    pc.commit();
-    CsvWriter qc(out / "particles.csv", {"x", "y", "aggregate", "flyer", "damage"});
-    for (const auto& q : r.final_particles)
-        qc.row({q.x, q.y, static_cast<std::int64_t>(q.aggregate), static_cast<std::int64_t>(q.flyer), q.damage});
-    qc.commit();
-    CsvWriter bc(out / "broken_links.csv", {"x", "y", "dx", "dy", "aggregate_link"});
-    for (const auto& q : r.broken_segments) bc.row({q.x, q.y, q.dx, q.dy, static_cast<std::int64_t>(q.aggregate)});
-    bc.commit();
+    run::write_rows_csv<ConcreteProfileBin>(out / "profile.csv", kConcreteProfileColumns, r.profile);
+    run::write_rows_csv<ConcreteFinalParticle>(out / "particles.csv", kConcreteParticleColumns, r.final_particles);
+    run::write_rows_csv<ConcreteBrokenSegment>(out / "broken_links.csv", kConcreteBrokenLinkColumns, r.broken_segments);
 }
 
 nlohmann::json concrete_summary_json(const ConcreteImpactConfig& c, const ConcreteImpactResult& r) {

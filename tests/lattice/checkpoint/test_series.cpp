@@ -107,6 +107,9 @@ TEST_CASE("series: the shipped tables' CSV headers are the names users and scrip
           "eps_A1,eps_A2,eps_A3,kinetic,potential,rupture,work_in");
     CHECK(join(run::header<ConcreteImpactSample>(kConcreteHistoryColumns)) ==
           "time,kinetic,potential,broken_energy,broken_links,broken_target,broken_flyer,momentum_y,v_flyer,v_target");
+    CHECK(join(run::header<ConcreteProfileBin>(kConcreteProfileColumns)) == "depth_over_lc,broken_fraction");
+    CHECK(join(run::header<ConcreteFinalParticle>(kConcreteParticleColumns)) == "x,y,aggregate,flyer,damage");
+    CHECK(join(run::header<ConcreteBrokenSegment>(kConcreteBrokenLinkColumns)) == "x,y,dx,dy,aggregate_link");
     // every shipped table's stored order names each of its columns once
     CHECK(kRegionTable.storage_order().size() == kRegionTable.columns.size());
     CHECK(kTensionCurveTable.storage_order().size() == kTensionCurveTable.columns.size());

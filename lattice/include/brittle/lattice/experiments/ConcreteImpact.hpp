@@ -70,22 +70,49 @@ inline constexpr run::Column<ConcreteImpactSample> kConcreteHistoryColumns[] = {
     {"v_flyer", run::units::reduced_velocity, &ConcreteImpactSample::v_flyer, "mean v_y of the flyer"},
     {"v_target", run::units::reduced_velocity, &ConcreteImpactSample::v_target, "mean v_y of the target"}};
 
+/// A row of particles.csv: a particle of the final state.
+struct ConcreteFinalParticle {
+    double x = 0, y = 0;                ///< [l_c]
+    bool aggregate = false, flyer = false;
+    double damage = 0;                  ///< broken fraction of its links
+};
+/// The columns of particles.csv.
+inline constexpr run::Column<ConcreteFinalParticle> kConcreteParticleColumns[] = {
+    {"x", run::units::position, &ConcreteFinalParticle::x, "final position"},
+    {"y", run::units::position, &ConcreteFinalParticle::y, "final position"},
+    {"aggregate", run::units::one, &ConcreteFinalParticle::aggregate, "in an aggregate"},
+    {"flyer", run::units::one, &ConcreteFinalParticle::flyer, "in the flyer"},
+    {"damage", run::units::one, &ConcreteFinalParticle::damage, "broken fraction of its links"}};
+
+/// A row of broken_links.csv: a broken link of the final state as a segment from its first end.
+struct ConcreteBrokenSegment {
+    double x = 0, y = 0, dx = 0, dy = 0;  ///< [l_c]
+    bool aggregate = false;             ///< both ends in an aggregate
+};
+/// The columns of broken_links.csv.
+inline constexpr run::Column<ConcreteBrokenSegment> kConcreteBrokenLinkColumns[] = {
+    {"x", run::units::position, &ConcreteBrokenSegment::x, "final position of the first end"},
+    {"y", run::units::position, &ConcreteBrokenSegment::y, "final position of the first end"},
+    {"dx", run::units::position, &ConcreteBrokenSegment::dx, "to the second end (its nearest image across a periodic x)"},
+    {"dy", run::units::position, &ConcreteBrokenSegment::dy, "to the second end"},
+    {"aggregate_link", run::units::one, &ConcreteBrokenSegment::aggregate, "both ends in an aggregate"}};
+
+/// A row of profile.csv: one bin of the target's damage profile across its thickness.
+struct ConcreteProfileBin {
+    double depth = 0;                   ///< of the bin's centre below the target's free surface (y = 0) [l_c]
+    double broken_fraction = 0;         ///< broken over the target's links in the bin (by their midpoints)
+};
+/// The columns of profile.csv.
+inline constexpr run::Column<ConcreteProfileBin> kConcreteProfileColumns[] = {
+    {"depth", run::units::l_c, &ConcreteProfileBin::depth, "of the bin's centre below the target's free surface"},
+    {"broken_fraction", run::units::one, &ConcreteProfileBin::broken_fraction, "broken over the target's links in the bin (by their midpoints)"}};
+
 struct ConcreteImpactResult {
     std::vector<ConcreteImpactSample> history;
-    /// The final state: every particle (position [l_c], in an aggregate, in the flyer, damage
-    /// = broken fraction of its links) and every broken link as a segment from its first end.
-    struct Particle {
-        double x, y;
-        bool aggregate, flyer;
-        double damage;
-    };
-    struct Segment {
-        double x, y, dx, dy;
-        bool aggregate;  ///< both ends in an aggregate
-    };
-    std::vector<Particle> final_particles;
-    std::vector<Segment> broken_segments;
-    std::vector<double> profile_y, profile_damage;  ///< broken fraction per bin of the target (y from the free surface)
+    /// The final state: every particle and every broken link.
+    std::vector<ConcreteFinalParticle> final_particles;
+    std::vector<ConcreteBrokenSegment> broken_segments;
+    std::vector<ConcreteProfileBin> profile;  ///< the target's damage profile, from its free surface
     std::int64_t broken_links = 0;
     double damage = 0;                  ///< broken / material links
     double momentum_y = 0;              ///< final Σ m v_y
@@ -130,7 +157,9 @@ std::uint64_t concrete_config_hash(const ConcreteImpactConfig& c);
 /// checkpoint policy at the history's sample points: the engine state and the history so far;
 /// control.stop_requested is polled there.
 ConcreteImpactResult run_concrete_impact(const ConcreteImpactConfig& c, const RunControl& control = {});
-/// Its outputs in `out`: history.csv, profile.csv, particles.csv and broken_links.csv.
+/// Its outputs in `out`: history.csv, profile.csv, particles.csv and broken_links.csv (the
+/// tables kConcreteHistoryColumns, kConcreteProfileColumns, kConcreteParticleColumns,
+/// kConcreteBrokenLinkColumns).
 void write_concrete_impact(const std::filesystem::path& out, const ConcreteImpactResult& r);
 nlohmann::json concrete_summary_json(const ConcreteImpactConfig& c, const ConcreteImpactResult& r);
 
