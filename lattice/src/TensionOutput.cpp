@@ -21,6 +21,18 @@ void write_tension_curve(const fs::path& file, const std::vector<TensionSample>&
     run::write_rows_csv(file, kTensionCurveTable, curve);
 }
 
+TensionStrengthRow strength_row(const TensionResult& r, const ReducedConstants& k0) {
+    return {r.realization, r.sigma_m_over_E0, r.sigma_m_over_E0 * k0.E0 / k0.K0, r.eps_at_peak, r.damage_at_peak, r.steps, r.dt,
+            r.wall_time_s, r.method, std::string(run::name(r.stop_reason))};
+}
+
+void write_tension_strength(const fs::path& file, const std::vector<TensionResult>& runs, const ReducedConstants& k0) {
+    std::vector<TensionStrengthRow> rows;
+    rows.reserve(runs.size());
+    for (const auto& r : runs) rows.push_back(strength_row(r, k0));
+    run::write_rows_csv<TensionStrengthRow>(file, kTensionStrengthColumns, rows);
+}
+
 void write_damage_segments(const fs::path& file, const Engine& e) {
     std::ostringstream d;
     d << "# broken links as segments: x y dx dy [l_c]\n";
@@ -61,14 +73,10 @@ int run_tension_scene(Scene& scene, const RunControl& o) {
     } else {
         runs = run_tension_ensemble(c, o.realizations, o.threads, first, control);
     }
-    CsvWriter sw(o.out / "strength.csv", {"realization", "sigma_m_over_E0", "sigma_m_over_K0", "eps_at_peak",
-                                          "damage_at_peak", "steps", "dt", "wall_time_s", "method", "stop_reason"});
     const ReducedConstants k0 = c.constants();
     double wall = 0.0;
     nlohmann::json rj = nlohmann::json::array();
     for (const auto& r : runs) {
-        sw.row({static_cast<std::int64_t>(r.realization), r.sigma_m_over_E0, r.sigma_m_over_E0 * k0.E0 / k0.K0, r.eps_at_peak,
-                r.damage_at_peak, static_cast<std::int64_t>(r.steps), r.dt, r.wall_time_s, r.method, std::string(run::name(r.stop_reason))});
         wall += r.wall_time_s;
         if (runs.size() > 1) {
             const fs::path d = o.out / fmt::format("realization_{:03d}", r.realization);
@@ -79,7 +87,7 @@ int run_tension_scene(Scene& scene, const RunControl& o) {
                       {"dt", r.dt}, {"wall_time_s", r.wall_time_s}, {"method", r.method}, {"stop_reason", run::name(r.stop_reason)},
                       {"sigma_m_over_E0", r.sigma_m_over_E0}});
     }
-    sw.commit();
+    write_tension_strength(o.out / "strength.csv", runs, k0);
     if (!runs.empty()) write_tension_curve(o.out / "curve.csv", runs[0].curve);
     const StrengthStats st = strength_stats(runs);
     RunInfo info;
@@ -121,18 +129,9 @@ int run_biaxial_scene(Scene& scene, const RunControl& o) {
     fs::create_directories(o.out);
     scene.write_resolved(o.out / "scene.resolved.toml");
     const std::vector<BiaxialPoint> pts = run_biaxial(c, o);  // checkpoints: docs/scenes/lattice_checkpoint.md
-    CsvWriter w(o.out / "locus.csv",
-                {"ratio", "realization", "eps_y", "eps_x", "sigma_x_over_K0", "sigma_y_over_K0", "sigma_xy_over_K0",
-                 "p_over_K0", "p2d_over_K0", "tau_over_K0", "damage_n_over_N", "link", "link_angle_deg", "evaluations",
-                 "fire_iterations", "wall_time_s"});
+    run::write_rows_csv<BiaxialPoint>(o.out / "locus.csv", kBiaxialLocusColumns, pts);
     double wall = 0.0;
-    for (const auto& p : pts) {
-        w.row({p.ratio, static_cast<std::int64_t>(p.realization), p.eps_y, p.eps_x, p.sigma_x_over_K0, p.sigma_y_over_K0,
-               p.sigma_xy_over_K0, p.p_over_K0, p.p2d_over_K0, p.tau_over_K0, p.damage, p.link, p.link_angle_deg,
-               static_cast<std::int64_t>(p.evaluations), p.iterations, p.wall_time_s});
-        wall += p.wall_time_s;
-    }
-    w.commit();
+    for (const auto& p : pts) wall += p.wall_time_s;
     nlohmann::json fit = nlohmann::json::object();
     if (pts.size() >= 2) {
         const LineFit f = fit_failure_line(pts);

@@ -13,6 +13,7 @@
 
 #include "TestFiles.hpp"
 #include "brittle/common/Error.hpp"
+#include "brittle/lattice/Biaxial.hpp"
 #include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Output.hpp"
@@ -110,6 +111,11 @@ TEST_CASE("series: the shipped tables' CSV headers are the names users and scrip
     CHECK(join(run::header<ConcreteProfileBin>(kConcreteProfileColumns)) == "depth_over_lc,broken_fraction");
     CHECK(join(run::header<ConcreteFinalParticle>(kConcreteParticleColumns)) == "x,y,aggregate,flyer,damage");
     CHECK(join(run::header<ConcreteBrokenSegment>(kConcreteBrokenLinkColumns)) == "x,y,dx,dy,aggregate_link");
+    CHECK(join(run::header<TensionStrengthRow>(kTensionStrengthColumns)) ==
+          "realization,sigma_m_over_E0,sigma_m_over_K0,eps_at_peak,damage_at_peak,steps,dt,wall_time_s,method,stop_reason");
+    CHECK(join(run::header<BiaxialPoint>(kBiaxialLocusColumns)) ==
+          "ratio,realization,eps_y,eps_x,sigma_x_over_K0,sigma_y_over_K0,sigma_xy_over_K0,p_over_K0,p2d_over_K0,tau_over_K0,"
+          "damage_n_over_N,link,link_angle_deg,evaluations,fire_iterations,wall_time_s");
     // every shipped table's stored order names each of its columns once
     CHECK(kRegionTable.storage_order().size() == kRegionTable.columns.size());
     CHECK(kTensionCurveTable.storage_order().size() == kTensionCurveTable.columns.size());

@@ -20,6 +20,7 @@
 #include "brittle/lattice/QuasiStatic.hpp"
 #include "brittle/lattice/RunProgress.hpp"
 #include "brittle/lattice/run/RunControl.hpp"
+#include "brittle/lattice/run/Series.hpp"
 
 namespace brittle {
 class Scene;
@@ -69,6 +70,24 @@ struct BiaxialPoint {
     std::int64_t iterations = 0;          ///< FIRE iterations in all
     double wall_time_s = 0;
 };
+/// The columns of locus.csv.
+inline constexpr run::Column<BiaxialPoint> kBiaxialLocusColumns[] = {
+    {"ratio", run::units::one, &BiaxialPoint::ratio, "r_c = −ε_x/ε_y"},
+    {"realization", run::units::one, &BiaxialPoint::realization, "specimen index (its disorder seeded by (seed, index))"},
+    {"eps_y", run::units::one, &BiaxialPoint::eps_y, "applied longitudinal strain at first rupture"},
+    {"eps_x", run::units::one, &BiaxialPoint::eps_x, "applied lateral strain at first rupture"},
+    {"sigma_x", run::units::K0, &BiaxialPoint::sigma_x_over_K0, "virial stress (T1) at first rupture, tension positive"},
+    {"sigma_y", run::units::K0, &BiaxialPoint::sigma_y_over_K0, "virial stress (T1) at first rupture, tension positive"},
+    {"sigma_xy", run::units::K0, &BiaxialPoint::sigma_xy_over_K0, "virial stress (T1) at first rupture"},
+    {"p", run::units::K0, &BiaxialPoint::p_over_K0, "pressure of the measure biaxial.pressure, compressive positive"},
+    {"p2d", run::units::K0, &BiaxialPoint::p2d_over_K0, "2D pressure −(σx+σy)/2"},
+    {"tau", run::units::K0, &BiaxialPoint::tau_over_K0, "shear stress (σy − σx)/2"},
+    {"damage", run::units::n_over_N, &BiaxialPoint::damage, "broken over material links of the specimen (pre-damage)"},
+    {"link", run::units::one, &BiaxialPoint::link, "index of the link that reaches ε_cr first"},
+    {"link_angle", run::units::deg, &BiaxialPoint::link_angle_deg, "its angle to the x axis, at rest"},
+    {"evaluations", run::units::one, &BiaxialPoint::evaluations, "equilibrium solves"},
+    {"fire_iterations", run::units::one, &BiaxialPoint::iterations, "FIRE iterations in all"},
+    {"wall_time", run::units::seconds, &BiaxialPoint::wall_time_s, "wall time of the point's search"}};
 
 /// The first-rupture state of one specimen at one ratio.  Throws ValidityError
 /// ("lattice.biaxial") when no link stretches under this ratio (it is all compression)

@@ -155,6 +155,30 @@ struct TensionResult {
     run::StopReason stop_reason = run::StopReason::max_strain;
 };
 
+/// A row of strength.csv: one realization's peak and how its run went.
+struct TensionStrengthRow {
+    std::uint64_t realization = 0;
+    double sigma_m_over_E0 = 0, sigma_m_over_K0 = 0;
+    double eps_at_peak = 0, damage_at_peak = 0;
+    std::int64_t steps = 0;
+    double dt = 0, wall_time_s = 0;
+    std::string method, stop_reason;
+};
+/// The columns of strength.csv.
+inline constexpr run::Column<TensionStrengthRow> kTensionStrengthColumns[] = {
+    {"realization", run::units::one, &TensionStrengthRow::realization, "realization index (its disorder seeded by (seed, index))"},
+    {"sigma_m", run::units::E0, &TensionStrengthRow::sigma_m_over_E0, "strength: the peak of σ_y"},
+    {"sigma_m", run::units::K0, &TensionStrengthRow::sigma_m_over_K0, "the same over the bulk modulus"},
+    {"eps_at_peak", run::units::one, &TensionStrengthRow::eps_at_peak, "global strain ΔL/L at the peak"},
+    {"damage_at_peak", run::units::one, &TensionStrengthRow::damage_at_peak, "broken over material links at the peak"},
+    {"steps", run::units::one, &TensionStrengthRow::steps, "time steps (dynamic) or FIRE iterations (quasi-static)"},
+    {"dt", run::units::reduced_time, &TensionStrengthRow::dt, "time step (0: quasi-static)"},
+    {"wall_time", run::units::seconds, &TensionStrengthRow::wall_time_s, "wall time of the run's last session"},
+    {"method", run::units::one, &TensionStrengthRow::method, "dynamic or quasi_static"},
+    {"stop_reason", run::units::one, &TensionStrengthRow::stop_reason, "why the run ended (run::StopReason's name)"}};
+/// The strength.csv row of run `r`, σ_m over K0 by the moduli `k0`.
+TensionStrengthRow strength_row(const TensionResult& r, const ReducedConstants& k0);
+
 
 /// The configuration hash (schema hash version 2) of every scene key of a tension test
 /// that changes its results (SceneKeys.cpp).
@@ -177,18 +201,20 @@ struct StrengthStats {
 };
 StrengthStats strength_stats(const std::vector<TensionResult>& runs);
 
+/// Writes strength.csv (kTensionStrengthColumns): one row per run, σ_m over K0 by the moduli `k0`.
+void write_tension_strength(const std::filesystem::path& file, const std::vector<TensionResult>& runs, const ReducedConstants& k0);
 /// Writes curve.csv (kTensionCurveTable).
 void write_tension_curve(const std::filesystem::path& file, const std::vector<TensionSample>& curve);
 /// Broken links of the final state as segments (`x y dx dy`), then the particles
 /// (`x y driven`): damage.dat for the damage pattern (Fig. 3.24).
 void write_damage_segments(const std::filesystem::path& file, const Engine& e);
 
-/// Reads the tension scene, runs it, writes DIR/strength.csv (`realization`,
-/// `sigma_m_over_E0`, …), DIR/curve.csv (realization 0; each realization in
+/// Reads the tension scene, runs it, writes DIR/strength.csv (kTensionStrengthColumns:
+/// `realization`, `sigma_m_over_E0`, …), DIR/curve.csv (realization 0; each realization in
 /// DIR/realization_NNN/ when there are several), DIR/damage.dat, scene.resolved.toml
 /// and run.json.  Returns the exit code.
 int run_tension_scene(Scene& scene, const RunControl& control);
-/// The biaxial scene: DIR/locus.csv (one row per ratio and realization), DIR/fit.json
+/// The biaxial scene: DIR/locus.csv (kBiaxialLocusColumns: one row per ratio and realization), DIR/fit.json
 /// (τ0, m0 with standard errors), scene.resolved.toml and run.json.
 int run_biaxial_scene(Scene& scene, const RunControl& control);
 
