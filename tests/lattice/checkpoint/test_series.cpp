@@ -13,6 +13,7 @@
 
 #include "TestFiles.hpp"
 #include "brittle/common/Error.hpp"
+#include "brittle/lattice/Biaxial.hpp"
 #include "brittle/lattice/Cavity.hpp"
 #include "brittle/lattice/Checkpoint.hpp"
 #include "brittle/lattice/Output.hpp"
@@ -54,6 +55,23 @@ std::vector<Row> sample_rows() {
             {0.5, std::numeric_limits<std::int64_t>::max(), 25, {3.0, 4.0}, 2.0}};
 }
 
+// A text and an unsigned integer column: CSV order index, name, v; stored in the same order.
+struct Named {
+    std::uint64_t index = 0;
+    std::string name;
+    double v = 0;
+    bool operator==(const Named&) const = default;
+};
+constexpr run::Column<Named> kNamedColumns[] = {
+    {"index", run::units::one, &Named::index},
+    {"name", run::units::one, &Named::name, "a method's name"},
+    {"v", run::units::l_c, &Named::v}};
+constexpr run::Table<Named> kNamedTable{kNamedColumns};
+
+std::vector<Named> named_rows() {
+    return {{0, "dynamic", 0.5}, {static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()), "quasi_static", -1e-300}, {7, "", 2.0}};
+}
+
 std::string join(const std::vector<std::string>& h) {
     std::string s;
     for (const auto& x : h) s += (s.empty() ? "" : ",") + x;
@@ -90,6 +108,14 @@ TEST_CASE("series: the shipped tables' CSV headers are the names users and scrip
           "eps_A1,eps_A2,eps_A3,kinetic,potential,rupture,work_in");
     CHECK(join(run::header<ConcreteImpactSample>(kConcreteHistoryColumns)) ==
           "time,kinetic,potential,broken_energy,broken_links,broken_target,broken_flyer,momentum_y,v_flyer,v_target");
+    CHECK(join(run::header<ConcreteProfileBin>(kConcreteProfileColumns)) == "depth_over_lc,broken_fraction");
+    CHECK(join(run::header<ConcreteFinalParticle>(kConcreteParticleColumns)) == "x,y,aggregate,flyer,damage");
+    CHECK(join(run::header<ConcreteBrokenSegment>(kConcreteBrokenLinkColumns)) == "x,y,dx,dy,aggregate_link");
+    CHECK(join(run::header<TensionStrengthRow>(kTensionStrengthColumns)) ==
+          "realization,sigma_m_over_E0,sigma_m_over_K0,eps_at_peak,damage_at_peak,steps,dt,wall_time_s,method,stop_reason");
+    CHECK(join(run::header<BiaxialPoint>(kBiaxialLocusColumns)) ==
+          "ratio,realization,eps_y,eps_x,sigma_x_over_K0,sigma_y_over_K0,sigma_xy_over_K0,p_over_K0,p2d_over_K0,tau_over_K0,"
+          "damage_n_over_N,link,link_angle_deg,evaluations,fire_iterations,wall_time_s");
     // every shipped table's stored order names each of its columns once
     CHECK(kRegionTable.storage_order().size() == kRegionTable.columns.size());
     CHECK(kTensionCurveTable.storage_order().size() == kTensionCurveTable.columns.size());
@@ -176,6 +202,42 @@ TEST_CASE("series: summaries over a declared column", "[series]") {
     rows[0].e = 2.0;  // equal to the last row's: the first is the peak
     CHECK(run::max_row(kRowTable, rows, "e_over_lc_mean") == &rows[0]);
     CHECK(run::max_row(kRowTable, std::vector<Row>{}, "e_over_lc_mean") == nullptr);
+}
+
+TEST_CASE("series: a text and an unsigned integer column round-trip through every form", "[series]") {
+    const std::vector<Named> rows = named_rows();
+    const std::string bytes = run::save_rows(kNamedTable, rows);
+    CHECK(run::load_rows(kNamedTable, bytes, "test") == rows);
+    // the layout: count, then per row index (u64), name (str), v (f64)
+    ByteWriter w;
+    w.u64(rows.size());
+    for (const Named& r : rows) {
+        w.u64(r.index);
+        w.str(r.name);
+        w.f64(r.v);
+    }
+    CHECK(bytes == w.bytes());
+    CHECK(run::load_cells(kNamedTable, run::save_cells(kNamedTable, rows), "test") == rows);
+    CHECK(run::load_columns(kNamedTable, run::save_columns(kNamedTable, rows), "test") == rows);
+    CHECK_THROWS_AS(run::load_columns(kNamedTable, run::save_columns(kNamedTable, rows).substr(0, 40), "test"), CheckpointError);
+
+    const fs::path dir = fresh_dir("named");
+    run::write_rows_csv(dir / "named.csv", kNamedTable, rows);
+    CHECK(brittle::testing::slurp(dir / "named.csv") ==
+          "index,name,v_over_lc\n0,dynamic,0.5\n9223372036854775807,quasi_static,-1e-300\n7,,2\n");
+    CHECK(run::read_rows_csv(dir / "named.csv", kNamedTable) == rows);
+    CHECK(run::values(kNamedTable, rows, "index") == std::vector<double>{0.0, 9223372036854775807.0, 7.0});
+    CHECK_THROWS_AS(run::values(kNamedTable, rows, "name"), Error);  // a text is no number
+
+    // an index a CSV integer cannot hold, a negative one in a CSV or a cell
+    std::vector<Named> big = rows;
+    big[0].index = std::numeric_limits<std::uint64_t>::max();
+    CHECK_THROWS_AS(run::write_rows_csv(dir / "big.csv", kNamedTable, big), Error);
+    write_file_atomic(dir / "negative.csv", "index,name,v_over_lc\n-1,a,0\n");
+    CHECK_THROWS_AS(run::read_rows_csv(dir / "negative.csv", kNamedTable), ConfigError);
+    CsvRows negative({"index", "name", "v_over_lc"});
+    negative.row({std::int64_t{-1}, std::string("a"), 0.0});
+    CHECK_THROWS_AS(run::load_cells(kNamedTable, negative.save(), "test"), CheckpointError);
 }
 
 // ---- the shipped checkpoint sections keep their layout ------------------------------------
