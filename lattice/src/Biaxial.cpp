@@ -160,43 +160,19 @@ BiaxialPoint run_biaxial_point(const BiaxialConfig& c, double ratio, std::uint64
 std::uint64_t biaxial_config_hash(const BiaxialConfig& c) { return experiment_config_hash("biaxial", c); }
 
 namespace {
-/// The finished points, field by field, with their index k (ratio-major).
+/// The finished points, as rows of kBiaxialPointTable (each with its index k, ratio-major).
 std::string save_points(const std::vector<BiaxialPoint>& pts, const std::vector<std::uint8_t>& done) {
-    ByteWriter w;
-    std::uint64_t n = 0;
-    for (auto d : done) n += d;
-    w.u64(n);
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-        if (!done[k]) continue;
-        const BiaxialPoint& p = pts[k];
-        w.u64(k);
-        w.u64(p.realization);
-        w.i64(p.link);
-        w.i64(p.evaluations);
-        w.i64(p.iterations);
-        for (double v : {p.ratio, p.eps_y, p.eps_x, p.sigma_x_over_K0, p.sigma_y_over_K0, p.sigma_xy_over_K0, p.p_over_K0,
-                         p.p2d_over_K0, p.tau_over_K0, p.damage, p.link_angle_deg, p.wall_time_s})
-            w.f64(v);
-    }
-    return std::move(w.bytes());
+    std::vector<BiaxialPoint> finished;
+    for (std::size_t k = 0; k < pts.size(); ++k)
+        if (done[k]) finished.push_back(pts[k]);
+    return run::save_rows(kBiaxialPointTable, finished);
 }
 void load_points(std::string_view bytes, const std::string& what, std::vector<BiaxialPoint>& pts, std::vector<std::uint8_t>& done) {
-    ByteReader r(bytes, what + " [points]");
-    const std::uint64_t n = r.u64();
-    for (std::uint64_t m = 0; m < n; ++m) {
-        const std::uint64_t k = r.u64();
-        if (k >= pts.size()) throw CheckpointError(what + " [points]: point " + std::to_string(k) + " is not in this test");
-        BiaxialPoint& p = pts[k];
-        p.realization = r.u64();
-        p.link = r.i64();
-        p.evaluations = static_cast<int>(r.i64());
-        p.iterations = r.i64();
-        for (double* v : {&p.ratio, &p.eps_y, &p.eps_x, &p.sigma_x_over_K0, &p.sigma_y_over_K0, &p.sigma_xy_over_K0,
-                          &p.p_over_K0, &p.p2d_over_K0, &p.tau_over_K0, &p.damage, &p.link_angle_deg, &p.wall_time_s})
-            *v = r.f64();
-        done[k] = 1;
+    for (const BiaxialPoint& p : run::load_rows(kBiaxialPointTable, bytes, what + " [points]")) {
+        if (p.index >= pts.size()) throw CheckpointError(what + " [points]: point " + std::to_string(p.index) + " is not in this test");
+        pts[p.index] = p;
+        done[p.index] = 1;
     }
-    r.expect_done();
 }
 }  // namespace
 
@@ -228,6 +204,7 @@ std::vector<BiaxialPoint> run_biaxial(const BiaxialConfig& c, const RunControl& 
             const int k = todo[q];
             try {
                 out[k] = run_biaxial_point(c, c.ratios[k / nz], static_cast<std::uint64_t>(k % nz));
+                out[k].index = static_cast<std::uint64_t>(k);
             } catch (...) {
                 err[q] = std::current_exception();
             }

@@ -129,7 +129,7 @@ int run_biaxial_scene(Scene& scene, const RunControl& o) {
     fs::create_directories(o.out);
     scene.write_resolved(o.out / "scene.resolved.toml");
     const std::vector<BiaxialPoint> pts = run_biaxial(c, o);  // checkpoints: docs/scenes/lattice_checkpoint.md
-    run::write_rows_csv<BiaxialPoint>(o.out / "locus.csv", kBiaxialLocusColumns, pts);
+    run::write_rows_csv(o.out / "locus.csv", kBiaxialPointTable, pts);
     double wall = 0.0;
     for (const auto& p : pts) wall += p.wall_time_s;
     nlohmann::json fit = nlohmann::json::object();

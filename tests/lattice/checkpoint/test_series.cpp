@@ -6,6 +6,7 @@
 // reference), so that earlier checkpoints still resume.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -295,6 +296,44 @@ TEST_CASE("series: the tension curve keeps the checkpoint layout of the field-by
     CHECK(back[2].eps_gauge == rows[2].eps_gauge);
     CHECK(back[2].work_in == rows[2].work_in);
     CHECK(back[2].damage == rows[2].damage);
+}
+
+TEST_CASE("series: the biaxial points keep the checkpoint layout of the field-by-field serializer, index first", "[series]") {
+    std::vector<BiaxialPoint> pts(2);
+    double v = 0.0;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+        BiaxialPoint& p = pts[k];
+        p.index = 7 + 3 * k;
+        p.realization = 11 + k;
+        p.link = -1 + static_cast<std::int64_t>(k) * 40;
+        p.evaluations = 5 + static_cast<int>(k);
+        p.iterations = 900 + static_cast<std::int64_t>(k);
+        for (double* f : {&p.ratio, &p.eps_y, &p.eps_x, &p.sigma_x_over_K0, &p.sigma_y_over_K0, &p.sigma_xy_over_K0,
+                          &p.p_over_K0, &p.p2d_over_K0, &p.tau_over_K0, &p.damage, &p.link_angle_deg, &p.wall_time_s})
+            *f = (v += 0.375);
+    }
+    ByteWriter w;  // the serializer the table replaced
+    w.u64(pts.size());
+    for (const auto& p : pts) {
+        w.u64(p.index);
+        w.u64(p.realization);
+        w.i64(p.link);
+        w.i64(p.evaluations);
+        w.i64(p.iterations);
+        for (double x : {p.ratio, p.eps_y, p.eps_x, p.sigma_x_over_K0, p.sigma_y_over_K0, p.sigma_xy_over_K0, p.p_over_K0,
+                         p.p2d_over_K0, p.tau_over_K0, p.damage, p.link_angle_deg, p.wall_time_s})
+            w.f64(x);
+    }
+    CHECK(run::save_rows(kBiaxialPointTable, pts) == w.bytes());
+    const auto back = run::load_rows(kBiaxialPointTable, w.bytes(), "points");
+    REQUIRE(back.size() == 2);
+    CHECK(back[1].index == 10);
+    CHECK(back[1].link == 39);
+    CHECK(back[1].wall_time_s == pts[1].wall_time_s);
+    // the index is the checkpoint's only: locus.csv has the locus columns and no more
+    const auto h = run::header(kBiaxialPointTable, pts);
+    CHECK(h.size() == std::size(kBiaxialLocusColumns));
+    CHECK(std::find(h.begin(), h.end(), "index") == h.end());
 }
 
 TEST_CASE("series: traction_mean.csv reads back to its rows, and the sweep's peak is their first maximum", "[series]") {

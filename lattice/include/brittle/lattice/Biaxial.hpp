@@ -69,6 +69,7 @@ struct BiaxialPoint {
     int evaluations = 0;                  ///< equilibrium solves
     std::int64_t iterations = 0;          ///< FIRE iterations in all
     double wall_time_s = 0;
+    std::uint64_t index = 0;              ///< its place k in the ratio-major order of the test
 };
 /// The columns of locus.csv.
 inline constexpr run::Column<BiaxialPoint> kBiaxialLocusColumns[] = {
@@ -88,6 +89,16 @@ inline constexpr run::Column<BiaxialPoint> kBiaxialLocusColumns[] = {
     {"evaluations", run::units::one, &BiaxialPoint::evaluations, "equilibrium solves"},
     {"fire_iterations", run::units::one, &BiaxialPoint::iterations, "FIRE iterations in all"},
     {"wall_time", run::units::seconds, &BiaxialPoint::wall_time_s, "wall time of the point's search"}};
+/// What a checkpoint holds of each finished point (its section `points`): its index k, then
+/// the locus columns in the order below.
+inline constexpr run::Column<BiaxialPoint> kBiaxialPointKept[] = {
+    {"index", run::units::one, &BiaxialPoint::index, "the point's place k in the ratio-major order"}};
+inline constexpr std::string_view kBiaxialPointStored[] = {
+    "index",           "realization",     "link",           "evaluations",     "fire_iterations", "ratio",
+    "eps_y",           "eps_x",           "sigma_x_over_K0", "sigma_y_over_K0", "sigma_xy_over_K0", "p_over_K0",
+    "p2d_over_K0",     "tau_over_K0",     "damage_n_over_N", "link_angle_deg",  "wall_time_s"};
+/// locus.csv and the checkpoint's points, from one declaration.
+inline constexpr run::Table<BiaxialPoint> kBiaxialPointTable{kBiaxialLocusColumns, kBiaxialPointStored, {}, kBiaxialPointKept};
 
 /// The first-rupture state of one specimen at one ratio.  Throws ValidityError
 /// ("lattice.biaxial") when no link stretches under this ratio (it is all compression)

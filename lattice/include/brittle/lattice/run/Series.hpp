@@ -111,22 +111,28 @@ struct Table {
     std::span<const Column<T>> columns;          ///< in CSV order
     std::span<const std::string_view> stored{};  ///< the checkpoint section's order by header(); empty: CSV order
     std::span<const std::string_view> derived{}; ///< columns the checkpoint section leaves out, by header()
+    std::span<const Column<T>> kept{};           ///< columns only the checkpoint section holds (not in the CSV)
 
-    constexpr Table(std::span<const Column<T>> c, std::span<const std::string_view> s = {}, std::span<const std::string_view> d = {})
-        : columns(c), stored(s), derived(d) {}
+    constexpr Table(std::span<const Column<T>> c, std::span<const std::string_view> s = {}, std::span<const std::string_view> d = {},
+                    std::span<const Column<T>> k = {})
+        : columns(c), stored(s), derived(d), kept(k) {}
     template <std::size_t N>
     constexpr Table(const Column<T> (&c)[N]) : columns(c) {}
 
-    /// The column whose header() is `header`; Error naming the headers when there is none.
+    /// The column whose header() is `header` (a CSV column or a kept one); Error naming the
+    /// headers when there is none.
     const Column<T>& column(std::string_view header) const {
         for (const auto& c : columns)
             if (c.header() == header) return c;
+        for (const auto& c : kept)
+            if (c.header() == header) return c;
         std::string known;
         for (const auto& c : columns) known += (known.empty() ? "" : ", ") + c.header();
+        for (const auto& c : kept) known += (known.empty() ? "" : ", ") + c.header();
         throw Error("table: no column '" + std::string(header) + "' (columns: " + known + ")");
     }
-    /// The columns in the checkpoint's order, without the derived ones; Error when `stored`
-    /// is not an order of the other columns.
+    /// The columns in the checkpoint's order: without the derived ones, with the kept ones
+    /// (last, unless `stored` places them); Error when `stored` is not an order of those.
     std::vector<const Column<T>*> storage_order() const {
         std::vector<const Column<T>*> left_out;
         for (std::string_view h : derived) left_out.push_back(&column(h));
@@ -135,6 +141,7 @@ struct Table {
         if (stored.empty()) {
             for (const auto& c : columns)
                 if (!is_left_out(&c)) order.push_back(&c);
+            for (const auto& c : kept) order.push_back(&c);
             return order;
         }
         for (std::string_view h : stored) {
@@ -144,7 +151,8 @@ struct Table {
                 if (o == c) throw Error("table: column '" + std::string(h) + "' stored twice");
             order.push_back(c);
         }
-        if (order.size() + left_out.size() != columns.size()) throw Error("table: the stored order leaves out columns");
+        if (order.size() + left_out.size() != columns.size() + kept.size())
+            throw Error("table: the stored order leaves out columns");
         return order;
     }
 };
