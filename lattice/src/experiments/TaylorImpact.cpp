@@ -92,13 +92,7 @@ std::string save_taylor_progress(const TaylorResult& r, int field_no) {
     w.vec(r.arrival);
     put_f64s(w, {r.t_rest, r.max_temperature});
     w.i64(field_no);
-    w.u64(r.mb.size());
-    for (const auto& m : r.mb) {
-        put_f64s(w, {m.time, m.v_mean, m.temperature, m.chi2, m.p_value});
-        w.u64(static_cast<std::uint64_t>(m.atoms));
-        w.i64(m.dof);
-        for (bool b : {m.tested, m.consistent}) w.u8(b);
-    }
+    run::save_rows(w, kTaylorMbTable, r.mb);
     w.vec(r.defect_times);
     for (const auto* v : {&r.defect_counts, &r.dislocation_counts}) w.vec(*v);
     return std::move(w.bytes());
@@ -111,13 +105,7 @@ void load_taylor_progress(std::string_view bytes, const std::string& what, Taylo
     r.t_rest = b.f64();
     r.max_temperature = b.f64();
     field_no = static_cast<int>(b.i64());
-    r.mb.resize(b.u64());
-    for (auto& m : r.mb) {
-        for (double* v : {&m.time, &m.v_mean, &m.temperature, &m.chi2, &m.p_value}) *v = b.f64();
-        m.atoms = static_cast<std::int64_t>(b.u64());
-        m.dof = static_cast<int>(b.i64());
-        for (bool* f : {&m.tested, &m.consistent}) *f = b.u8() != 0;
-    }
+    r.mb = run::load_rows(b, kTaylorMbTable, what + " [taylor]");
     r.defect_times = b.vec<double>();
     for (auto* v : {&r.defect_counts, &r.dislocation_counts}) *v = b.vec<std::int64_t>();
     b.expect_done();
@@ -464,7 +452,7 @@ TaylorResult run_taylor(const TaylorConfig& c, const RunControl& control) {
         std::vector<TaylorFragmentRow> fragments;
         for (std::size_t k = 0; k < m.size(); ++k) fragments.push_back({m[k], n[k]});
         publish("fragments", run::Table<TaylorFragmentRow>(kTaylorFragmentColumns), fragments);
-        if (!r.mb.empty()) publish("maxwell_boltzmann", run::Table<TaylorMbSample>(kTaylorMbColumns), r.mb);
+        if (!r.mb.empty()) publish("maxwell_boltzmann", kTaylorMbTable, r.mb);
     }
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return r;

@@ -336,6 +336,29 @@ TEST_CASE("series: the biaxial points keep the checkpoint layout of the field-by
     CHECK(std::find(h.begin(), h.end(), "index") == h.end());
 }
 
+TEST_CASE("series: the Maxwell-Boltzmann tests keep the Taylor section's layout (numbers, counts, one-byte flags)", "[series]") {
+    std::vector<TaylorMbSample> rows(2);
+    rows[0] = {0.5, -0.25, 0.75, 3.5, 0.625, 120, 4, true, false};
+    rows[1] = {1.5, -0.125, 0.875, 9.25, 0.0625, 97, 5, false, true};
+    ByteWriter w;  // the serializer the table replaced
+    w.u64(rows.size());
+    for (const auto& m : rows) {
+        for (double x : {m.time, m.v_mean, m.temperature, m.chi2, m.p_value}) w.f64(x);
+        w.u64(static_cast<std::uint64_t>(m.atoms));
+        w.i64(m.dof);
+        for (bool b : {m.tested, m.consistent}) w.u8(b);
+    }
+    CHECK(run::save_rows(kTaylorMbTable, rows) == w.bytes());
+    const auto back = run::load_rows(kTaylorMbTable, w.bytes(), "taylor");
+    REQUIRE(back.size() == 2);
+    CHECK(back[0].tested);
+    CHECK(!back[0].consistent);
+    CHECK(back[1].consistent);
+    CHECK(back[1].atoms == 97);
+    CHECK(back[1].dof == 5);
+    CHECK(back[1].p_value == 0.0625);
+}
+
 TEST_CASE("series: traction_mean.csv reads back to its rows, and the sweep's peak is their first maximum", "[series]") {
     TractionStats st;
     st.time = {0.0, 0.5, 1.0, 1.5};

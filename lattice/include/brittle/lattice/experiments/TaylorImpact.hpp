@@ -183,12 +183,20 @@ inline constexpr run::Column<TaylorMbSample> kTaylorMbColumns[] = {
     {"time", md_units::t0, &TaylorMbSample::time},
     {"v_mean", md_units::velocity, &TaylorMbSample::v_mean, "mean v_y of all atoms"},
     {"atoms", run::units::one, &TaylorMbSample::atoms, "atoms of the proximal area"},
-    {"tested", run::units::one, &TaylorMbSample::tested, "1: enough atoms and vibration for the chi-square bins"},
+    {.name = "tested", .unit = run::units::one, .member = &TaylorMbSample::tested,
+     .description = "1: enough atoms and vibration for the chi-square bins", .stored_as_byte = true},
     {"temperature", md_units::temperature, &TaylorMbSample::temperature, "temperature of the fitted distribution"},
     {"chi2", run::units::one, &TaylorMbSample::chi2, "chi-square against the 2D Maxwell-Boltzmann law"},
     {"dof", run::units::one, &TaylorMbSample::dof, "degrees of freedom of the test"},
     {"p_value", run::units::one, &TaylorMbSample::p_value, "probability of a larger chi-square"},
-    {"consistent", run::units::one, &TaylorMbSample::consistent, "1: consistent at the 95 % level"}};
+    {.name = "consistent", .unit = run::units::one, .member = &TaylorMbSample::consistent,
+     .description = "1: consistent at the 95 % level", .stored_as_byte = true}};
+/// The order the Taylor checkpoint section keeps the tests in (the numbers, then the counts,
+/// then the flags, each one byte).
+inline constexpr std::string_view kTaylorMbStored[] = {"time", "v_mean", "temperature", "chi2", "p_value",
+                                                       "atoms", "dof",    "tested",      "consistent"};
+/// maxwell_boltzmann.csv and the tests in the checkpoint, from one declaration.
+inline constexpr run::Table<TaylorMbSample> kTaylorMbTable{kTaylorMbColumns, kTaylorMbStored};
 
 struct TaylorResult {
     double L0 = 0, W0 = 0, v = 0;         ///< [r0], [r0/t0]

@@ -91,6 +91,8 @@ struct Column {
     std::string_view gauge = {};
     /// A group's entries' labels in place of their numbers (`T_R` with "3", "6": `T_R3`, `T_R6`).
     std::span<const std::string> labels = {};
+    /// A flag (bool) the checkpoint holds as one byte (u8) rather than as an integer (i64).
+    bool stored_as_byte = false;
 
     bool is_group() const { return std::holds_alternative<std::vector<double> T::*>(member); }
     /// The CSV header of a single column; of a group, the stem of its headers (no entry number).
@@ -201,7 +203,10 @@ void save_rows(ByteWriter& w, const Table<T>& table, const std::vector<T>& rows)
                 else if constexpr (std::is_same_v<M, std::vector<double> T::*>) w.vec(r.*m);
                 else if constexpr (std::is_same_v<M, std::uint64_t T::*>) w.u64(r.*m);
                 else if constexpr (std::is_same_v<M, std::string T::*>) w.str(r.*m);
-                else w.i64(static_cast<std::int64_t>(r.*m));
+                else if constexpr (std::is_same_v<M, bool T::*>) {
+                    if (c->stored_as_byte) w.u8(r.*m ? 1 : 0);
+                    else w.i64(r.*m ? 1 : 0);
+                } else w.i64(static_cast<std::int64_t>(r.*m));
             }, c->member);
 }
 
@@ -232,7 +237,7 @@ std::vector<T> load_rows(ByteReader& rd, const Table<T>& table, const std::strin
                 else if constexpr (std::is_same_v<M, std::uint64_t T::*>) r.*m = rd.u64();
                 else if constexpr (std::is_same_v<M, std::string T::*>) r.*m = rd.str();
                 else if constexpr (std::is_same_v<M, bool T::*>) {
-                    const std::int64_t v = rd.i64();
+                    const std::int64_t v = c->stored_as_byte ? static_cast<std::int64_t>(rd.u8()) : rd.i64();
                     if (v != 0 && v != 1) throw CheckpointError(what + ": " + c->header() + " = " + std::to_string(v) + " is no flag 0/1");
                     r.*m = v != 0;
                 } else {
