@@ -243,8 +243,23 @@ MotionSummary move_range(std::size_t i0, std::size_t i1, double hk, double hd, d
     return {vmax2, probe};
 }
 
-/// move_range over all n particles, split in one static chunk per thread (Kick: the
-/// velocities and forces of `s`; else the rates ux, uy).
+/// part(i0, i1) over all n particles, split in one static chunk per thread, its maxima and
+/// NaN probes reduced (in any order: the result does not depend on the thread count).
+template <class Part>
+MotionSummary over_chunks(std::size_t n, int threads, const Part& part) {
+    if (threads <= 1) return part(0, n);
+    double vmax2 = 0.0, probe = 0.0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : vmax2) reduction(+ : probe)
+    for (int t = 0; t < threads; ++t) {
+        const MotionSummary m = part(n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads),
+                                     n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads));
+        vmax2 = m.vmax2 > vmax2 ? m.vmax2 : vmax2;
+        probe += m.probe;
+    }
+    return {vmax2, probe};
+}
+
+/// move_range over all n particles (Kick: the velocities and forces of `s`; else the rates ux, uy).
 template <bool Kick>
 MotionSummary move_all(std::size_t n, int threads, double hk, double hd, ParticleState& s, const double* ux,
                        const double* uy) {
@@ -255,17 +270,9 @@ MotionSummary move_all(std::size_t n, int threads, double hk, double hd, Particl
     const double* fxs = s.fx.data();
     const double* fys = s.fy.data();
     const double* im = s.inv_m.data();
-    if (threads <= 1) return move_range<Kick>(0, n, hk, hd, xs, ys, ux, uy, vxs, vys, fxs, fys, im);
-    double vmax2 = 0.0, probe = 0.0;
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : vmax2) reduction(+ : probe)
-    for (int t = 0; t < threads; ++t) {
-        const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
-        const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
-        const MotionSummary m = move_range<Kick>(i0, i1, hk, hd, xs, ys, ux, uy, vxs, vys, fxs, fys, im);
-        vmax2 = m.vmax2 > vmax2 ? m.vmax2 : vmax2;
-        probe += m.probe;
-    }
-    return {vmax2, probe};
+    return over_chunks(n, threads, [&](std::size_t i0, std::size_t i1) {
+        return move_range<Kick>(i0, i1, hk, hd, xs, ys, ux, uy, vxs, vys, fxs, fys, im);
+    });
 }
 
 /// The largest v² of particles [i0, i1) and the NaN probe Σ (v² − v²) (non-zero, NaN, when
@@ -280,12 +287,16 @@ MotionSummary speed_range(std::size_t i0, std::size_t i1, const double* __restri
     }
     return {vmax2, probe};
 }
+
+/// max |v| from a summary; NaN when a speed was not finite (the probe is then not 0).
+double max_speed(const MotionSummary& m) {
+    return m.probe == 0.0 ? std::sqrt(m.vmax2) : std::numeric_limits<double>::quiet_NaN();
+}
 }  // namespace
 
 double Engine::finish_motion(double vmax2, double probe, double hd) {
-    const bool bad = !(probe == 0.0);
-    const double vmax = bad ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(vmax2);
-    if (contacts_) contacts_->add_travel(hd * (bad ? 0.0 : vmax));
+    const double vmax = max_speed({vmax2, probe});
+    if (contacts_) contacts_->add_travel(hd * (std::isnan(vmax) ? 0.0 : vmax));
     touch_positions();
     return vmax;
 }
@@ -308,24 +319,11 @@ void Engine::move_by(const std::vector<double>& dx, const std::vector<double>& d
 }
 
 double Engine::refresh_max_speed() {
-    const std::size_t n = size();
     const double* vxs = s_.vx.data();
     const double* vys = s_.vy.data();
-    const auto part = [&](std::size_t i0, std::size_t i1) { return speed_range(i0, i1, vxs, vys); };
-    MotionSummary m{};
-    if (threads_ <= 1) m = part(0, n);
-    else {
-        double vmax2 = 0.0, probe = 0.0;
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : vmax2) reduction(+ : probe)
-        for (int t = 0; t < threads_; ++t) {
-            const MotionSummary p = part(n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads_),
-                                         n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads_));
-            vmax2 = p.vmax2 > vmax2 ? p.vmax2 : vmax2;
-            probe += p.probe;
-        }
-        m = {vmax2, probe};
-    }
-    last_vmax_ = !(m.probe == 0.0) ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(m.vmax2);
+    const MotionSummary m =
+        over_chunks(size(), threads_, [&](std::size_t i0, std::size_t i1) { return speed_range(i0, i1, vxs, vys); });
+    last_vmax_ = max_speed(m);
     return last_vmax_;
 }
 

@@ -299,7 +299,7 @@ TEST_CASE("series: the tension curve keeps the checkpoint layout of the field-by
 }
 
 TEST_CASE("series: the biaxial points keep the checkpoint layout of the field-by-field serializer, index first", "[series]") {
-    std::vector<BiaxialPoint> pts(2);
+    std::vector<BiaxialPoint> pts(2);  // distinct values, exact in binary: any misplaced field shows
     double v = 0.0;
     for (std::size_t k = 0; k < pts.size(); ++k) {
         BiaxialPoint& p = pts[k];
@@ -337,7 +337,7 @@ TEST_CASE("series: the biaxial points keep the checkpoint layout of the field-by
 }
 
 TEST_CASE("series: the Maxwell-Boltzmann tests keep the Taylor section's layout (numbers, counts, one-byte flags)", "[series]") {
-    std::vector<TaylorMbSample> rows(2);
+    std::vector<TaylorMbSample> rows(2);  // distinct values, exact in binary: any misplaced field shows
     rows[0] = {0.5, -0.25, 0.75, 3.5, 0.625, 120, 4, true, false};
     rows[1] = {1.5, -0.125, 0.875, 9.25, 0.0625, 97, 5, false, true};
     ByteWriter w;  // the serializer the table replaced
