@@ -421,28 +421,37 @@ void sample_regions(const Engine& e, const CavityConfig& c, double cx, double cy
         std::int64_t links = 0, broken = 0, particles = 0;
         double K = 0, P = 0, D = 0, srr = 0, stt = 0, crrrr = 0, ctttt = 0, crrtt = 0;
     };
-    std::vector<Acc> acc(static_cast<std::size_t>(nreg));
+    // Sums per part of the particles and of the pairs (Engine::visit_pair_parts), the parts in
+    // parallel, added in part order after: the same bits for any thread count.
+    const auto regions = static_cast<std::size_t>(nreg);
+    std::vector<Acc> acc(Engine::pair_parts() * regions);
     auto region_of = [&](double r) {
         if (r < r_in || r >= r_out) return -1;
         return std::min(nreg - 1, static_cast<int>((r - r_in) / w));
     };
-    for (std::size_t i = 0; i < e.size(); ++i) {
-        if (e.removed(i)) continue;
-        const double px = e.x()[i] - cx, py = e.y()[i] - cy;
-        const int g = region_of(std::sqrt(px * px + py * py));
-        if (g < 0) continue;
-        acc[g].particles++;
-        acc[g].K += 0.5 * kParticleMass * (e.vx()[i] * e.vx()[i] + e.vy()[i] * e.vy()[i]);
+    const int threads = e.threads();
+#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(dynamic, 1)
+    for (std::size_t part = 0; part < Engine::kPairParts; ++part) {
+        const auto [lo, hi] = Engine::part_range(e.size(), part, Engine::kPairParts);
+        for (std::size_t i = lo; i < hi; ++i) {
+            if (e.removed(i)) continue;
+            const double px = e.x()[i] - cx, py = e.y()[i] - cy;
+            const int g = region_of(std::sqrt(px * px + py * py));
+            if (g < 0) continue;
+            Acc& a = acc[part * regions + static_cast<std::size_t>(g)];
+            a.particles++;
+            a.K += 0.5 * kParticleMass * (e.vx()[i] * e.vx()[i] + e.vy()[i] * e.vy()[i]);
+        }
     }
     // D: what each broken link has cost, by the engine's law; visited once around the pairs, so that
-    // the law is inlined into the sum (a visit per link rounds D differently in the last bit)
+    // the law is inlined into the sum
     std::visit([&](const auto& law) {
-        e.visit_pairs([&](const PairView& p) {
+        e.visit_pair_parts([&](std::size_t part, const PairView& p) {
             const double mx = 0.5 * (e.x()[p.i] + e.x()[p.j]) - cx, my = 0.5 * (e.y()[p.i] + e.y()[p.j]) - cy;
             const double rm = std::sqrt(mx * mx + my * my);
             const int g = region_of(rm);
             if (g < 0) return;
-            Acc& a = acc[g];
+            Acc& a = acc[part * regions + static_cast<std::size_t>(g)];
             if (p.link >= 0 && p.state != LinkState::contact_only) {
                 a.links++;
                 if (p.state == LinkState::broken) {
@@ -466,8 +475,25 @@ void sample_regions(const Engine& e, const CavityConfig& c, double cx, double cy
             a.crrtt += b * nr * nr * nt * nt;
         });
     }, e.law());
+    std::vector<Acc> sum(regions);
+    for (std::size_t part = 0; part < Engine::pair_parts(); ++part)
+        for (std::size_t g = 0; g < regions; ++g) {
+            const Acc& q = acc[part * regions + g];
+            Acc& a = sum[g];
+            a.links += q.links;
+            a.broken += q.broken;
+            a.particles += q.particles;
+            a.K += q.K;
+            a.P += q.P;
+            a.D += q.D;
+            a.srr += q.srr;
+            a.stt += q.stt;
+            a.crrrr += q.crrrr;
+            a.ctttt += q.ctttt;
+            a.crrtt += q.crrtt;
+        }
     for (int g = 0; g < nreg; ++g) {
-        const Acc& a = acc[g];
+        const Acc& a = sum[static_cast<std::size_t>(g)];
         const double r1 = r_in + g * w, r2 = r1 + w;
         const double area = kPi * (r2 * r2 - r1 * r1);
         RegionSample s{};
@@ -521,21 +547,43 @@ constexpr double kFrontRingWidth = 1.0;
 constexpr double kDamagedFraction = 0.02;
 
 FrontSample sample_fronts(const Engine& e, double cx, double cy, double rim, double t, double comminuted_fraction) {
-    std::vector<int> total, broken;
-    for (std::size_t l = 0; l < e.links(); ++l) {
-        const LinkState st = e.link_state(l);
-        if (st != LinkState::intact && st != LinkState::broken) continue;
-        const auto a = e.link_i(l), b = e.link_j(l);
-        const double mx = 0.5 * (e.x()[a] + e.x()[b]) - cx, my = 0.5 * (e.y()[a] + e.y()[b]) - cy;
-        const double r = std::sqrt(mx * mx + my * my);
-        if (r < rim) continue;
-        const auto k = static_cast<std::size_t>((r - rim) / kFrontRingWidth);
-        if (k >= total.size()) {
-            total.resize(k + 1, 0);
-            broken.resize(k + 1, 0);
+    // link counts per ring, per part of the links in parallel (integers: any order is exact)
+    struct Rings {
+        std::vector<int> total, broken;
+        void count(std::size_t k, bool is_broken) {
+            if (k >= total.size()) {
+                total.resize(k + 1, 0);
+                broken.resize(k + 1, 0);
+            }
+            ++total[k];
+            broken[k] += is_broken;
         }
-        ++total[k];
-        broken[k] += st == LinkState::broken;
+    };
+    std::vector<Rings> parts(Engine::kPairParts);
+    const int threads = e.threads();
+#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(dynamic, 1)
+    for (std::size_t part = 0; part < parts.size(); ++part) {
+        const auto [l0, l1] = Engine::part_range(e.links(), part, parts.size());
+        for (std::size_t l = l0; l < l1; ++l) {
+            const LinkState st = e.link_state(l);
+            if (st != LinkState::intact && st != LinkState::broken) continue;
+            const auto a = e.link_i(l), b = e.link_j(l);
+            const double mx = 0.5 * (e.x()[a] + e.x()[b]) - cx, my = 0.5 * (e.y()[a] + e.y()[b]) - cy;
+            const double r = std::sqrt(mx * mx + my * my);
+            if (r < rim) continue;
+            parts[part].count(static_cast<std::size_t>((r - rim) / kFrontRingWidth), st == LinkState::broken);
+        }
+    }
+    std::vector<int> total, broken;
+    for (const Rings& q : parts) {
+        if (q.total.size() > total.size()) {
+            total.resize(q.total.size(), 0);
+            broken.resize(q.total.size(), 0);
+        }
+        for (std::size_t k = 0; k < q.total.size(); ++k) {
+            total[k] += q.total[k];
+            broken[k] += q.broken[k];
+        }
     }
     FrontSample f{t, rim, rim, rim};
     std::size_t k = 0;

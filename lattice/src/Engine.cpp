@@ -374,15 +374,55 @@ void Engine::visit_pairs(const std::function<void(const PairView&)>& visit) cons
     for (const auto& t : terms_) t->visit_pairs(*this, visit);  // and the extra force terms' pairs
 }
 
+void Engine::visit_pair_parts(const std::function<void(std::size_t, const PairView&)>& visit) const {
+    if (links_) {
+        const std::vector<std::int64_t>& start = contacts_->start();
+        const std::size_t n_links = links_->links(), n = start.empty() ? 0 : start.size() - 1;
+#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(dynamic, 1)
+        for (std::size_t c = 0; c < kPairParts; ++c) {
+            const auto [l0, l1] = part_range(n_links, c, kPairParts);
+            const auto [i0, i1] = part_range(n, c, kPairParts);
+            links_->for_pairs_in(s_, start, contacts_->partners(), l0, l1, i0, i1,
+                                 [&](const PairView& p) { visit(c, p); });
+        }
+    }
+    for (const auto& t : terms_) t->visit_pairs(*this, [&](const PairView& p) { visit(kPairParts, p); });
+}
+
 double Engine::kinetic_energy() const {
     return deterministic_sum(size(), threads_, [&](std::size_t i) {
         return s_.removed[i] ? 0.0 : 0.5 * s_.mass[i] * (s_.vx[i] * s_.vx[i] + s_.vy[i] * s_.vy[i]);
     });
 }
 
+template <class T, class F>
+Engine::PairValues<T> Engine::pair_values(F&& value) const {
+    PairValues<T> out;
+    if (!links_) return out;
+    out.links.resize(kPairParts);
+    out.contacts.resize(kPairParts);
+    const std::vector<std::int64_t>& start = contacts_->start();
+    const std::size_t n_links = links_->links(), n = start.empty() ? 0 : start.size() - 1;
+#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(dynamic, 1)
+    for (std::size_t c = 0; c < kPairParts; ++c) {
+        const auto [l0, l1] = part_range(n_links, c, kPairParts);
+        const auto [i0, i1] = part_range(n, c, kPairParts);
+        out.links[c].reserve(l1 - l0);
+        links_->for_pairs_in(s_, start, contacts_->partners(), l0, l1, i0, i1, [&](const PairView& p) {
+            (p.link >= 0 ? out.links[c] : out.contacts[c]).push_back(value(p));
+        });
+    }
+    return out;
+}
+
 double Engine::potential_energy() const {
+    // the pairs' energies in parallel, added in the order of for_pairs (all links, then the contacts)
+    const PairValues<double> v_pairs = pair_values<double>([](const PairView& p) { return p.energy; });
     double v = 0.0;
-    for_pairs([&](const PairView& p) { v += p.energy; });
+    for (const auto& part : v_pairs.links)
+        for (double e : part) v += e;
+    for (const auto& part : v_pairs.contacts)
+        for (double e : part) v += e;
     for (const auto& t : terms_) v += t->energy(*this);  // and the extra force terms' energy
     return v;
 }
@@ -398,15 +438,27 @@ Energies Engine::energies() const {
 }
 
 double Engine::max_frequency_bound() const {
-    std::vector<double> row(size(), 0.0);
-    for_pairs([&](const PairView& p) {
-        const double s = std::abs(p.tangent) + std::abs(p.force) / p.r;
-        row[p.i] += s;
-        row[p.j] += s;
+    // each pair's k_t + |f|/r in parallel; the rows summed in the order of for_pairs (all links,
+    // then the contacts), so that the bound does not depend on the thread count
+    struct RowTerm {
+        std::int32_t i, j;
+        double s;
+    };
+    const PairValues<RowTerm> terms = pair_values<RowTerm>([](const PairView& p) {
+        return RowTerm{p.i, p.j, std::abs(p.tangent) + std::abs(p.force) / p.r};
     });
+    std::vector<double> row(size(), 0.0);
+    for (const auto* group : {&terms.links, &terms.contacts})
+        for (const auto& part : *group)
+            for (const RowTerm& q : part) {
+                row[static_cast<std::size_t>(q.i)] += q.s;
+                row[static_cast<std::size_t>(q.j)] += q.s;
+            }
     for (const auto& t : terms_) t->add_frequency_rows(*this, row);  // and the extra force terms' rows
-    double m = 0.0;  // max_i Σ_j (k_t + |f|/r) / m_i
-    for (std::size_t i = 0; i < size(); ++i)
+    const std::size_t n = size();
+    double m = 0.0;  // max_i Σ_j (k_t + |f|/r) / m_i (a maximum: the same in any order)
+#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static) reduction(max : m)
+    for (std::size_t i = 0; i < n; ++i)
         if (!s_.removed[i]) m = std::max(m, row[i] / s_.mass[i]);
     return std::sqrt(2.0 * m);
 }

@@ -86,7 +86,15 @@ public:
     /// and energy; one visit of the law for all of them.
     template <class F>
     void for_pairs(const ParticleState& s, const std::vector<std::int64_t>& cont_start,
-                   const std::vector<std::int32_t>& cont_j, F&& visit) const;
+                   const std::vector<std::int32_t>& cont_j, F&& visit) const {
+        for_pairs_in(s, cont_start, cont_j, 0, links(), 0, cont_start.empty() ? 0 : cont_start.size() - 1, visit);
+    }
+    /// The same visits restricted to the links [l0, l1) and then the candidates owned by the
+    /// particles [i0, i1), in that order.
+    template <class F>
+    void for_pairs_in(const ParticleState& s, const std::vector<std::int64_t>& cont_start,
+                      const std::vector<std::int32_t>& cont_j, std::size_t l0, std::size_t l1, std::size_t i0,
+                      std::size_t i1, F&& visit) const;
 
 private:
     template <class Law> void compute_ell(const Law& law, ParticleState& s, const ContactList& contacts, int threads);
@@ -149,12 +157,13 @@ private:
 };
 
 template <class F>
-void LinkForce::for_pairs(const ParticleState& s, const std::vector<std::int64_t>& cont_start,
-                          const std::vector<std::int32_t>& cont_j, F&& visit) const {
+void LinkForce::for_pairs_in(const ParticleState& s, const std::vector<std::int64_t>& cont_start,
+                             const std::vector<std::int32_t>& cont_j, std::size_t l0, std::size_t l1, std::size_t i0,
+                             std::size_t i1, F&& visit) const {
     const std::vector<double>& x = s.x;
     const std::vector<double>& y = s.y;
     std::visit([&](const auto& law) {
-        for (std::size_t l = 0; l < links(); ++l) {
+        for (std::size_t l = l0; l < l1; ++l) {
             const LinkState st = link_state_[l];
             if (st == LinkState::removed) continue;
             const std::int32_t a = link_i_[l], b = link_j_[l];
@@ -172,7 +181,7 @@ void LinkForce::for_pairs(const ParticleState& s, const std::vector<std::int64_t
             }
             visit(pv);
         }
-        for (std::size_t i = 0; i + 1 < cont_start.size(); ++i)
+        for (std::size_t i = i0; i < i1; ++i)
             for (std::int64_t q = cont_start[i]; q < cont_start[i + 1]; ++q) {
                 const std::int32_t j = cont_j[q];
                 if (static_cast<std::size_t>(j) < i) continue;

@@ -100,6 +100,26 @@ TEST_CASE("lattice: ensembles are bit-identical for any thread count", "[lattice
     const CavityResult r1 = run_cavity(c, 1), r2 = run_cavity(c2, 1);
     CHECK(r1.traction.back().sigma_r_over_K0 == r2.traction.back().sigma_r_over_K0);
     CHECK(r1.traction.back().sigma_r_over_K0 == a.runs[1].traction.back().sigma_r_over_K0);
+    // and so do the region samples and the fronts (sums over the pairs in parts, in parallel)
+    REQUIRE(r1.regions.size() == r2.regions.size());
+    for (std::size_t k = 0; k < r1.regions.size(); ++k) {
+        const RegionSample &s1 = r1.regions[k], &s2 = r2.regions[k];
+        CHECK(s1.links == s2.links);
+        CHECK(s1.broken_fraction == s2.broken_fraction);
+        CHECK(s1.kinetic == s2.kinetic);
+        CHECK(s1.potential == s2.potential);
+        CHECK(s1.rupture == s2.rupture);
+        CHECK(s1.sigma_r_over_K0 == s2.sigma_r_over_K0);
+        CHECK(s1.sigma_theta_over_K0 == s2.sigma_theta_over_K0);
+        CHECK(s1.C_rrrr_over_K0 == s2.C_rrrr_over_K0);
+        CHECK(s1.C_rrtt_over_K0 == s2.C_rrtt_over_K0);
+        CHECK(s1.vol_strain == s2.vol_strain);
+    }
+    REQUIRE(r1.fronts.size() == r2.fronts.size());
+    for (std::size_t k = 0; k < r1.fronts.size(); ++k) {
+        CHECK(r1.fronts[k].comminuted_front == r2.fronts[k].comminuted_front);
+        CHECK(r1.fronts[k].damage_front == r2.fronts[k].damage_front);
+    }
 }
 
 TEST_CASE("lattice: the lattice is enlarged from C_L and the requested expansion", "[lattice][cavity]") {

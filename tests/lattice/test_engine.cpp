@@ -300,6 +300,60 @@ TEST_CASE("lattice: forces are bit-identical for 1 and 2 threads", "[lattice][de
     CHECK(a.broken_links() == b.broken_links());
 }
 
+TEST_CASE("lattice: the pairs in parts are visit_pairs' pairs, in the same parts for any thread count", "[lattice][determinism]") {
+    LatticeParams p = small_params();
+    p.breaking = true;
+    p.nx = 20;
+    p.ny = 24;
+    const Geometry g = make_disordered_lattice(p, 3, 0);
+    Engine a(g, p, 0.002, 1), b(g, p, 0.002, 2);
+    perturb(a, 0.0, 0.3, 4);
+    perturb(b, 0.0, 0.3, 4);
+    for (int s = 0; s < 200; ++s) {
+        a.step();
+        b.step();
+    }
+    REQUIRE(a.active_contacts() > 0);  // the parts hold contacts as well as links
+    REQUIRE(!a.broken_links().empty());
+    struct Seen {
+        std::int32_t i, j;
+        std::int64_t link;
+        double energy, row;
+        bool operator==(const Seen&) const = default;
+    };
+    auto seen = [](const PairView& q) { return Seen{q.i, q.j, q.link, q.energy, std::abs(q.tangent) + std::abs(q.force) / q.r}; };
+    std::vector<Seen> all;
+    a.visit_pairs([&](const PairView& q) { all.push_back(seen(q)); });
+    auto parts = [&](const Engine& e) {
+        std::vector<std::vector<Seen>> out(Engine::pair_parts());
+        e.visit_pair_parts([&](std::size_t part, const PairView& q) { out[part].push_back(seen(q)); });
+        return out;
+    };
+    const auto pa = parts(a), pb = parts(b);
+    CHECK(pa == pb);
+    // the parts' links in part order, then their contacts: visit_pairs' order, pair for pair
+    std::vector<Seen> joined;
+    for (bool links : {true, false})
+        for (const auto& part : pa)
+            for (const Seen& q : part)
+                if ((q.link >= 0) == links) joined.push_back(q);
+    CHECK(joined == all);
+    // the energy and the frequency bound (computed per part in parallel) are the sums in that order
+    double v = 0.0;
+    std::vector<double> row(a.size(), 0.0);
+    for (const Seen& q : all) {
+        v += q.energy;
+        row[static_cast<std::size_t>(q.i)] += q.row;
+        row[static_cast<std::size_t>(q.j)] += q.row;
+    }
+    double m = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, row[i] / kParticleMass);
+    CHECK(a.potential_energy() == v);
+    CHECK(b.potential_energy() == v);
+    CHECK(a.max_frequency_bound() == std::sqrt(2.0 * m));
+    CHECK(b.max_frequency_bound() == std::sqrt(2.0 * m));
+}
+
 TEST_CASE("lattice: the stencil force loop equals the ELL gather loop", "[lattice][engine]") {
     LatticeParams p = small_params();
     p.breaking = true;

@@ -7,12 +7,14 @@
 /// Forces are gathered per particle over a CSR list of its link slots and a CSR list
 /// of contact candidates, so each particle's force is a sum in a fixed order written
 /// by one thread only: results are bit-identical for any thread count.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -355,6 +357,21 @@ public:
     /// Calls `visit` for every link that is not removed (whether or not it carries a
     /// force) and for every active contact (r < λ̄) between never-linked particles (i < j).
     void visit_pairs(const std::function<void(const PairView&)>& visit) const;
+    /// The pairs of visit_pairs in pair_parts() fixed parts, `visit(part, pair)`: part c <
+    /// kPairParts holds the c-th of kPairParts equal ranges of the links and then the contacts
+    /// owned by the c-th range of the particles; the last part holds the extra force terms'
+    /// pairs.  The parts run in parallel over the engine's threads, each part's pairs in order
+    /// on one thread, so `visit` may write per-part data only, and must not throw.  Which
+    /// pair falls in which part depends on the lattice and not on the thread count: sums kept
+    /// per part and added in part order are bit-identical for any thread count.
+    void visit_pair_parts(const std::function<void(std::size_t part, const PairView&)>& visit) const;
+    static constexpr std::size_t kPairParts = 64;
+    static constexpr std::size_t pair_parts() { return kPairParts + 1; }
+    /// [lo, hi) of the c-th of `parts` equal ranges of n items (the ranges of visit_pair_parts).
+    static std::pair<std::size_t, std::size_t> part_range(std::size_t n, std::size_t c, std::size_t parts) {
+        const std::size_t w = (n + parts - 1) / parts, lo = std::min(n, c * w);
+        return {lo, std::min(n, lo + w)};
+    }
     std::size_t active_contacts() const;
     const LatticeParams& params() const { return p_; }
     /// The link law the force loops and the diagnostics use (link_law(params()));
@@ -450,6 +467,12 @@ public:
 
 private:
     template <class F> void for_pairs(F&& visit) const;   ///< visit_pairs without std::function
+    /// value(pair) of every pair of for_pairs, per part of visit_pair_parts (in parallel), the
+    /// links' and the contacts' apart: read part by part, links first, they are in for_pairs' order.
+    template <class T> struct PairValues {
+        std::vector<std::vector<T>> links, contacts;
+    };
+    template <class T, class F> PairValues<T> pair_values(F&& value) const;
     /// After a motion pass by hd: max |v| from the pass's largest v² (NaN when `probe` says a
     /// speed was not finite); counts the contact list's travel and the state's version.
     double finish_motion(double vmax2, double probe, double hd);
