@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <omp.h>
 
@@ -67,6 +68,8 @@ void ContactList::rebuild(const ParticleState& s, const LinkForce& links, int th
     // one scan: each thread collects the candidates of its contiguous block of particles
     // (static schedule), then the blocks are concatenated in particle order — the list is
     // the same for any thread count.  Linked partners are excluded through a stamp array.
+    // A thread grows its own vectors and hands them over at the end: vectors side by side
+    // in one array would share a cache line, which every push_back would then pull over.
     const int nt = threads;
     std::vector<std::vector<std::int32_t>> part_j(static_cast<std::size_t>(nt));
     std::vector<std::vector<std::int64_t>> part_count(static_cast<std::size_t>(nt));
@@ -74,8 +77,9 @@ void ContactList::rebuild(const ParticleState& s, const LinkForce& links, int th
 #pragma omp parallel num_threads(nt) if (nt > 1)
     {
         const int t = omp_get_thread_num();
-        auto& pj = part_j[static_cast<std::size_t>(t)];
-        auto& pc = part_count[static_cast<std::size_t>(t)];
+        std::vector<std::int32_t> pj;
+        std::vector<std::int64_t> pc;
+        pc.reserve(n / static_cast<std::size_t>(omp_get_num_threads()) + 1);
         std::vector<std::int32_t> stamp(n, -1);
         std::size_t lo = n;
 #pragma omp for schedule(static)
@@ -103,6 +107,8 @@ void ContactList::rebuild(const ParticleState& s, const LinkForce& links, int th
             pc.push_back(count);
         }
         part_lo[static_cast<std::size_t>(t)] = lo;
+        part_j[static_cast<std::size_t>(t)] = std::move(pj);
+        part_count[static_cast<std::size_t>(t)] = std::move(pc);
     }
     start_.assign(n + 1, 0);
     j_.clear();
