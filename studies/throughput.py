@@ -8,16 +8,15 @@ import math
 # not read first, a write-allocate read):
 #   pass 1 (links):   x, y 16; per direction r0, k 3 x 16 = 48 (a block of links none of
 #                     which is compressed reads no more; a block with one also reads 1/r0 and
-#                     the law's per-link factor, 3 x 16 = 48 more); forces on the lower
-#                     ends 3 x (16 written + 16 allocated) = 96                       -> 160
-#   pass 2 (sum):     the three directions' forces 48; the side-list and contact starts 16;
-#                     f 16 written + 16 allocated                                      -> 96
+#                     the law's per-link factor, 3 x 16 = 48 more); the forces on the lower
+#                     ends go to two rows per thread that stay in its cache, not to memory  ->  64
+#   pass 2 (sum):     the side-list and contact starts 16; f 16 written + 16 allocated  ->  48
 #   kick + drift:     x, y, vx, vy, fx, fy, 1/m read 56, x, y, vx, vy written 32      ->  88
 #   closing kick:     vx, vy, fx, fy, 1/m read 40, vx, vy written 16                   ->  56
-# = 400 B with no link compressed, the least a step streams (448 B with every block
+# = 256 B with no link compressed, the least a step streams (304 B with every block
 # compressed).  Not counted: the contact candidates (their list and the partners'
 # positions), the contact list's rebuild and the observers; so the roofline is an upper bound.
-PASS_BYTES = {"links": 160, "sum": 96, "kick_drift": 88, "closing_kick": 56}
+PASS_BYTES = {"links": 64, "sum": 48, "kick_drift": 88, "closing_kick": 56}
 COMPRESSED_BLOCK_EXTRA_BYTES = 48
 BYTES_PER_PARTICLE_STEP = sum(PASS_BYTES.values())
 

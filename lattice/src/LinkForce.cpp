@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include <omp.h>
@@ -154,8 +155,6 @@ void LinkForce::build_stencil() {
         st_ir0_[d].assign(n, 1.0);
         st_k_[d].assign(n, 0.0);
         st_f_[d].assign(n, 0.0);
-        st_fx_[d].assign(n, 0.0);
-        st_fy_[d].assign(n, 0.0);
         st_link_[d].assign(n, -1);
     }
     link_st_.assign(links(), -1);
@@ -283,6 +282,14 @@ std::pair<I, I> block_of(I count, int t, int threads) {
     const I T = static_cast<I>(threads);
     return {count * static_cast<I>(t) / T, count * static_cast<I>(t + 1) / T};
 }
+
+/// Doubles per cache line (64 B).
+constexpr std::size_t kDoublesPerLine = 8;
+/// The first cache-line boundary at or after p (p from a buffer with a line to spare).
+double* line_aligned(double* p) {
+    const auto a = reinterpret_cast<std::uintptr_t>(p);
+    return p + ((64 - a % 64) % 64) / sizeof(double);
+}
 }  // namespace
 
 kernels::ContactView LinkForce::contact_view(ParticleState& ps, const ContactList& contacts) const {
@@ -356,19 +363,43 @@ void LinkForce::compute_stencil(const L& law, ParticleState& ps, const ContactLi
                            {st_r0_[0].data(), st_r0_[1].data(), st_r0_[2].data()},
                            {st_ir0_[0].data(), st_ir0_[1].data(), st_ir0_[2].data()},
                            {st_k_[0].data(), st_k_[1].data(), st_k_[2].data()},
-                           {st_f_[0].data(), st_f_[1].data(), st_f_[2].data()},
-                           {st_fx_[0].data(), st_fx_[1].data(), st_fx_[2].data()},
-                           {st_fy_[0].data(), st_fy_[1].data(), st_fy_[2].data()}};
+                           {st_f_[0].data(), st_f_[1].data(), st_f_[2].data()}};
     const kernels::ContactView cv = contact_view(ps, contacts);
     const auto& kernel = std::get<kernels::Kernels<L>>(table_);
+    // two rows of link forces per thread (kernels::StencilRow), each array a whole number of
+    // cache lines, the threads' rows apart by one line more
+    const std::size_t row_len = (static_cast<std::size_t>(nx) + kDoublesPerLine - 1) / kDoublesPerLine * kDoublesPerLine;
+    const std::size_t per_thread = 2 * 6 * row_len + kDoublesPerLine;
+    if (ring_.size() < static_cast<std::size_t>(threads) * per_thread + kDoublesPerLine)
+        ring_.assign(static_cast<std::size_t>(threads) * per_thread + kDoublesPerLine, 0.0);
+    double* const ring0 = line_aligned(ring_.data());
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         const int t = omp_get_thread_num();
         auto& nb = new_breaks_[t];
         nb.clear();
         const auto [r0, r1] = block_of<std::int64_t>(ny_, t, omp_get_num_threads());
-        // pass 1: each link once, from its lower end, row by row (constant offsets in a row)
-        kernel.stencil_links(v, law, r0, r1, over_.data());
+        kernels::StencilRow rows[2];
+        for (std::size_t b = 0; b < 2; ++b)
+            for (std::size_t d = 0; d < 3; ++d) {
+                double* base = ring0 + static_cast<std::size_t>(t) * per_thread + (b * 6 + 2 * d) * row_len;
+                rows[b].x[d] = base;
+                rows[b].y[d] = base + row_len;
+            }
+        // row by row: pass 1 (each link once, from its lower end, constant offsets in a row),
+        // then pass 2 on the same row (f_i = Σ_d F_d[i] − Σ_d F_d[source of i], which needs
+        // this row's and the row below's link forces), then the contact term.  The row below
+        // a thread's first row is another thread's: it is computed here again (without its
+        // rupture flags), so that no thread waits for another.
+        if (r0 > 0 && r0 < r1) {
+            std::uint8_t again = 0;
+            kernel.stencil_links(v, law, r0 - 1, rows[(r0 - 1) & 1], &again);
+        }
+        for (std::int64_t r = r0; r < r1; ++r) {
+            kernel.stencil_links(v, law, r, rows[r & 1], &over_[static_cast<std::size_t>(r)]);
+            kernel.stencil_sum(v, law, r, rows[r & 1], rows[(r + 1) & 1]);
+            kernel.contacts(cv, law, static_cast<std::size_t>(r * nx), static_cast<std::size_t>((r + 1) * nx));
+        }
         for (std::int64_t r = r0; r < r1; ++r) {
             if (!over_[static_cast<std::size_t>(r)]) continue;
             // rare: record the row's links at ε ≥ ε_cr
@@ -384,12 +415,6 @@ void LinkForce::compute_stencil(const L& law, ParticleState& ps, const ContactLi
                     if (law.ruptures(std::sqrt(dx * dx + dy * dy), st_r0_[d][i])) nb.push_back(st_link_[d][i]);
                 }
             }
-        }
-#pragma omp barrier
-        // pass 2: f_i = Σ_d F_d[i] − Σ_d F_d[source of i], then the contact term, row by row
-        for (std::int64_t r = r0; r < r1; ++r) {
-            kernel.stencil_sum(v, law, r, r + 1);
-            kernel.contacts(cv, law, static_cast<std::size_t>(r * nx), static_cast<std::size_t>((r + 1) * nx));
         }
     }
 }

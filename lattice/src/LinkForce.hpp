@@ -145,7 +145,7 @@ private:
     bool stencil_ = false, stencil_ok_ = false;
     std::vector<double> st_r0_[3], st_ir0_[3], st_k_[3];   ///< k: +intact, −broken, 0 none/removed
     std::vector<double> st_f_[3];                          ///< the law's link_factor(r0, |k|)
-    std::vector<double> st_fx_[3], st_fy_[3];              ///< force on the lower end
+    std::vector<double> ring_;  ///< per thread, two rows of link forces on the lower ends (compute_stencil)
     std::vector<std::int32_t> st_link_[3];                 ///< link index (−1: none)
     std::vector<std::int64_t> link_st_;                    ///< link → d·N + i
     // contact_only links (never linked, initially closer than λ̄) outside the ELL block

@@ -38,20 +38,20 @@ class Parsers(unittest.TestCase):
 
 class Roofline(unittest.TestCase):
     def test_bytes_and_bandwidth(self):
-        # the count of studies/throughput.py's table: 160 + 96 + 88 + 56 (no link compressed)
-        self.assertEqual(t.BYTES_PER_PARTICLE_STEP, 400)
-        self.assertEqual(t.BYTES_PER_PARTICLE_STEP + t.COMPRESSED_BLOCK_EXTRA_BYTES, 448)
-        self.assertAlmostEqual(t.roofline(40.0e9), 1e8)
+        # the count of studies/throughput.py's table: 64 + 48 + 88 + 56 (no link compressed)
+        self.assertEqual(t.BYTES_PER_PARTICLE_STEP, 256)
+        self.assertEqual(t.BYTES_PER_PARTICLE_STEP + t.COMPRESSED_BLOCK_EXTRA_BYTES, 304)
+        self.assertAlmostEqual(t.roofline(25.6e9), 1e8)
         self.assertEqual(t.best([None, 3.0, float("nan"), 2.0]), 3.0)
         self.assertIsNone(t.best([None]))
 
     def test_row_and_merge(self):
         caches = {"l1d_kib": 48, "l2_kib": 1024, "l3_mib": 32}
-        a = t.cpu_row("CPU A", "avx512", caches, 40.0e9, "native", "avx512", 5e7, 2e7, "2026-12-24")
+        a = t.cpu_row("CPU A", "avx512", caches, 25.6e9, "native", "avx512", 5e7, 2e7, "2026-12-24")
         self.assertEqual(a["ratio"], "2.50")
         self.assertEqual(a["roofline"], "1e+08")
         self.assertEqual(a["roofline_fraction"], "0.50")
-        self.assertEqual(a["triad_gb_s"], "40.0")
+        self.assertEqual(a["triad_gb_s"], "25.6")
         b = t.cpu_row("CPU B", "avx2", caches, None, "portable", "avx2", 3e7, None, "2026-12-20")
         self.assertEqual(b["ratio"], "")
         self.assertEqual(b["roofline_fraction"], "")

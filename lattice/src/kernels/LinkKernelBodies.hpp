@@ -29,24 +29,24 @@ constexpr double kTinyDistance = 1e-300;
 /// Links per block of the stencil loop's compression check (a few vectors on every path).
 constexpr std::int64_t kLinkBlock = 32;
 template <class L>
-[[gnu::flatten]] void stencil_links(const StencilView& v, const L& law_in, std::int64_t r_begin, std::int64_t r_end,
-                                    std::uint8_t* over_rows) {
+[[gnu::flatten]] void stencil_links(const StencilView& v, const L& law_in, std::int64_t r, const StencilRow& out,
+                                    std::uint8_t* over_row) {
     // a local copy of the law: its parameters are then registers, not loads through a
     // pointer that the vectorizer must assume the force stores may alias
     const L law = law_in;
     const double* __restrict xs = v.x;
     const double* __restrict ys = v.y;
     const std::int64_t nx = v.nx, ny = v.ny;
-    for (std::int64_t r = r_begin; r < r_end; ++r) {
+    {
         const bool even = r % 2 == 0;
         const std::int64_t off[3] = {1, even ? nx - 1 : nx, even ? nx : nx + 1};
         const std::int64_t i0 = r * nx;
         double over = 0.0;
         for (int d = 0; d < 3; ++d) {
-            double* __restrict ox = v.ox[d];
-            double* __restrict oy = v.oy[d];
+            double* __restrict ox = out.x[d];  // by column
+            double* __restrict oy = out.y[d];
             if (d > 0 && r + 1 >= ny) {  // top row: no up links
-                for (std::int64_t c = 0; c < nx; ++c) ox[i0 + c] = oy[i0 + c] = 0.0;
+                for (std::int64_t c = 0; c < nx; ++c) ox[c] = oy[c] = 0.0;
                 continue;
             }
             const std::int64_t o = off[d];
@@ -57,8 +57,8 @@ template <class L>
             const double* __restrict kir0 = v.inv_r0[d];
             const double* __restrict kk = v.k[d];
             const double* __restrict kf = v.factor[d];
-            for (std::int64_t c = 0; c < c0; ++c) ox[i0 + c] = oy[i0 + c] = 0.0;
-            for (std::int64_t c = c1; c < nx; ++c) ox[i0 + c] = oy[i0 + c] = 0.0;
+            for (std::int64_t c = 0; c < c0; ++c) ox[c] = oy[c] = 0.0;
+            for (std::int64_t c = c1; c < nx; ++c) ox[c] = oy[c] = 0.0;
             // Blocks of kLinkBlock links: first their lengths, and whether any is compressed
             // (r < r0); a block with none skips the compression branch (the same bits as
             // pair_force for r ≥ r0), which is most of the arithmetic.  A slot without a link
@@ -76,8 +76,8 @@ template <class L>
                     const double f = kMayCompress ? law.pair_force(rr, r0, kir0[i], k, kf[i], intact)
                                                   : law.stretched_pair_force(rr, r0, k, intact);
                     const double fr = f / (rr > kTinyDistance ? rr : kTinyDistance);
-                    ox[i] = -fr * dx;  // force on the lower end i (the upper end gets the opposite)
-                    oy[i] = -fr * dy;
+                    ox[c] = -fr * dx;  // force on the lower end i (the upper end gets the opposite)
+                    oy[c] = -fr * dy;
                     over += (intact && law.ruptures(rr, r0)) ? 1.0 : 0.0;
                 }
             };
@@ -96,69 +96,76 @@ template <class L>
                 else links.template operator()<false>(cb, ce);
             }
         }
-        over_rows[r] = over > 0.0 ? 1 : 0;
+        *over_row = over > 0.0 ? 1 : 0;
     }
 }
 
-/// Σ of particle i's six link forces in the fixed order (own three, then the reactions of
-/// the left, up-left-source and up-right-source links where they exist).
+/// Σ of the six link forces of the particle in column c in the fixed order (its own three,
+/// then the reactions of the left, up-left-source and up-right-source links where they
+/// exist): a*: its row's link forces, b1*, b2*: the row below's up links, whose sources sit
+/// in columns c + dul and c + dur there.
 [[gnu::always_inline]] inline void reaction_sum(const double* __restrict a0x, const double* __restrict a0y,
                                                 const double* __restrict a1x, const double* __restrict a1y,
                                                 const double* __restrict a2x, const double* __restrict a2y,
-                                                std::int64_t i, bool left, bool ul, std::int64_t oul, bool ur,
-                                                std::int64_t our, double& fx, double& fy) {
-    fx = a0x[i] + a1x[i] + a2x[i];
-    fy = a0y[i] + a1y[i] + a2y[i];
+                                                const double* __restrict b1x, const double* __restrict b1y,
+                                                const double* __restrict b2x, const double* __restrict b2y,
+                                                std::int64_t c, bool left, bool ul, std::int64_t dul, bool ur,
+                                                std::int64_t dur, double& fx, double& fy) {
+    fx = a0x[c] + a1x[c] + a2x[c];
+    fy = a0y[c] + a1y[c] + a2y[c];
     if (left) {
-        fx -= a0x[i - 1];
-        fy -= a0y[i - 1];
+        fx -= a0x[c - 1];
+        fy -= a0y[c - 1];
     }
     if (ul) {
-        fx -= a1x[i - oul];
-        fy -= a1y[i - oul];
+        fx -= b1x[c + dul];
+        fy -= b1y[c + dul];
     }
     if (ur) {
-        fx -= a2x[i - our];
-        fy -= a2y[i - our];
+        fx -= b2x[c + dur];
+        fy -= b2y[c + dur];
     }
 }
 
 template <class L>
-[[gnu::flatten]] void stencil_sum(const StencilView& v, const L& /*law*/, std::int64_t r_begin, std::int64_t r_end) {
-    double* __restrict fxs = v.fx;
-    double* __restrict fys = v.fy;
-    const double* __restrict a0x = v.ox[0];
-    const double* __restrict a0y = v.oy[0];
-    const double* __restrict a1x = v.ox[1];
-    const double* __restrict a1y = v.oy[1];
-    const double* __restrict a2x = v.ox[2];
-    const double* __restrict a2y = v.oy[2];
-    const std::int64_t nx = v.nx;
-    for (std::int64_t r = r_begin; r < r_end; ++r) {
-        const std::int64_t i0 = r * nx;
-        // sources in the row below (parity of r − 1): up-left from i − oul, up-right from i − our;
-        // up-left exists for c + 1 < nx (below even) or always (odd), up-right for c ≥ 0
-        // (below even) or c ≥ 1 (odd); the left neighbour for c ≥ 1
-        const bool below = r > 0, below_even = (r - 1) % 2 == 0;
-        const std::int64_t oul = below_even ? nx - 1 : nx, our = below_even ? nx : nx + 1;
-        auto edge = [&](std::int64_t c) {
-            const bool ul = below && (below_even ? c + 1 < nx : true);
-            const bool ur = below && (below_even ? true : c >= 1);
-            reaction_sum(a0x, a0y, a1x, a1y, a2x, a2y, i0 + c, c > 0, ul, oul, ur, our, fxs[i0 + c], fys[i0 + c]);
-        };
-        edge(0);
-        if (below) {
+[[gnu::flatten]] void stencil_sum(const StencilView& v, const L& /*law*/, std::int64_t r, const StencilRow& row,
+                                  const StencilRow& below_row) {
+    const std::int64_t nx = v.nx, i0 = r * nx;
+    double* __restrict fxs = v.fx + i0;
+    double* __restrict fys = v.fy + i0;
+    const double* __restrict a0x = row.x[0];
+    const double* __restrict a0y = row.y[0];
+    const double* __restrict a1x = row.x[1];
+    const double* __restrict a1y = row.y[1];
+    const double* __restrict a2x = row.x[2];
+    const double* __restrict a2y = row.y[2];
+    const double* __restrict b1x = below_row.x[1];
+    const double* __restrict b1y = below_row.y[1];
+    const double* __restrict b2x = below_row.x[2];
+    const double* __restrict b2y = below_row.y[2];
+    // sources in the row below (parity of r − 1): up-left from column c + dul, up-right from
+    // c + dur; up-left exists for c + 1 < nx (below even) or always (odd), up-right for c ≥ 0
+    // (below even) or c ≥ 1 (odd); the left neighbour for c ≥ 1
+    const bool below = r > 0, below_even = (r - 1) % 2 == 0;
+    const std::int64_t dul = below_even ? 1 : 0, dur = below_even ? 0 : -1;
+    auto edge = [&](std::int64_t c) {
+        const bool ul = below && (below_even ? c + 1 < nx : true);
+        const bool ur = below && (below_even ? true : c >= 1);
+        reaction_sum(a0x, a0y, a1x, a1y, a2x, a2y, b1x, b1y, b2x, b2y, c, c > 0, ul, dul, ur, dur, fxs[c], fys[c]);
+    };
+    edge(0);
+    if (below) {
 #pragma omp simd
-            for (std::int64_t c = 1; c < nx - 1; ++c)
-                reaction_sum(a0x, a0y, a1x, a1y, a2x, a2y, i0 + c, true, true, oul, true, our, fxs[i0 + c], fys[i0 + c]);
-        } else {
+        for (std::int64_t c = 1; c < nx - 1; ++c)
+            reaction_sum(a0x, a0y, a1x, a1y, a2x, a2y, b1x, b1y, b2x, b2y, c, true, true, dul, true, dur, fxs[c],
+                         fys[c]);
+    } else {
 #pragma omp simd
-            for (std::int64_t c = 1; c < nx - 1; ++c)
-                reaction_sum(a0x, a0y, a1x, a1y, a2x, a2y, i0 + c, true, false, oul, false, our, fxs[i0 + c],
-                             fys[i0 + c]);
-        }
-        if (nx > 1) edge(nx - 1);
+        for (std::int64_t c = 1; c < nx - 1; ++c)
+            reaction_sum(a0x, a0y, a1x, a1y, a2x, a2y, b1x, b1y, b2x, b2y, c, true, false, dul, false, dur, fxs[c],
+                         fys[c]);
     }
+    if (nx > 1) edge(nx - 1);
 }
 
 template <class L, class Image>

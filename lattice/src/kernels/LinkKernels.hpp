@@ -17,8 +17,7 @@
 namespace brittle::lattice::kernels {
 
 /// What the stencil loops read and write: the particles, the per-direction link arrays
-/// (d = right, up-left, up-right from the lower end i), the per-direction forces on the
-/// lower ends, the contact_only side list and the contact candidates.
+/// (d = right, up-left, up-right from the lower end i).
 struct StencilView {
     const double* x;
     const double* y;
@@ -29,8 +28,14 @@ struct StencilView {
     const double* inv_r0[3];
     const double* k[3];  ///< +k intact, −k broken, 0 none/removed
     const double* factor[3];  ///< the law's link_factor(r0, |k|)
-    double* ox[3];       ///< force on the lower end of link (d, i)
-    double* oy[3];
+};
+
+/// One row's link forces on their lower ends, per direction, indexed by column (c < nx):
+/// pass 1 writes a row, pass 2 reads it and the row below.  A thread keeps two of them and
+/// alternates, so the link forces stay in its cache instead of travelling to memory and back.
+struct StencilRow {
+    double* x[3];
+    double* y[3];
 };
 
 /// What the ELL loop reads and writes (chunks of kEllChunk particles, slot-major).
@@ -79,11 +84,12 @@ inline constexpr std::size_t kEllChunk = 64;
 /// The force loops of one path for one link law.
 template <class L>
 struct Kernels {
-    /// Pass 1, rows [r0, r1): every link once, from its lower end; over[r] = 1 where an
-    /// intact link of row r reached its rupture length, else 0.
-    void (*stencil_links)(const StencilView&, const L&, std::int64_t r0, std::int64_t r1, std::uint8_t* over);
-    /// Pass 2, rows [r0, r1): f_i = Σ_d F_d[i] − Σ_d F_d[source of i] (assigned).
-    void (*stencil_sum)(const StencilView&, const L&, std::int64_t r0, std::int64_t r1);
+    /// Pass 1, row r: every link of the row once, from its lower end, its force on that end
+    /// into `out`; *over = 1 where an intact link of the row reached its rupture length, else 0.
+    void (*stencil_links)(const StencilView&, const L&, std::int64_t r, const StencilRow& out, std::uint8_t* over);
+    /// Pass 2, row r: f_i = Σ_d F_d[i] − Σ_d F_d[source of i] (assigned), from pass 1's
+    /// `row` r and `below` (row r − 1; not read for r = 0).
+    void (*stencil_sum)(const StencilView&, const L&, std::int64_t r, const StencilRow& row, const StencilRow& below);
     /// Chunks [c0, c1) of the ELL block (the minimum image when view.period > 0): f_i = the
     /// sum of i's link slots (assigned); over[c] = 1 where an intact link of chunk c reached
     /// its rupture length.
