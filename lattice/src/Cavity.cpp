@@ -430,7 +430,7 @@ void sample_regions(const Engine& e, const CavityConfig& c, double cx, double cy
         return std::min(nreg - 1, static_cast<int>((r - r_in) / w));
     };
     const int threads = e.threads();
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(dynamic, 1)
+#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
     for (std::size_t part = 0; part < Engine::kPairParts; ++part) {
         const auto [lo, hi] = Engine::part_range(e.size(), part, Engine::kPairParts);
         for (std::size_t i = lo; i < hi; ++i) {
@@ -561,7 +561,7 @@ FrontSample sample_fronts(const Engine& e, double cx, double cy, double rim, dou
     };
     std::vector<Rings> parts(Engine::kPairParts);
     const int threads = e.threads();
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(dynamic, 1)
+#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
     for (std::size_t part = 0; part < parts.size(); ++part) {
         const auto [l0, l1] = Engine::part_range(e.links(), part, parts.size());
         for (std::size_t l = l0; l < l1; ++l) {

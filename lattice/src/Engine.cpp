@@ -378,7 +378,7 @@ void Engine::visit_pair_parts(const std::function<void(std::size_t, const PairVi
     if (links_) {
         const std::vector<std::int64_t>& start = contacts_->start();
         const std::size_t n_links = links_->links(), n = start.empty() ? 0 : start.size() - 1;
-#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(dynamic, 1)
+#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static)
         for (std::size_t c = 0; c < kPairParts; ++c) {
             const auto [l0, l1] = part_range(n_links, c, kPairParts);
             const auto [i0, i1] = part_range(n, c, kPairParts);
@@ -403,7 +403,7 @@ Engine::PairValues<T> Engine::pair_values(F&& value) const {
     out.contacts.resize(kPairParts);
     const std::vector<std::int64_t>& start = contacts_->start();
     const std::size_t n_links = links_->links(), n = start.empty() ? 0 : start.size() - 1;
-#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(dynamic, 1)
+#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static)
     for (std::size_t c = 0; c < kPairParts; ++c) {
         const auto [l0, l1] = part_range(n_links, c, kPairParts);
         const auto [i0, i1] = part_range(n, c, kPairParts);
