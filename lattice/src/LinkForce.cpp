@@ -283,12 +283,18 @@ std::pair<I, I> block_of(I count, int t, int threads) {
     return {count * static_cast<I>(t) / T, count * static_cast<I>(t + 1) / T};
 }
 
-/// Doubles per cache line (64 B).
-constexpr std::size_t kDoublesPerLine = 8;
-/// The first cache-line boundary at or after p (p from a buffer with a line to spare).
-double* line_aligned(double* p) {
+/// The page the 4 KiB-aliasing rule refers to (the low 12 address bits) [bytes], in doubles.
+constexpr std::size_t kPageBytes = 4096;
+constexpr std::size_t kDoublesPerPage = kPageBytes / sizeof(double);
+/// Where the stencil loop's six row arrays sit within a page from their row's positions
+/// [bytes]: a quarter page on and 128 B apart, away from the loads at the positions' own offset,
+/// at the up-neighbours' (+8 nx B), and the force stores half a page on.
+constexpr std::size_t kRowArrayOffset = 1024;
+constexpr std::size_t kRowArrayStep = 128;
+/// The first page boundary at or after p (p from a buffer with a page to spare).
+double* page_aligned(double* p) {
     const auto a = reinterpret_cast<std::uintptr_t>(p);
-    return p + ((64 - a % 64) % 64) / sizeof(double);
+    return p + ((kPageBytes - a % kPageBytes) % kPageBytes) / sizeof(double);
 }
 }  // namespace
 
@@ -366,26 +372,38 @@ void LinkForce::compute_stencil(const L& law, ParticleState& ps, const ContactLi
                            {st_f_[0].data(), st_f_[1].data(), st_f_[2].data()}};
     const kernels::ContactView cv = contact_view(ps, contacts);
     const auto& kernel = std::get<kernels::Kernels<L>>(table_);
-    // two rows of link forces per thread (kernels::StencilRow), each array a whole number of
-    // cache lines, the threads' rows apart by one line more
-    const std::size_t row_len = (static_cast<std::size_t>(nx) + kDoublesPerLine - 1) / kDoublesPerLine * kDoublesPerLine;
-    const std::size_t per_thread = 2 * 6 * row_len + kDoublesPerLine;
-    if (ring_.size() < static_cast<std::size_t>(threads) * per_thread + kDoublesPerLine)
-        ring_.assign(static_cast<std::size_t>(threads) * per_thread + kDoublesPerLine, 0.0);
-    double* const ring0 = line_aligned(ring_.data());
+    // two rows of link forces per thread (kernels::StencilRow); each of a row's six arrays is
+    // placed, row by row, at a fixed distance within a page from the row's positions
+    // (kRowArrayOffset), so that its stores never share their low 12 address bits with the
+    // loads near them (4 KiB aliasing: the load would wait for the store), whatever the row and
+    // the thread.  The link arrays the loop reads begin at the positions' page offset too
+    // (both are large blocks, mapped on pages of their own), the force arrays half a page on.
+    const std::size_t region = ((static_cast<std::size_t>(nx) + kDoublesPerPage - 1) / kDoublesPerPage + 1) * kDoublesPerPage;
+    const std::size_t per_thread = 2 * 6 * region;
+    if (ring_.size() < static_cast<std::size_t>(threads) * per_thread + kDoublesPerPage)
+        ring_.assign(static_cast<std::size_t>(threads) * per_thread + kDoublesPerPage, 0.0);
+    double* const ring0 = page_aligned(ring_.data());
+    const double* const x0 = ps.x.data();
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         const int t = omp_get_thread_num();
         auto& nb = new_breaks_[t];
         nb.clear();
         const auto [r0, r1] = block_of<std::int64_t>(ny_, t, omp_get_num_threads());
-        kernels::StencilRow rows[2];
-        for (std::size_t b = 0; b < 2; ++b)
-            for (std::size_t d = 0; d < 3; ++d) {
-                double* base = ring0 + static_cast<std::size_t>(t) * per_thread + (b * 6 + 2 * d) * row_len;
-                rows[b].x[d] = base;
-                rows[b].y[d] = base + row_len;
-            }
+        double* const mine = ring0 + static_cast<std::size_t>(t) * per_thread;
+        auto row_buffer = [&](std::int64_t r) {  // the buffer of row r, placed for row r
+            const std::size_t x_off = reinterpret_cast<std::uintptr_t>(x0 + r * nx) % kPageBytes;
+            double* const base = mine + static_cast<std::size_t>(r & 1) * 6 * region;
+            kernels::StencilRow row;
+            for (std::size_t d = 0; d < 3; ++d)
+                for (std::size_t comp = 0; comp < 2; ++comp) {
+                    const std::size_t k = 2 * d + comp;
+                    const std::size_t off = (x_off + kRowArrayOffset + k * kRowArrayStep) % kPageBytes / sizeof(double);
+                    (comp == 0 ? row.x : row.y)[d] = base + k * region + off;
+                }
+            return row;
+        };
+        kernels::StencilRow below{};
         // row by row: pass 1 (each link once, from its lower end, constant offsets in a row),
         // then pass 2 on the same row (f_i = Σ_d F_d[i] − Σ_d F_d[source of i], which needs
         // this row's and the row below's link forces), then the contact term.  The row below
@@ -393,12 +411,15 @@ void LinkForce::compute_stencil(const L& law, ParticleState& ps, const ContactLi
         // rupture flags), so that no thread waits for another.
         if (r0 > 0 && r0 < r1) {
             std::uint8_t again = 0;
-            kernel.stencil_links(v, law, r0 - 1, rows[(r0 - 1) & 1], &again);
+            below = row_buffer(r0 - 1);
+            kernel.stencil_links(v, law, r0 - 1, below, &again);
         }
         for (std::int64_t r = r0; r < r1; ++r) {
-            kernel.stencil_links(v, law, r, rows[r & 1], &over_[static_cast<std::size_t>(r)]);
-            kernel.stencil_sum(v, law, r, rows[r & 1], rows[(r + 1) & 1]);
+            const kernels::StencilRow row = row_buffer(r);
+            kernel.stencil_links(v, law, r, row, &over_[static_cast<std::size_t>(r)]);
+            kernel.stencil_sum(v, law, r, row, below);
             kernel.contacts(cv, law, static_cast<std::size_t>(r * nx), static_cast<std::size_t>((r + 1) * nx));
+            below = row;
         }
         for (std::int64_t r = r0; r < r1; ++r) {
             if (!over_[static_cast<std::size_t>(r)]) continue;

@@ -63,13 +63,13 @@ template <class L>
             // (r < r0); a block with none skips the compression branch (the same bits as
             // pair_force for r ≥ r0), which is most of the arithmetic.  A slot without a link
             // (k = 0, padding) has r0 = 0 in the layouts, so it never counts as compressed.
-            alignas(64) double len[kLinkBlock];
+            // The lengths wait in the output row, where their forces then go.
             auto links = [&]<bool kMayCompress>(std::int64_t cb, std::int64_t ce) {
 #pragma omp simd reduction(+ : over)
                 for (std::int64_t c = cb; c < ce; ++c) {
                     const std::int64_t i = i0 + c;
                     const double dx = xs[i + o] - xs[i], dy = ys[i + o] - ys[i];
-                    const double rr = len[c - cb];
+                    const double rr = ox[c];
                     const double r0 = kr0[i], ks = kk[i];
                     const double k = std::abs(ks);
                     const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 none
@@ -89,7 +89,7 @@ template <class L>
                     const std::int64_t i = i0 + c;
                     const double dx = xs[i + o] - xs[i], dy = ys[i + o] - ys[i];
                     const double rr = std::sqrt(dx * dx + dy * dy);
-                    len[c - cb] = rr;
+                    ox[c] = rr;
                     compressed += rr < kr0[i] ? 1.0 : 0.0;
                 }
                 if (compressed > 0.0) links.template operator()<true>(cb, ce);
