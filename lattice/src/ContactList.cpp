@@ -25,13 +25,33 @@ void ContactList::rebuild(const ParticleState& s, const LinkForce& links, int th
     travel_ = 0.0;
     ++rebuilds_;
     const double cut = kContactDistance + skin_;
+    // the bounding box, per thread's block and then over the blocks (a minimum and a maximum:
+    // the same in any order)
+    const int nt = threads;
+    struct Box {
+        double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
+    };
+    std::vector<Box> boxes(static_cast<std::size_t>(nt));
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
+    for (int t = 0; t < nt; ++t) {
+        Box b;
+        const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt),
+                          i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+        for (std::size_t i = i0; i < i1; ++i) {
+            if (removed[i]) continue;
+            b.xmin = std::min(b.xmin, x[i]);
+            b.xmax = std::max(b.xmax, x[i]);
+            b.ymin = std::min(b.ymin, y[i]);
+            b.ymax = std::max(b.ymax, y[i]);
+        }
+        boxes[static_cast<std::size_t>(t)] = b;
+    }
     double xmin = std::numeric_limits<double>::infinity(), ymin = xmin, xmax = -xmin, ymax = -xmin;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (removed[i]) continue;
-        xmin = std::min(xmin, x[i]);
-        xmax = std::max(xmax, x[i]);
-        ymin = std::min(ymin, y[i]);
-        ymax = std::max(ymax, y[i]);
+    for (const Box& b : boxes) {
+        xmin = std::min(xmin, b.xmin);
+        xmax = std::max(xmax, b.xmax);
+        ymin = std::min(ymin, b.ymin);
+        ymax = std::max(ymax, b.ymax);
     }
     if (!(xmax >= xmin) || !std::isfinite(xmax - xmin) || !std::isfinite(ymax - ymin)) {
         start_.assign(n + 1, 0);
@@ -44,19 +64,20 @@ void ContactList::rebuild(const ParticleState& s, const LinkForce& links, int th
     const long cx = periodic ? static_cast<long>(period_x_ / cut) : std::max(1L, static_cast<long>((xmax - xmin) / cut));
     const long cy = std::max(1L, static_cast<long>((ymax - ymin) / cut));
     const double sx = periodic ? cx * inv_period_x_ : cx / (xmax - xmin + 1e-12), sy = cy / (ymax - ymin + 1e-12);
-    std::vector<std::int32_t> cell(n, -1);
+    std::vector<std::int32_t> cell(n, -1), cell_a(n, 0), cell_b(n, 0);  // cell, its column and row
     std::vector<std::int64_t> cstart(static_cast<std::size_t>(cx * cy) + 1, 0);
-    auto cell_of = [&](std::size_t i) {
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (removed[i]) continue;
         const long a = periodic ? ((static_cast<long>(std::floor(x[i] * sx)) % cx) + cx) % cx
                                 : std::min(cx - 1, static_cast<long>((x[i] - xmin) * sx));
         const long b = std::min(cy - 1, static_cast<long>((y[i] - ymin) * sy));
-        return static_cast<std::int32_t>(b * cx + a);
-    };
-    for (std::size_t i = 0; i < n; ++i) {
-        if (removed[i]) continue;
-        cell[i] = cell_of(i);
-        ++cstart[cell[i] + 1];
+        cell_a[i] = static_cast<std::int32_t>(a);
+        cell_b[i] = static_cast<std::int32_t>(b);
+        cell[i] = static_cast<std::int32_t>(b * cx + a);
     }
+    for (std::size_t i = 0; i < n; ++i)
+        if (cell[i] >= 0) ++cstart[cell[i] + 1];
     for (std::size_t c = 0; c + 1 < cstart.size(); ++c) cstart[c + 1] += cstart[c];
     std::vector<std::int32_t> members(static_cast<std::size_t>(cstart.back()));
     {
@@ -70,46 +91,72 @@ void ContactList::rebuild(const ParticleState& s, const LinkForce& links, int th
     // the same for any thread count.  Linked partners are excluded through a stamp array.
     // A thread grows its own vectors and hands them over at the end: vectors side by side
     // in one array would share a cache line, which every push_back would then pull over.
-    const int nt = threads;
+    // Per particle, the neighbour cells of one cell row are one run of `members` (two where
+    // the period wraps), scanned in the order of the cells; each member is written to the
+    // list and kept when it qualifies, without a branch on the test (which would mispredict).
     std::vector<std::vector<std::int32_t>> part_j(static_cast<std::size_t>(nt));
     std::vector<std::vector<std::int64_t>> part_count(static_cast<std::size_t>(nt));
     std::vector<std::size_t> part_lo(static_cast<std::size_t>(nt), n);
+    auto scan = [&]<bool kPeriodic>() {
 #pragma omp parallel num_threads(nt) if (nt > 1)
-    {
-        const int t = omp_get_thread_num();
-        std::vector<std::int32_t> pj;
-        std::vector<std::int64_t> pc;
-        pc.reserve(n / static_cast<std::size_t>(omp_get_num_threads()) + 1);
-        std::vector<std::int32_t> stamp(n, -1);
-        std::size_t lo = n;
+        {
+            const int t = omp_get_thread_num();
+            std::vector<std::int32_t> pj;
+            std::vector<std::int64_t> pc;
+            pc.reserve(n / static_cast<std::size_t>(omp_get_num_threads()) + 1);
+            std::vector<std::int32_t> stamp(n, -1);
+            std::size_t kept = 0;  // pj's entries in use (pj.size() is its room)
+            std::size_t lo = n;
+            auto run = [&](std::size_t i, std::int64_t m0, std::int64_t m1) {
+                if (kept + static_cast<std::size_t>(m1 - m0) > pj.size())
+                    pj.resize(std::max(2 * pj.size(), kept + static_cast<std::size_t>(m1 - m0)));
+                const auto me = static_cast<std::int32_t>(i);
+                const double xi = x[i], yi = y[i];
+                std::int32_t* out = pj.data();
+                for (std::int64_t m = m0; m < m1; ++m) {
+                    const std::int32_t j = members[m];
+                    const double dx = kPeriodic ? links.image_dx(x[j] - xi) : x[j] - xi, dy = y[j] - yi;
+                    out[kept] = j;
+                    kept += static_cast<std::size_t>((j != me) & (stamp[j] != me) & !(dx * dx + dy * dy >= cut2));
+                }
+            };
 #pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-            lo = std::min(lo, i);
-            std::int64_t count = 0;
-            if (cell[i] >= 0) {
-                for (std::int64_t sl = slot_start[i]; sl < slot_start[i + 1]; ++sl) stamp[slot_j[sl]] = static_cast<std::int32_t>(i);
-                const long a = cell[i] % cx, b = cell[i] / cx;
-                const long a_lo = periodic ? a - 1 : std::max(0L, a - 1), a_hi = periodic ? a + 1 : std::min(cx - 1, a + 1);
-                for (long bb = std::max(0L, b - 1); bb <= std::min(cy - 1, b + 1); ++bb)
-                    for (long a_raw = a_lo; a_raw <= a_hi; ++a_raw) {
-                        const long aa = periodic ? (a_raw + cx) % cx : a_raw;
-                        const long c = bb * cx + aa;
-                        for (std::int64_t m = cstart[c]; m < cstart[c + 1]; ++m) {
-                            const std::int32_t j = members[m];
-                            if (static_cast<std::size_t>(j) == i || stamp[j] == static_cast<std::int32_t>(i)) continue;
-                            const double dx = links.image_dx(x[j] - x[i]), dy = y[j] - y[i];
-                            if (dx * dx + dy * dy >= cut2) continue;
-                            pj.push_back(j);
-                            ++count;
+            for (std::size_t i = 0; i < n; ++i) {
+                lo = std::min(lo, i);
+                const std::size_t before = kept;
+                if (cell[i] >= 0) {
+                    for (std::int64_t sl = slot_start[i]; sl < slot_start[i + 1]; ++sl) stamp[slot_j[sl]] = static_cast<std::int32_t>(i);
+                    const long a = cell_a[i], b = cell_b[i];
+                    for (long bb = std::max(0L, b - 1); bb <= std::min(cy - 1, b + 1); ++bb) {
+                        const long row = bb * cx;
+                        if (!kPeriodic) {
+                            const long a_lo = std::max(0L, a - 1), a_hi = std::min(cx - 1, a + 1);
+                            run(i, cstart[row + a_lo], cstart[row + a_hi + 1]);
+                        } else {
+                            // cells a − 1, a, a + 1 modulo cx, in that order: runs split where they wrap
+                            long c_begin = -1, c_prev = -2;
+                            for (long a_raw = a - 1; a_raw <= a + 1; ++a_raw) {
+                                const long aa = (a_raw + cx) % cx;
+                                if (aa != c_prev + 1) {
+                                    if (c_begin >= 0) run(i, cstart[row + c_begin], cstart[row + c_prev + 1]);
+                                    c_begin = aa;
+                                }
+                                c_prev = aa;
+                            }
+                            run(i, cstart[row + c_begin], cstart[row + c_prev + 1]);
                         }
                     }
+                }
+                pc.push_back(static_cast<std::int64_t>(kept - before));
             }
-            pc.push_back(count);
+            pj.resize(kept);
+            part_lo[static_cast<std::size_t>(t)] = lo;
+            part_j[static_cast<std::size_t>(t)] = std::move(pj);
+            part_count[static_cast<std::size_t>(t)] = std::move(pc);
         }
-        part_lo[static_cast<std::size_t>(t)] = lo;
-        part_j[static_cast<std::size_t>(t)] = std::move(pj);
-        part_count[static_cast<std::size_t>(t)] = std::move(pc);
-    }
+    };
+    if (periodic) scan.template operator()<true>();
+    else scan.template operator()<false>();
     start_.assign(n + 1, 0);
     j_.clear();
     for (int t = 0; t < nt; ++t) {
