@@ -374,18 +374,21 @@ void Engine::visit_pairs(const std::function<void(const PairView&)>& visit) cons
     for (const auto& t : terms_) t->visit_pairs(*this, visit);  // and the extra force terms' pairs
 }
 
-void Engine::visit_pair_parts(const std::function<void(std::size_t, const PairView&)>& visit) const {
-    if (links_) {
-        const std::vector<std::int64_t>& start = contacts_->start();
-        const std::size_t n_links = links_->links(), n = start.empty() ? 0 : start.size() - 1;
+template <class F>
+void Engine::for_pair_parts(F&& visit) const {
+    if (!links_) return;
+    const std::vector<std::int64_t>& start = contacts_->start();
+    const std::size_t n_links = links_->links(), n = start.empty() ? 0 : start.size() - 1;
 #pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static)
-        for (std::size_t c = 0; c < kPairParts; ++c) {
-            const auto [l0, l1] = part_range(n_links, c, kPairParts);
-            const auto [i0, i1] = part_range(n, c, kPairParts);
-            links_->for_pairs_in(s_, start, contacts_->partners(), l0, l1, i0, i1,
-                                 [&](const PairView& p) { visit(c, p); });
-        }
+    for (std::size_t c = 0; c < kPairParts; ++c) {
+        const auto [l0, l1] = part_range(n_links, c, kPairParts);
+        const auto [i0, i1] = part_range(n, c, kPairParts);
+        links_->for_pairs_in(s_, start, contacts_->partners(), l0, l1, i0, i1, [&](const PairView& p) { visit(c, p); });
     }
+}
+
+void Engine::visit_pair_parts(const std::function<void(std::size_t, const PairView&)>& visit) const {
+    for_pair_parts(visit);
     for (const auto& t : terms_) t->visit_pairs(*this, [&](const PairView& p) { visit(kPairParts, p); });
 }
 
@@ -398,20 +401,11 @@ double Engine::kinetic_energy() const {
 template <class T, class F>
 Engine::PairValues<T> Engine::pair_values(F&& value) const {
     PairValues<T> out;
-    if (!links_) return out;
     out.links.resize(kPairParts);
     out.contacts.resize(kPairParts);
-    const std::vector<std::int64_t>& start = contacts_->start();
-    const std::size_t n_links = links_->links(), n = start.empty() ? 0 : start.size() - 1;
-#pragma omp parallel for num_threads(threads_) if (threads_ > 1) schedule(static)
-    for (std::size_t c = 0; c < kPairParts; ++c) {
-        const auto [l0, l1] = part_range(n_links, c, kPairParts);
-        const auto [i0, i1] = part_range(n, c, kPairParts);
-        out.links[c].reserve(l1 - l0);
-        links_->for_pairs_in(s_, start, contacts_->partners(), l0, l1, i0, i1, [&](const PairView& p) {
-            (p.link >= 0 ? out.links[c] : out.contacts[c]).push_back(value(p));
-        });
-    }
+    for_pair_parts([&](std::size_t c, const PairView& p) {
+        (p.link >= 0 ? out.links[c] : out.contacts[c]).push_back(value(p));
+    });
     return out;
 }
 

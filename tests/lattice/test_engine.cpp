@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <utility>
 
 #include "brittle/common/Error.hpp"
 #include "brittle/common/Random.hpp"
@@ -39,6 +40,23 @@ void perturb(Engine& e, double u, double v, std::uint64_t seed) {
     }
 }
 
+/// A 20 × 24 breaking lattice after 200 steps from random velocities (sd 0.3): links broken,
+/// contacts active; the same on an engine of 1 thread and of 2.
+std::pair<Engine, Engine> hot_lattice_on_1_and_2_threads() {
+    LatticeParams p = small_params();
+    p.breaking = true;
+    p.nx = 20;
+    p.ny = 24;
+    const Geometry g = make_disordered_lattice(p, 3, 0);
+    Engine a(g, p, 0.002, 1), b(g, p, 0.002, 2);
+    perturb(a, 0.0, 0.3, 4);
+    perturb(b, 0.0, 0.3, 4);
+    for (int s = 0; s < 200; ++s) {
+        a.step();
+        b.step();
+    }
+    return {std::move(a), std::move(b)};
+}
 }  // namespace
 
 TEST_CASE("lattice: disordered geometry respects the ranges of Fig. 2.4", "[lattice][geometry]") {
@@ -282,18 +300,7 @@ TEST_CASE("lattice: NaN and energy-error guards name step and cause", "[lattice]
 }
 
 TEST_CASE("lattice: forces are bit-identical for 1 and 2 threads", "[lattice][determinism]") {
-    LatticeParams p = small_params();
-    p.breaking = true;
-    p.nx = 20;
-    p.ny = 24;
-    const Geometry g = make_disordered_lattice(p, 3, 0);
-    Engine a(g, p, 0.002, 1), b(g, p, 0.002, 2);
-    perturb(a, 0.0, 0.3, 4);
-    perturb(b, 0.0, 0.3, 4);
-    for (int s = 0; s < 200; ++s) {
-        a.step();
-        b.step();
-    }
+    auto [a, b] = hot_lattice_on_1_and_2_threads();
     CHECK(a.broken_links().size() > 0);
     CHECK(a.x() == b.x());
     CHECK(a.vy() == b.vy());
@@ -301,18 +308,7 @@ TEST_CASE("lattice: forces are bit-identical for 1 and 2 threads", "[lattice][de
 }
 
 TEST_CASE("lattice: the pairs in parts are visit_pairs' pairs, in the same parts for any thread count", "[lattice][determinism]") {
-    LatticeParams p = small_params();
-    p.breaking = true;
-    p.nx = 20;
-    p.ny = 24;
-    const Geometry g = make_disordered_lattice(p, 3, 0);
-    Engine a(g, p, 0.002, 1), b(g, p, 0.002, 2);
-    perturb(a, 0.0, 0.3, 4);
-    perturb(b, 0.0, 0.3, 4);
-    for (int s = 0; s < 200; ++s) {
-        a.step();
-        b.step();
-    }
+    auto [a, b] = hot_lattice_on_1_and_2_threads();
     REQUIRE(a.active_contacts() > 0);  // the parts hold contacts as well as links
     REQUIRE(!a.broken_links().empty());
     struct Seen {

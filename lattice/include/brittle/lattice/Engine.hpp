@@ -467,6 +467,8 @@ public:
 
 private:
     template <class F> void for_pairs(F&& visit) const;   ///< visit_pairs without std::function
+    /// The link network's pairs of visit_pair_parts, visit(part, pair), without std::function.
+    template <class F> void for_pair_parts(F&& visit) const;
     /// value(pair) of every pair of for_pairs, per part of visit_pair_parts (in parallel), the
     /// links' and the contacts' apart: read part by part, links first, they are in for_pairs' order.
     template <class T> struct PairValues {
