@@ -403,6 +403,11 @@ Engine::PairValues<T> Engine::pair_values(F&& value) const {
     PairValues<T> out;
     out.links.resize(kPairParts);
     out.contacts.resize(kPairParts);
+    const std::size_t n_links = links_ ? links_->links() : 0;
+    for (std::size_t c = 0; c < kPairParts; ++c) {
+        const auto [l0, l1] = part_range(n_links, c, kPairParts);
+        out.links[c].reserve(l1 - l0);  // the part's links, at most: no copies as it grows
+    }
     for_pair_parts([&](std::size_t c, const PairView& p) {
         (p.link >= 0 ? out.links[c] : out.contacts[c]).push_back(value(p));
     });
