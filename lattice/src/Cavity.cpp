@@ -420,6 +420,20 @@ void sample_regions(const Engine& e, const CavityConfig& c, double cx, double cy
     struct Acc {
         std::int64_t links = 0, broken = 0, particles = 0;
         double K = 0, P = 0, D = 0, srr = 0, stt = 0, crrrr = 0, ctttt = 0, crrtt = 0;
+        Acc& operator+=(const Acc& q) {
+            links += q.links;
+            broken += q.broken;
+            particles += q.particles;
+            K += q.K;
+            P += q.P;
+            D += q.D;
+            srr += q.srr;
+            stt += q.stt;
+            crrrr += q.crrrr;
+            ctttt += q.ctttt;
+            crrtt += q.crrtt;
+            return *this;
+        }
     };
     // Sums per part of the particles and of the pairs (Engine::visit_pair_parts), the parts in
     // parallel, added in part order after: the same bits for any thread count.
@@ -477,21 +491,7 @@ void sample_regions(const Engine& e, const CavityConfig& c, double cx, double cy
     }, e.law());
     std::vector<Acc> sum(regions);
     for (std::size_t part = 0; part < Engine::pair_parts(); ++part)
-        for (std::size_t g = 0; g < regions; ++g) {
-            const Acc& q = acc[part * regions + g];
-            Acc& a = sum[g];
-            a.links += q.links;
-            a.broken += q.broken;
-            a.particles += q.particles;
-            a.K += q.K;
-            a.P += q.P;
-            a.D += q.D;
-            a.srr += q.srr;
-            a.stt += q.stt;
-            a.crrrr += q.crrrr;
-            a.ctttt += q.ctttt;
-            a.crrtt += q.crrtt;
-        }
+        for (std::size_t g = 0; g < regions; ++g) sum[g] += acc[part * regions + g];
     for (int g = 0; g < nreg; ++g) {
         const Acc& a = sum[static_cast<std::size_t>(g)];
         const double r1 = r_in + g * w, r2 = r1 + w;
@@ -558,6 +558,16 @@ FrontSample sample_fronts(const Engine& e, double cx, double cy, double rim, dou
             ++total[k];
             broken[k] += is_broken;
         }
+        void add(const Rings& q) {
+            if (q.total.size() > total.size()) {
+                total.resize(q.total.size(), 0);
+                broken.resize(q.total.size(), 0);
+            }
+            for (std::size_t k = 0; k < q.total.size(); ++k) {
+                total[k] += q.total[k];
+                broken[k] += q.broken[k];
+            }
+        }
     };
     std::vector<Rings> parts(Engine::kPairParts);
     const int threads = e.threads();
@@ -574,17 +584,10 @@ FrontSample sample_fronts(const Engine& e, double cx, double cy, double rim, dou
             parts[part].count(static_cast<std::size_t>((r - rim) / kFrontRingWidth), st == LinkState::broken);
         }
     }
-    std::vector<int> total, broken;
-    for (const Rings& q : parts) {
-        if (q.total.size() > total.size()) {
-            total.resize(q.total.size(), 0);
-            broken.resize(q.total.size(), 0);
-        }
-        for (std::size_t k = 0; k < q.total.size(); ++k) {
-            total[k] += q.total[k];
-            broken[k] += q.broken[k];
-        }
-    }
+    Rings all;
+    for (const Rings& q : parts) all.add(q);
+    const std::vector<int>& total = all.total;
+    const std::vector<int>& broken = all.broken;
     FrontSample f{t, rim, rim, rim};
     std::size_t k = 0;
     while (k < total.size() && total[k] > 0 && broken[k] >= comminuted_fraction * total[k]) ++k;

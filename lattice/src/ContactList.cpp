@@ -9,6 +9,7 @@
 
 #include "LatticeGeometry.hpp"
 #include "LinkForce.hpp"
+#include "ThreadBlocks.hpp"
 
 namespace brittle::lattice {
 
@@ -35,8 +36,7 @@ void ContactList::rebuild(const ParticleState& s, const LinkForce& links, int th
 #pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
     for (int t = 0; t < nt; ++t) {
         Box b;
-        const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt),
-                          i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+        const auto [i0, i1] = block_of(n, t, nt);
         for (std::size_t i = i0; i < i1; ++i) {
             if (removed[i]) continue;
             b.xmin = std::min(b.xmin, x[i]);
@@ -64,7 +64,7 @@ void ContactList::rebuild(const ParticleState& s, const LinkForce& links, int th
     const long cx = periodic ? static_cast<long>(period_x_ / cut) : std::max(1L, static_cast<long>((xmax - xmin) / cut));
     const long cy = std::max(1L, static_cast<long>((ymax - ymin) / cut));
     const double sx = periodic ? cx * inv_period_x_ : cx / (xmax - xmin + 1e-12), sy = cy / (ymax - ymin + 1e-12);
-    std::vector<std::int32_t> cell(n, -1), cell_a(n, 0), cell_b(n, 0);  // cell, its column and row
+    std::vector<std::int32_t> cell_a(n, 0), cell_b(n, 0);  // a live particle's cell column and row
     std::vector<std::int64_t> cstart(static_cast<std::size_t>(cx * cy) + 1, 0);
 #pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -74,16 +74,16 @@ void ContactList::rebuild(const ParticleState& s, const LinkForce& links, int th
         const long b = std::min(cy - 1, static_cast<long>((y[i] - ymin) * sy));
         cell_a[i] = static_cast<std::int32_t>(a);
         cell_b[i] = static_cast<std::int32_t>(b);
-        cell[i] = static_cast<std::int32_t>(b * cx + a);
     }
+    auto cell = [&](std::size_t i) { return static_cast<std::size_t>(cell_b[i]) * static_cast<std::size_t>(cx) + static_cast<std::size_t>(cell_a[i]); };
     for (std::size_t i = 0; i < n; ++i)
-        if (cell[i] >= 0) ++cstart[cell[i] + 1];
+        if (!removed[i]) ++cstart[cell(i) + 1];
     for (std::size_t c = 0; c + 1 < cstart.size(); ++c) cstart[c + 1] += cstart[c];
     std::vector<std::int32_t> members(static_cast<std::size_t>(cstart.back()));
     {
         std::vector<std::int64_t> fill(cstart.begin(), cstart.end() - 1);
         for (std::size_t i = 0; i < n; ++i)
-            if (cell[i] >= 0) members[fill[cell[i]]++] = static_cast<std::int32_t>(i);
+            if (!removed[i]) members[fill[cell(i)]++] = static_cast<std::int32_t>(i);
     }
     const double cut2 = cut * cut;
     // one scan: each thread collects the candidates of its contiguous block of particles
@@ -124,7 +124,7 @@ void ContactList::rebuild(const ParticleState& s, const LinkForce& links, int th
             for (std::size_t i = 0; i < n; ++i) {
                 lo = std::min(lo, i);
                 const std::size_t before = kept;
-                if (cell[i] >= 0) {
+                if (!removed[i]) {
                     for (std::int64_t sl = slot_start[i]; sl < slot_start[i + 1]; ++sl) stamp[slot_j[sl]] = static_cast<std::int32_t>(i);
                     const long a = cell_a[i], b = cell_b[i];
                     for (long bb = std::max(0L, b - 1); bb <= std::min(cy - 1, b + 1); ++bb) {

@@ -12,23 +12,21 @@
 #include "LatticeGeometry.hpp"
 #include "LinkForce.hpp"
 #include "LinkRupture.hpp"
+#include "ThreadBlocks.hpp"
 #include "kernels/LinkKernels.hpp"
 
 namespace brittle::lattice {
 namespace {
 
-/// Fixed number of chunks for deterministic parallel sums (independent of threads).
-constexpr std::size_t kSumChunks = 64;
-
-/// Σ_{i<n} f(i) in a fixed association order: kSumChunks chunks summed in parallel,
-/// then the partial sums added in chunk order.  Bit-identical for any thread count.
+/// Σ_{i<n} f(i) in a fixed association order: the Engine::kPairParts parts of the particles
+/// (Engine::part_range) summed in parallel, then the partial sums added in part order.
+/// Bit-identical for any thread count.
 template <class F>
 double deterministic_sum(std::size_t n, int threads, F&& f) {
-    double part[kSumChunks] = {};
-    const std::size_t chunk = (n + kSumChunks - 1) / kSumChunks;
+    double part[Engine::kPairParts] = {};
 #pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
-    for (std::size_t c = 0; c < kSumChunks; ++c) {
-        const std::size_t lo = c * chunk, hi = std::min(n, lo + chunk);
+    for (std::size_t c = 0; c < Engine::kPairParts; ++c) {
+        const auto [lo, hi] = Engine::part_range(n, c, Engine::kPairParts);
         double s = 0.0;
         for (std::size_t i = lo; i < hi; ++i) s += f(i);
         part[c] = s;
@@ -251,8 +249,8 @@ MotionSummary over_chunks(std::size_t n, int threads, const Part& part) {
     double vmax2 = 0.0, probe = 0.0;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(max : vmax2) reduction(+ : probe)
     for (int t = 0; t < threads; ++t) {
-        const MotionSummary m = part(n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads),
-                                     n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads));
+        const auto [i0, i1] = block_of(n, t, threads);
+        const MotionSummary m = part(i0, i1);
         vmax2 = m.vmax2 > vmax2 ? m.vmax2 : vmax2;
         probe += m.probe;
     }
@@ -418,10 +416,7 @@ double Engine::potential_energy() const {
     // the pairs' energies in parallel, added in the order of for_pairs (all links, then the contacts)
     const PairValues<double> v_pairs = pair_values<double>([](const PairView& p) { return p.energy; });
     double v = 0.0;
-    for (const auto& part : v_pairs.links)
-        for (double e : part) v += e;
-    for (const auto& part : v_pairs.contacts)
-        for (double e : part) v += e;
+    v_pairs.in_order([&](double e) { v += e; });
     for (const auto& t : terms_) v += t->energy(*this);  // and the extra force terms' energy
     return v;
 }
@@ -447,12 +442,10 @@ double Engine::max_frequency_bound() const {
         return RowTerm{p.i, p.j, std::abs(p.tangent) + std::abs(p.force) / p.r};
     });
     std::vector<double> row(size(), 0.0);
-    for (const auto* group : {&terms.links, &terms.contacts})
-        for (const auto& part : *group)
-            for (const RowTerm& q : part) {
-                row[static_cast<std::size_t>(q.i)] += q.s;
-                row[static_cast<std::size_t>(q.j)] += q.s;
-            }
+    terms.in_order([&](const RowTerm& q) {
+        row[static_cast<std::size_t>(q.i)] += q.s;
+        row[static_cast<std::size_t>(q.j)] += q.s;
+    });
     for (const auto& t : terms_) t->add_frequency_rows(*this, row);  // and the extra force terms' rows
     const std::size_t n = size();
     double m = 0.0;  // max_i Σ_j (k_t + |f|/r) / m_i (a maximum: the same in any order)

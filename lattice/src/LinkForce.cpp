@@ -12,6 +12,7 @@
 #include "brittle/common/Error.hpp"
 #include "ContactList.hpp"
 #include "LinkRupture.hpp"
+#include "ThreadBlocks.hpp"
 #include "kernels/Images.hpp"
 
 namespace brittle::lattice {
@@ -276,15 +277,8 @@ void LinkForce::compute(ParticleState& s, const ContactList& contacts, LinkRuptu
 }
 
 namespace {
-/// Rows [begin, end) of `count` for thread t of `threads` (static, contiguous blocks).
-template <class I>
-std::pair<I, I> block_of(I count, int t, int threads) {
-    const I T = static_cast<I>(threads);
-    return {count * static_cast<I>(t) / T, count * static_cast<I>(t + 1) / T};
-}
-
-/// The page the 4 KiB-aliasing rule refers to (the low 12 address bits) [bytes], in doubles.
-constexpr std::size_t kPageBytes = 4096;
+/// The page of the 4 KiB-aliasing rule (the low 12 address bits) [bytes], and in doubles.
+constexpr std::size_t kPageBytes = PageOffsetAllocator<double>::kPage;
 constexpr std::size_t kDoublesPerPage = kPageBytes / sizeof(double);
 /// Where the stencil loop's six row arrays sit within a page from their row's positions
 /// [bytes]: a quarter page on and 128 B apart, away from the loads at the positions' own offset,

@@ -37,67 +37,65 @@ template <class L>
     const double* __restrict xs = v.x;
     const double* __restrict ys = v.y;
     const std::int64_t nx = v.nx, ny = v.ny;
-    {
-        const bool even = r % 2 == 0;
-        const std::int64_t off[3] = {1, even ? nx - 1 : nx, even ? nx : nx + 1};
-        const std::int64_t i0 = r * nx;
-        double over = 0.0;
-        for (int d = 0; d < 3; ++d) {
-            double* __restrict ox = out.x[d];  // by column
-            double* __restrict oy = out.y[d];
-            if (d > 0 && r + 1 >= ny) {  // top row: no up links
-                for (std::int64_t c = 0; c < nx; ++c) ox[c] = oy[c] = 0.0;
-                continue;
-            }
-            const std::int64_t o = off[d];
-            // valid lower ends in this row: right c < nx−1; up-left (even) c ≥ 1; up-right (odd) c < nx−1
-            const std::int64_t c0 = (d == 1 && even) ? 1 : 0;
-            const std::int64_t c1 = (d == 0 || (d == 2 && !even)) ? nx - 1 : nx;
-            const double* __restrict kr0 = v.r0[d];
-            const double* __restrict kir0 = v.inv_r0[d];
-            const double* __restrict kk = v.k[d];
-            const double* __restrict kf = v.factor[d];
-            for (std::int64_t c = 0; c < c0; ++c) ox[c] = oy[c] = 0.0;
-            for (std::int64_t c = c1; c < nx; ++c) ox[c] = oy[c] = 0.0;
-            // Blocks of kLinkBlock links: first their lengths, and whether any is compressed
-            // (r < r0); a block with none skips the compression branch (the same bits as
-            // pair_force for r ≥ r0), which is most of the arithmetic.  A slot without a link
-            // (k = 0, padding) has r0 = 0 in the layouts, so it never counts as compressed.
-            // The lengths wait in the output row, where their forces then go.
-            auto links = [&]<bool kMayCompress>(std::int64_t cb, std::int64_t ce) {
-#pragma omp simd reduction(+ : over)
-                for (std::int64_t c = cb; c < ce; ++c) {
-                    const std::int64_t i = i0 + c;
-                    const double dx = xs[i + o] - xs[i], dy = ys[i + o] - ys[i];
-                    const double rr = ox[c];
-                    const double r0 = kr0[i], ks = kk[i];
-                    const double k = std::abs(ks);
-                    const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 none
-                    const double f = kMayCompress ? law.pair_force(rr, r0, kir0[i], k, kf[i], intact)
-                                                  : law.stretched_pair_force(rr, r0, k, intact);
-                    const double fr = f / (rr > kTinyDistance ? rr : kTinyDistance);
-                    ox[c] = -fr * dx;  // force on the lower end i (the upper end gets the opposite)
-                    oy[c] = -fr * dy;
-                    over += (intact && law.ruptures(rr, r0)) ? 1.0 : 0.0;
-                }
-            };
-            for (std::int64_t cb = c0; cb < c1; cb += kLinkBlock) {
-                const std::int64_t ce = cb + kLinkBlock < c1 ? cb + kLinkBlock : c1;
-                double compressed = 0.0;
-#pragma omp simd reduction(+ : compressed)
-                for (std::int64_t c = cb; c < ce; ++c) {
-                    const std::int64_t i = i0 + c;
-                    const double dx = xs[i + o] - xs[i], dy = ys[i + o] - ys[i];
-                    const double rr = std::sqrt(dx * dx + dy * dy);
-                    ox[c] = rr;
-                    compressed += rr < kr0[i] ? 1.0 : 0.0;
-                }
-                if (compressed > 0.0) links.template operator()<true>(cb, ce);
-                else links.template operator()<false>(cb, ce);
-            }
+    const bool even = r % 2 == 0;
+    const std::int64_t off[3] = {1, even ? nx - 1 : nx, even ? nx : nx + 1};
+    const std::int64_t i0 = r * nx;
+    double over = 0.0;
+    for (int d = 0; d < 3; ++d) {
+        double* __restrict ox = out.x[d];  // by column
+        double* __restrict oy = out.y[d];
+        if (d > 0 && r + 1 >= ny) {  // top row: no up links
+            for (std::int64_t c = 0; c < nx; ++c) ox[c] = oy[c] = 0.0;
+            continue;
         }
-        *over_row = over > 0.0 ? 1 : 0;
+        const std::int64_t o = off[d];
+        // valid lower ends in this row: right c < nx−1; up-left (even) c ≥ 1; up-right (odd) c < nx−1
+        const std::int64_t c0 = (d == 1 && even) ? 1 : 0;
+        const std::int64_t c1 = (d == 0 || (d == 2 && !even)) ? nx - 1 : nx;
+        const double* __restrict kr0 = v.r0[d];
+        const double* __restrict kir0 = v.inv_r0[d];
+        const double* __restrict kk = v.k[d];
+        const double* __restrict kf = v.factor[d];
+        for (std::int64_t c = 0; c < c0; ++c) ox[c] = oy[c] = 0.0;
+        for (std::int64_t c = c1; c < nx; ++c) ox[c] = oy[c] = 0.0;
+        // Blocks of kLinkBlock links: first their lengths, and whether any is compressed
+        // (r < r0); a block with none skips the compression branch (the same bits as
+        // pair_force for r ≥ r0), which is most of the arithmetic.  A slot without a link
+        // (k = 0, padding) has r0 = 0 in the layouts, so it never counts as compressed.
+        // The lengths wait in the output row, where their forces then go.
+        auto links = [&]<bool kMayCompress>(std::int64_t cb, std::int64_t ce) {
+#pragma omp simd reduction(+ : over)
+            for (std::int64_t c = cb; c < ce; ++c) {
+                const std::int64_t i = i0 + c;
+                const double dx = xs[i + o] - xs[i], dy = ys[i + o] - ys[i];
+                const double rr = ox[c];
+                const double r0 = kr0[i], ks = kk[i];
+                const double k = std::abs(ks);
+                const bool intact = ks > 0.0;  // the layout's sign: +k intact, −k broken, 0 none
+                const double f = kMayCompress ? law.pair_force(rr, r0, kir0[i], k, kf[i], intact)
+                                              : law.stretched_pair_force(rr, r0, k, intact);
+                const double fr = f / (rr > kTinyDistance ? rr : kTinyDistance);
+                ox[c] = -fr * dx;  // force on the lower end i (the upper end gets the opposite)
+                oy[c] = -fr * dy;
+                over += (intact && law.ruptures(rr, r0)) ? 1.0 : 0.0;
+            }
+        };
+        for (std::int64_t cb = c0; cb < c1; cb += kLinkBlock) {
+            const std::int64_t ce = cb + kLinkBlock < c1 ? cb + kLinkBlock : c1;
+            double compressed = 0.0;
+#pragma omp simd reduction(+ : compressed)
+            for (std::int64_t c = cb; c < ce; ++c) {
+                const std::int64_t i = i0 + c;
+                const double dx = xs[i + o] - xs[i], dy = ys[i + o] - ys[i];
+                const double rr = std::sqrt(dx * dx + dy * dy);
+                ox[c] = rr;
+                compressed += rr < kr0[i] ? 1.0 : 0.0;
+            }
+            if (compressed > 0.0) links.template operator()<true>(cb, ce);
+            else links.template operator()<false>(cb, ce);
+        }
     }
+    *over_row = over > 0.0 ? 1 : 0;
 }
 
 /// Σ of the six link forces of the particle in column c in the fixed order (its own three,

@@ -470,9 +470,15 @@ private:
     /// The link network's pairs of visit_pair_parts, visit(part, pair), without std::function.
     template <class F> void for_pair_parts(F&& visit) const;
     /// value(pair) of every pair of for_pairs, per part of visit_pair_parts (in parallel), the
-    /// links' and the contacts' apart: read part by part, links first, they are in for_pairs' order.
+    /// links' and the contacts' apart.
     template <class T> struct PairValues {
         std::vector<std::vector<T>> links, contacts;
+        /// g(value) in for_pairs' order: the links part by part, then the contacts.
+        template <class G> void in_order(G&& g) const {
+            for (const auto* group : {&links, &contacts})
+                for (const auto& part : *group)
+                    for (const T& v : part) g(v);
+        }
     };
     template <class T, class F> PairValues<T> pair_values(F&& value) const;
     /// After a motion pass by hd: max |v| from the pass's largest v² (NaN when `probe` says a
